@@ -298,6 +298,54 @@ TEST(FreeWake, ZeroCirculationLeavesTheRigidHelix) {
   EXPECT_EQ(s.induced_lambda.cwiseAbs().maxCoeff(), 0.0);
 }
 
+TEST(FreeWake, RaisedBladesRaiseTheWholeWake) {
+  // The wake is translation invariant: blades at a uniform height h give the same wake moved up
+  // by h, and the same inflow at the blades.
+  const Forward f = forwardFlight();
+  const inflow::FreeWake wake(inflow::FreeWakeConfig{});
+  const inflow::FreeWakeSolution flat = wake.solve(f.state);
+  Forward raised = f;
+  raised.circulation.height =
+      Eigen::MatrixXd::Constant(f.circulation.gamma.rows(), f.circulation.gamma.cols(), 0.05);
+  raised.state.circulation = raised.circulation;
+  const inflow::FreeWakeSolution up = wake.solve(raised.state);
+  ASSERT_TRUE(flat.converged);
+  ASSERT_TRUE(up.converged);
+  EXPECT_EQ(up.iterations, flat.iterations);
+  for (std::size_t m = 0; m < flat.geometry.markers.size(); ++m) {
+    EXPECT_NEAR(
+        (up.geometry.markers[m] - flat.geometry.markers[m] - Eigen::Vector3d(0, 0, 0.05)).norm(),
+        0.0, 1e-9)
+        << m;
+  }
+  EXPECT_LT((up.induced_lambda - flat.induced_lambda).cwiseAbs().maxCoeff(),
+            1e-9 * flat.induced_lambda.cwiseAbs().maxCoeff());
+}
+
+TEST(FreeWake, FlappingBladesReleaseTheTipVortexFromTheirTips) {
+  // A rigid flapping blade z = x beta(psi), beta = 0.04 + 0.02 cos psi: the age-0 marker sits at
+  // the tip height beta(psi) (the height is extrapolated from the outer stations, exact for a
+  // straight blade), and the flapping changes the inflow.
+  const Forward f = forwardFlight();
+  Forward flapping = f;
+  inflow::CirculationGrid& g = flapping.circulation;
+  g.height.resizeLike(g.gamma);
+  const auto beta = [](double psi) { return 0.04 + 0.02 * std::cos(psi); };
+  for (Eigen::Index k = 0; k < g.height.cols(); ++k) {
+    for (Eigen::Index j = 0; j < g.height.rows(); ++j)
+      g.height(j, k) = g.x[static_cast<std::size_t>(j)] * beta(g.psi[static_cast<std::size_t>(k)]);
+  }
+  flapping.state.circulation = g;
+  const inflow::FreeWake wake(inflow::FreeWakeConfig{});
+  const inflow::FreeWakeSolution s = wake.solve(flapping.state);
+  ASSERT_TRUE(s.converged);
+  for (int i = 0; i < s.geometry.azimuths; ++i)
+    EXPECT_NEAR(s.geometry.marker(i, 0).z(), beta(i * s.geometry.dpsi), 1e-12) << i;
+  const inflow::FreeWakeSolution flat = wake.solve(f.state);
+  EXPECT_GT((s.induced_lambda - flat.induced_lambda).cwiseAbs().maxCoeff(),
+            1e-3 * flat.induced_lambda.cwiseAbs().maxCoeff());
+}
+
 TEST(FreeWake, WarmStartReusesTheGeometry) {
   const Forward f = forwardFlight();
   const inflow::FreeWake wake(inflow::FreeWakeConfig{});

@@ -103,11 +103,35 @@ TEST(InflowModels, ModelsAreUsableThroughTheInterface) {
   std::unique_ptr<inflow::InflowModel> models[] = {std::make_unique<inflow::UniformInflow>(),
                                                    std::make_unique<inflow::DreesInflow>()};
   inflow::InflowState state = forwardFlight(0.006, 0.2, -3.0 * kDeg);
-  state.circulation = inflow::CirculationGrid{{0.5, 1.0}, {0.0, pi}, Eigen::MatrixXd::Ones(2, 2)};
+  state.circulation =
+      inflow::CirculationGrid{{0.5, 1.0}, {0.0, pi}, Eigen::MatrixXd::Ones(2, 2), {}};
   for (auto& m : models) {
     m->update(state);
     EXPECT_TRUE(std::isfinite(m->lambda(0.75, 0.3)));
     EXPECT_GT(m->inducedLambda(0.75, 0.3), 0.0);
+  }
+}
+
+TEST(InflowModels, BadBladeHeightsNameTheField) {
+  inflow::DreesInflow model;
+  inflow::InflowState state = forwardFlight(0.005, 0.1, 0.0);
+  inflow::CirculationGrid grid{{0.5, 1.0}, {0.0, pi}, Eigen::MatrixXd::Ones(2, 2), {}};
+  grid.height = Eigen::MatrixXd::Zero(1, 2);
+  state.circulation = grid;
+  try {
+    model.update(state);
+    FAIL() << "height grid of the wrong shape accepted";
+  } catch (const rotorstudio::InputError& e) {
+    EXPECT_EQ(e.key(), "circulation.height");
+  }
+  grid.height = Eigen::MatrixXd::Zero(2, 2);
+  grid.height(1, 1) = std::nan("");
+  state.circulation = grid;
+  try {
+    model.update(state);
+    FAIL() << "NaN height accepted";
+  } catch (const rotorstudio::InputError& e) {
+    EXPECT_EQ(e.key(), "circulation.height");
   }
 }
 
@@ -128,7 +152,7 @@ TEST(InflowModels, BadStateNamesTheField) {
   state.blades = 0;
   EXPECT_THROW(model.update(state), rotorstudio::InputError);
   state.blades = 4;
-  state.circulation = inflow::CirculationGrid{{0.5}, {0.0, 1.0}, Eigen::MatrixXd::Zero(2, 2)};
+  state.circulation = inflow::CirculationGrid{{0.5}, {0.0, 1.0}, Eigen::MatrixXd::Zero(2, 2), {}};
   try {
     model.update(state);
     FAIL() << "mismatched circulation grid accepted";

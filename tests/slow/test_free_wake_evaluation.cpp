@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "rotorstudio/aeroelastic/rotor_evaluation.hpp"
+#include "rotorstudio/model/design_vector.hpp"
 #include "support/test_rotors.hpp"
 
 using namespace rotorstudio;
@@ -50,4 +51,17 @@ TEST(FreeWakeEvaluation, BaselineTrimsWithTheWakeCoupled) {
       "ky %.3f; %d couplings, %.0f ms\n",
       linear.inflow.lambda0, linear.inflow.kx, linear.inflow.ky, wake.inflow.lambda0,
       wake.inflow.kx, wake.inflow.ky, wake.wake.couplings, wake.wall_ms);
+}
+
+TEST(FreeWakeEvaluation, CaseTwoOptimumConvergesWithTheWake) {
+  // The design the case-II run (min-max, linear inflow) found; the paper's Fig. 3 evaluates such
+  // a design with the free wake. With the blades in the shaft plane and the own tip vortex kept
+  // from age 0, the coupling oscillated here by 9-64 % between couplings (docs/free_wake.md).
+  auto rotor = model::applyDesign(test::baselineRotor(),
+                                  model::DesignVector{0.00825, 0.0305, 0.004305, 1.012}, "test");
+  rotor.analysis.inflow = model::InflowKind::FreeWake;
+  const aeroelastic::Evaluation e = aeroelastic::evaluateRotor(rotor);
+  ASSERT_TRUE(e.converged) << e.failure;
+  EXPECT_LT(e.wake.inflow_change, 2e-3);
+  EXPECT_LE(e.wake.couplings, 8);
 }

@@ -49,6 +49,12 @@ inflow::FreeWakeConfig wakeConfig(const model::RotorSpec& rotor) {
   c.settings = rotor.analysis.free_wake;
   c.chord = rotor.chord_over_radius;
   c.root_cutout = rotor.root_cutout;
+  // The blade's own tip vortex starts at the near-wake cut like its inboard sheet: the near wake
+  // is the blade-element model's (model.md section 6), which then applies the tip loss
+  // (FreeWakeInflow::resolvesTipVortex). Kept from age 0, a concentrated vortex a fraction of a
+  // chord from the outer stations overloaded the tip station and made the coupling oscillate
+  // (docs/free_wake.md).
+  c.cut_own_tip_near_wake = true;
   c.viscosity =
       inflow::modelViscosity(inflow::kAirKinematicViscosity, rotor.omega_rad_s, rotor.radius_m);
   return c;
@@ -238,7 +244,8 @@ class Evaluator {
     s.ky = c(0) != 0.0 ? c(2) / c(0) : 0.0;
   }
 
-  // The bound circulation of the reference blade on the wake's azimuth grid.
+  // The bound circulation of the reference blade on the wake's azimuth grid, and the height of
+  // its lifting line there (the elastic axis in shaft axes: x sin(beta_p) + w cos(beta_p)).
   inflow::CirculationGrid circulationOf(const TrimVector& x,
                                         const response::PeriodicSolution& solution) {
     BladeResponseSystem system(blade_, basis_, airloads_, *inflow_, toOperatingPoint(x),
@@ -251,12 +258,19 @@ class Evaluator {
     inflow::CirculationGrid grid;
     grid.x = airloads_.stations();
     grid.gamma.resize(static_cast<Eigen::Index>(grid.x.size()), steps);
+    grid.height.resizeLike(grid.gamma);
+    const double cb = std::cos(rotor_.precone), sb = std::sin(rotor_.precone);
     const auto points = solution.sample(steps);
     for (int k = 0; k < steps; ++k) {
-      grid.psi.push_back(points[static_cast<std::size_t>(k)].psi);
-      const auto sections = system.airloadsAt(points[static_cast<std::size_t>(k)]);
-      for (std::size_t j = 0; j < sections.size(); ++j)
-        grid.gamma(static_cast<Eigen::Index>(j), k) = sections[j].circulation;
+      const auto& point = points[static_cast<std::size_t>(k)];
+      grid.psi.push_back(point.psi);
+      const auto sections = system.airloadsAt(point);
+      const Eigen::VectorXd q = system.bladeState(point).q;
+      for (std::size_t j = 0; j < sections.size(); ++j) {
+        const auto row = static_cast<Eigen::Index>(j);
+        grid.gamma(row, k) = sections[j].circulation;
+        grid.height(row, k) = grid.x[j] * sb + blade_.displacementAt(q, grid.x[j]).w * cb;
+      }
     }
     return grid;
   }

@@ -43,6 +43,8 @@ class AzimuthInterpolator {
  public:
   explicit AzimuthInterpolator(std::vector<double> psi) : psi_(std::move(psi)) {}
 
+  const std::vector<double>& grid() const { return psi_; }
+
   // The reference to table entries offset + k.
   WakeInfluence::StrengthRef at(double psi, int offset) const {
     const AzimuthWeights w = azimuthWeights(psi_, psi);
@@ -103,14 +105,43 @@ struct Setup {
   std::vector<double> tip_gamma;     // [i * (nodes - 1) + j]
   std::vector<SegmentBuffer> fixed;  // per group: the bound vortices of all blades
 
+  std::vector<double> station_x;  // the circulation grid's radii
+  Eigen::MatrixXd height;         // its blade heights (empty: the shaft plane)
+
   std::size_t at(int i, int j) const { return toSize(i * nodes + j); }
+  // The height of the lifting line at radius r of the blade at azimuth psi: periodic linear in
+  // psi, linear in r between the stations and extrapolated from the two end stations beyond them.
+  double heightAt(double radius, double psi) const {
+    if (height.size() == 0)
+      return 0.0;
+    const AzimuthWeights w = azimuthWeights(azimuth.grid(), psi);
+    const auto column = [&](Eigen::Index j) {
+      return w.w0 * height(j, static_cast<Eigen::Index>(w.k0)) +
+             w.w1 * height(j, static_cast<Eigen::Index>(w.k1));
+    };
+    const std::size_t n = station_x.size();
+    if (n == 1)
+      return column(0);
+    const auto upper = std::upper_bound(station_x.begin(), station_x.end(), radius);
+    const auto above =
+        static_cast<std::size_t>(std::max<std::ptrdiff_t>(upper - station_x.begin(), 1));
+    const std::size_t j1 = std::min(above, n - 1);
+    const std::size_t j0 = j1 - 1;
+    const double t = (radius - station_x[j0]) / (station_x[j1] - station_x[j0]);
+    const auto e0 = static_cast<Eigen::Index>(j0), e1 = static_cast<Eigen::Index>(j1);
+    return (1.0 - t) * column(e0) + t * column(e1);
+  }
+  // The point at radius r on the (deflected) lifting line of the blade at azimuth psi.
+  Eigen::Vector3d bladePoint(double radius, double psi) const {
+    return radial(radius, psi) + Eigen::Vector3d(0.0, 0.0, heightAt(radius, psi));
+  }
   Eigen::Vector3d tip(double azimuth_value) const {
-    return radial(config->tip_radius, azimuth_value);
+    return bladePoint(config->tip_radius, azimuth_value);
   }
   // The rigid-wake position of a point released at radius r when the blade was at psi_release,
-  // after the age zeta: r e(psi_release) + zeta (V_inf - lambda_0 z).
+  // after the age zeta: the blade point + zeta (V_inf - lambda_0 z).
   Eigen::Vector3d rigid(double radius, double psi_release, double age) const {
-    return radial(radius, psi_release) + age * convection;
+    return bladePoint(radius, psi_release) + age * convection;
   }
 
   // emit(start, end, strength reference, core radius) for the sheet of the blade at azimuth phi
@@ -144,7 +175,7 @@ struct Setup {
   template <class Emit>
   void emitBound(double phi, Emit&& emit) const {
     for (int j = 0; j < stations; ++j) {
-      emit(radial(boundary[toSize(j)], phi), radial(boundary[toSize(j + 1)], phi),
+      emit(bladePoint(boundary[toSize(j)], phi), bladePoint(boundary[toSize(j + 1)], phi),
            azimuth.at(phi, grid_azimuths * (1 + trailers + j)), bound_core);
     }
   }
@@ -191,6 +222,8 @@ Setup makeSetup(const FreeWakeConfig& config, numerics::ThreadPool* pool, int az
     s.trailer_radius[q] /= members[q];
   s.tables = circulationTables(grid, s.trailers);
   s.azimuth = AzimuthInterpolator(grid.psi);
+  s.station_x = grid.x;
+  s.height = grid.height;
   s.sheet_core = 0.5 * (config.tip_radius - config.root_cutout) / s.trailers;
   const double core0 = settings.core_radius_chords * config.chord;
   s.bound_core = std::max(core0, config.bound_core_chords * config.chord);
@@ -373,7 +406,7 @@ WakeInfluence buildInfluence(const Setup& s, const TipVortexGeometry& geometry,
       }
       points.clear();
       for (const double x : grid.x)
-        points.add(radial(x, psi));
+        points.add(s.bladePoint(x, psi));
       axialInfluence(segments, points, influence.axial[k]);
     }
   };

@@ -33,6 +33,12 @@ void InflowState::validate(const std::string& source) const {
   if (!grid.gamma.allFinite()) {
     throw InputError(source, "circulation.gamma", "must be finite numbers");
   }
+  if (grid.height.size() == 0)
+    return;
+  if (grid.height.rows() != grid.gamma.rows() || grid.height.cols() != grid.gamma.cols())
+    throw InputError(source, "circulation.height", "must have the shape of gamma (or be empty)");
+  if (!grid.height.allFinite())
+    throw InputError(source, "circulation.height", "must be finite numbers");
 }
 
 }  // namespace rotorstudio::inflow

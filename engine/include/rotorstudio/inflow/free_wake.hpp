@@ -6,8 +6,9 @@
 // Frames (model.md section 1): hub/shaft axes, x aft (downstream), y to starboard, z up. The rotor
 // turns counter-clockwise seen from above; the reference blade at azimuth psi lies along
 // (cos psi, sin psi, 0) (psi = 0 points aft, psi = 90 deg is the advancing side), so a point at
-// radius r on it is r (cos psi, sin psi, 0); blade k sits at psi + 2 pi k / Nb. The blades are
-// taken undeflected in the disk plane. The free stream relative to the rotor is, in shaft axes,
+// radius r on it is r (cos psi, sin psi, 0) plus the height z(r, psi) of the circulation grid
+// (CirculationGrid::height: precone and flap deflection; none means the shaft plane); blade k
+// sits at psi + 2 pi k / Nb. The free stream relative to the rotor is, in shaft axes,
 //   V_inf = (mu, 0, -mu tan(alpha_s)),
 // so that the through-flow mu tan(alpha_s) is positive down, and the induced inflow
 // lambda_i = -w (w the induced z velocity) adds to it: lambda = mu tan(alpha_s) + lambda_i.

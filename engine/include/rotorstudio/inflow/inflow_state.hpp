@@ -14,6 +14,10 @@ struct CirculationGrid {
   std::vector<double> x;
   std::vector<double> psi;
   Eigen::MatrixXd gamma;  // x.size() rows, psi.size() columns
+  // Height z / R of the blade's lifting line at (x[j], psi[k]) in shaft axes (precone and flap
+  // deflection), the shape of gamma; empty: the blade lies in the shaft plane. Wake models
+  // release their vortices from, and evaluate the inflow at, the deflected blade.
+  Eigen::MatrixXd height;
 };
 
 struct InflowState {
@@ -24,8 +28,8 @@ struct InflowState {
   std::optional<CirculationGrid> circulation;  // for wake models; ignored by uniform and Drees
 
   // Throws InputError(source, field, problem) for a non-finite CT, a negative or non-finite mu,
-  // |shaft_tilt| >= pi/2, blades < 1, or a circulation grid whose sizes do not agree or whose
-  // values are not finite.
+  // |shaft_tilt| >= pi/2, blades < 1, or a circulation grid whose sizes do not agree (a height
+  // grid, when given, the shape of gamma) or whose values are not finite.
   void validate(const std::string& source = "inflow state") const;
 };
 

@@ -20,7 +20,7 @@ struct MomentumOptions {
 };
 
 struct MomentumSolution {
-  double lambda = 0.0;         // total inflow ratio, shaft axes, positive down
+  double lambda = 0.0;          // total inflow ratio, shaft axes, positive down
   double induced_lambda = 0.0;  // lambda_i
   int iterations = 0;
   double residual = 0.0;  // |g(lambda)|
