@@ -6,6 +6,7 @@
 #include "rotorstudio/aeroelastic/rotor_evaluation.hpp"
 #include "rotorstudio/model/design_vector.hpp"
 #include "rotorstudio/model/rotor_file.hpp"
+#include "rotorstudio/numerics/thread_pool.hpp"
 #include "rotorstudio/resources.hpp"
 
 namespace {
@@ -35,13 +36,17 @@ void BM_BaselineEvaluation(benchmark::State& state) {
 BENCHMARK(BM_BaselineEvaluation)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 // The free-wake baseline (issue 6's target: at most 2 s on one thread): unsteady aerodynamics,
-// the wake coupled with the trim at the rotor file's default discretisation.
+// the wake coupled with the trim at the rotor file's default discretisation; Arg = threads of
+// the Biot-Savart sums.
 void BM_FreeWakeEvaluation(benchmark::State& state) {
   auto rotor = baseline(model::Aerodynamics::Unsteady);
   rotor.analysis.inflow = model::InflowKind::FreeWake;
+  numerics::ThreadPool pool(static_cast<std::size_t>(state.range(0)));
+  aeroelastic::EvaluationOptions options;
+  options.pool = &pool;
   int couplings = 0, solves = 0;
   for (auto _ : state) {
-    const auto e = aeroelastic::evaluateRotor(rotor);
+    const auto e = aeroelastic::evaluateRotor(rotor, options);
     if (!e.converged)
       state.SkipWithError(e.failure.c_str());
     couplings = e.wake.couplings;
@@ -50,7 +55,7 @@ void BM_FreeWakeEvaluation(benchmark::State& state) {
   state.counters["wake_couplings"] = couplings;
   state.counters["response_solves"] = solves;
 }
-BENCHMARK(BM_FreeWakeEvaluation)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(BM_FreeWakeEvaluation)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(2);
 
 // A design 5 % stiffer in lag, warm-started from the baseline's evaluation (Arg 1) or not (0).
 void BM_NearbyDesign(benchmark::State& state) {

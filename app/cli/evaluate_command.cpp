@@ -15,6 +15,7 @@
 #include "rotorstudio/input_error.hpp"
 #include "rotorstudio/loads/load_vector.hpp"
 #include "rotorstudio/model/design_vector.hpp"
+#include "rotorstudio/numerics/thread_pool.hpp"
 #include "rotorstudio/optim/objectives.hpp"
 
 namespace rotorstudio::cli {
@@ -27,6 +28,7 @@ struct EvaluateOptions {
   RotorOptions rotor;
   std::string inflow, aerodynamics, trim, wake_geometry;
   int max_trim_iterations = aeroelastic::EvaluationOptions{}.max_trim_iterations;
+  int threads = 1;
   bool json = false;
 };
 
@@ -55,8 +57,12 @@ int runEvaluate(const EvaluateOptions& o) {
   choose("--trim", o.trim, {"propulsive", "wind_tunnel"}, rotor.flight.trim);
   if (o.max_trim_iterations < 1)
     throw InputError("--max-trim-iterations", "", "must be at least 1");
+  if (o.threads < 1 || o.threads > 256)
+    throw InputError("--threads", "", "must be between 1 and 256");
+  numerics::ThreadPool pool(static_cast<std::size_t>(o.threads));
   aeroelastic::EvaluationOptions settings;
   settings.max_trim_iterations = o.max_trim_iterations;
+  settings.pool = &pool;
   const aeroelastic::Evaluation e = aeroelastic::evaluateRotor(rotor, settings);
   double minmax = 1.0;
   if (!o.rotor.design.empty() && e.converged) {
@@ -110,6 +116,8 @@ void addEvaluateCommand(CLI::App& app, CommandRunner& runner) {
   cmd->add_option("--trim", options->trim, "propulsive | wind_tunnel");
   cmd->add_option("--max-trim-iterations", options->max_trim_iterations,
                   "Trim iteration cap (exit code 1 when the trim has not converged by then)");
+  cmd->add_option("--threads", options->threads,
+                  "Threads for the free wake's Biot-Savart sums (default 1; same results)");
   cmd->add_option("--wake-geometry", options->wake_geometry,
                   "With the free wake: write the converged tip-vortex geometry as CSV");
   cmd->add_flag("--json", options->json, "Print one JSON document on stdout");

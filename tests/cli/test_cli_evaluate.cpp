@@ -38,7 +38,8 @@ TEST(CliEvaluate, BadFlagsExitTwoWithOneLine) {
         "evaluate --design 1,2", "evaluate --wake-geometry /tmp/never-written.csv",
         "evaluate --rotor /nonexistent.json", "evaluate --design 0,0.0268,0.00615,1",
         "evaluate --design 0.0108,-0.0268,0.00615,1", "evaluate --design 0.0108,0.0268,nan,1",
-        "evaluate --design 0.0108,0.0268,0.00615,inf"}) {
+        "evaluate --design 0.0108,0.0268,0.00615,inf", "evaluate --threads 0",
+        "evaluate --threads many"}) {
     const auto r = runCli(args);
     EXPECT_EQ(r.exit_code, 2) << args << ": " << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;

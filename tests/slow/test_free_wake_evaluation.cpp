@@ -9,6 +9,7 @@
 
 #include "rotorstudio/aeroelastic/rotor_evaluation.hpp"
 #include "rotorstudio/model/design_vector.hpp"
+#include "rotorstudio/numerics/thread_pool.hpp"
 #include "support/test_rotors.hpp"
 
 using namespace rotorstudio;
@@ -64,4 +65,18 @@ TEST(FreeWakeEvaluation, CaseTwoOptimumConvergesWithTheWake) {
   ASSERT_TRUE(e.converged) << e.failure;
   EXPECT_LT(e.wake.inflow_change, 2e-3);
   EXPECT_LE(e.wake.couplings, 8);
+}
+
+TEST(FreeWakeEvaluation, TwoThreadsGiveTheSameEvaluation) {
+  auto rotor = test::baselineRotor();
+  rotor.analysis.inflow = model::InflowKind::FreeWake;
+  numerics::ThreadPool pool(2);
+  aeroelastic::EvaluationOptions options;
+  options.pool = &pool;
+  const aeroelastic::Evaluation one = aeroelastic::evaluateRotor(rotor);
+  const aeroelastic::Evaluation two = aeroelastic::evaluateRotor(rotor, options);
+  ASSERT_TRUE(one.converged) << one.failure;
+  ASSERT_TRUE(two.converged) << two.failure;
+  EXPECT_EQ(one.vibratory.normalized, two.vibratory.normalized);
+  EXPECT_EQ(one.wake.couplings, two.wake.couplings);
 }

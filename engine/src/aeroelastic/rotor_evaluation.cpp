@@ -27,16 +27,17 @@ namespace {
 // The trim state theta0, theta1c, theta1s, alpha_s, phi_s, T_tr. Propulsive trim solves for all
 // six; wind-tunnel trim for the first three at the rotor file's shaft tilt.
 using TrimVector = Eigen::Matrix<double, 6, 1>;
-constexpr double kMaxAngleStep = 0.035;        // rad (2 deg) per trim iteration
-constexpr int kWarmJacobianInterval = 20;      // FET Jacobian reuse from a warm start
-constexpr int kColdJacobianInterval = 3;       // and from rest (slow convergence rebuilds)
-constexpr int kTangentStride = 4;              // FET tangents at every 4th point (about 13 deg)
-constexpr int kTipFlapSamples = 36;            // for the wind-tunnel trim's flapping
-constexpr int kMemorySamplesPerOutput = 4;     // unsteady memory marching for the outputs
-constexpr int kSteadySamples = 9;              // per blade, for the trim's steady hub loads
-constexpr int kAccelerationPasses = 3;         // equilibrium recovery of p'' for the loads
-constexpr int kMaxWakeCouplings = 10;          // free wake: wake solves per evaluation at most
-constexpr double kWakeInflowTolerance = 2e-3;  // change of lambda_i between couplings / peak
+constexpr double kMaxAngleStep = 0.035;          // rad (2 deg) per trim iteration
+constexpr int kWarmJacobianInterval = 20;        // FET Jacobian reuse from a warm start
+constexpr int kColdJacobianInterval = 3;         // and from rest (slow convergence rebuilds)
+constexpr int kTangentStride = 4;                // FET tangents at every 4th point (about 13 deg)
+constexpr int kTipFlapSamples = 36;              // for the wind-tunnel trim's flapping
+constexpr int kMemorySamplesPerOutput = 4;       // unsteady memory marching for the outputs
+constexpr int kSteadySamples = 9;                // per blade, for the trim's steady hub loads
+constexpr int kAccelerationPasses = 3;           // equilibrium recovery of p'' for the loads
+constexpr int kMaxWakeCouplings = 10;            // free wake: wake solves per evaluation at most
+constexpr double kWakeInflowTolerance = 2e-3;    // change of lambda_i between couplings / peak
+constexpr double kCouplingTrimTolerance = 1e-5;  // trims inside the wake coupling (/ weight)
 
 OperatingPoint toOperatingPoint(const TrimVector& x) {
   return {x(0), x(1), x(2), x(3), x(4)};
@@ -60,14 +61,15 @@ inflow::FreeWakeConfig wakeConfig(const model::RotorSpec& rotor) {
   return c;
 }
 
-std::unique_ptr<inflow::InflowModel> makeInflow(const model::RotorSpec& rotor) {
+std::unique_ptr<inflow::InflowModel> makeInflow(const model::RotorSpec& rotor,
+                                                numerics::ThreadPool* pool) {
   switch (rotor.analysis.inflow) {
     case model::InflowKind::Uniform:
       return std::make_unique<inflow::UniformInflow>();
     case model::InflowKind::Linear:
       return std::make_unique<inflow::DreesInflow>();
     case model::InflowKind::FreeWake:
-      return std::make_unique<inflow::FreeWakeInflow>(wakeConfig(rotor));
+      return std::make_unique<inflow::FreeWakeInflow>(wakeConfig(rotor), pool);
   }
   throw InputError("rotor", "analysis.inflow", "unknown inflow model");
 }
@@ -87,7 +89,7 @@ class Evaluator {
         blade_(rotor),
         basis_(structure::computeModes(blade_, rotor.analysis.modes)),
         airloads_(rotor),
-        inflow_(makeInflow(rotor)),
+        inflow_(makeInflow(rotor, options.pool)),
         wake_(dynamic_cast<inflow::FreeWakeInflow*>(inflow_.get())),
         trim_(rotor),
         fet_(fetOptions(rotor, options, false)),
@@ -129,9 +131,15 @@ class Evaluator {
     } else if (!buildJacobian(x, current, jacobian)) {
       return fail(out, failure_);
     }
-    trim(x, current, jacobian, out);
-    if (out.converged && wake_)
+    // With the free wake the trims before the wake has converged only need to be as accurate as
+    // the wake coupling: a residual of kCouplingTrimTolerance moves the circulation far less than
+    // the coupling's inflow tolerance. The last trim is then tightened.
+    trim(x, current, jacobian, out, wake_ ? kCouplingTrimTolerance : options_.trim_tolerance);
+    if (out.converged && wake_) {
       coupleWake(x, current, jacobian, out);
+      if (out.converged)
+        trim(x, current, jacobian, out, options_.trim_tolerance);
+    }
     finish(out, x, current);
     if (out.converged) {
       auto next = std::make_shared<EvaluationWarmStart>();
@@ -144,10 +152,12 @@ class Evaluator {
   }
 
  private:
-  // Newton on the trim equations from (x, current) with the Broyden-updated Jacobian; sets
-  // out.converged, adds to out.trim_iterations and leaves failure_ when it does not converge.
-  void trim(TrimVector& x, Solve& current, Eigen::MatrixXd& jacobian, Evaluation& out) {
-    out.converged = current.residual.cwiseAbs().maxCoeff() < options_.trim_tolerance;
+  // Newton on the trim equations from (x, current) with the Broyden-updated Jacobian to
+  // max |residual| < tolerance; sets out.converged, adds to out.trim_iterations and leaves
+  // failure_ when it does not converge.
+  void trim(TrimVector& x, Solve& current, Eigen::MatrixXd& jacobian, Evaluation& out,
+            double tolerance) {
+    out.converged = current.residual.cwiseAbs().maxCoeff() < tolerance;
     for (int it = 1; it <= options_.max_trim_iterations && !out.converged; ++it) {
       ++out.trim_iterations;
       TrimVector dx = TrimVector::Zero();
@@ -174,7 +184,7 @@ class Evaluator {
       jacobian += (dr - jacobian * step) * step.transpose() / step.squaredNorm();
       x += dx;
       current = std::move(next);
-      out.converged = current.residual.cwiseAbs().maxCoeff() < options_.trim_tolerance;
+      out.converged = current.residual.cwiseAbs().maxCoeff() < tolerance;
     }
     if (!out.converged) {
       failure_ = "the trim did not converge in " + std::to_string(options_.max_trim_iterations) +
@@ -210,7 +220,7 @@ class Evaluator {
         out.converged = false;
         return;
       }
-      trim(x, current, jacobian, out);
+      trim(x, current, jacobian, out, kCouplingTrimTolerance);
       if (!out.converged)
         return;
       if (coupling > 1 && out.wake.inflow_change < kWakeInflowTolerance)

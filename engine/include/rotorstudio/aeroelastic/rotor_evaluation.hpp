@@ -43,6 +43,10 @@ struct EvaluationOptions {
   double trim_tolerance = 1e-8;  // max |trim residual| / weight
   response::FetOptions fet;      // elements and order default to the rotor's analysis settings
   std::shared_ptr<const EvaluationWarmStart> warm_start;  // optional
+  // Threads for the free wake's Biot-Savart sums (not owned, must outlive the call; null: the
+  // calling thread). Results do not depend on it. The study runner leaves it null and evaluates
+  // candidates in parallel instead.
+  numerics::ThreadPool* pool = nullptr;
 };
 
 struct TrimSummary {
