@@ -1,8 +1,9 @@
 // rotorstudio: the desktop application (docs/interfaces.md of the design).
 //   rotorstudio [FILE.rotorstudy]                  open a study session (runs kept in memory
 //                                                  when no file is given)
-//   rotorstudio --screenshot OUT.png [--run-demo]  render the main window to a PNG (after a short
-//                                                  demo run) and exit
+//   rotorstudio --screenshot OUT.png [--run-demo] [--tab NAME]
+//                                                  render the main window to a PNG (after a short
+//                                                  demo run, showing tab NAME) and exit
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
@@ -13,8 +14,10 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "rotorstudio/ui/fan_plot.hpp"
 #include "rotorstudio/ui/main_window.hpp"
 #include "rotorstudio/ui/plot_refresher.hpp"
+#include "rotorstudio/ui/recent_files.hpp"
 #include "rotorstudio/ui/run_controller.hpp"
 #include "rotorstudio/ui/screenshot.hpp"
 #include "rotorstudio/version.hpp"
@@ -51,6 +54,13 @@ bool runDemo(rotorstudio::ui::MainWindow& window) {
     window.runController()->stopAndWait();
     return false;
   }
+  // The fan plot of the best design is computed in the background after the run.
+  while (window.fanPlot()->isComputing()) {
+    QEventLoop fan;
+    QObject::connect(window.fanPlot(), &rotorstudio::ui::FanPlot::computed, &fan,
+                     &QEventLoop::quit);
+    fan.exec();
+  }
   window.plotRefresher()->refresh();
   return true;
 }
@@ -74,8 +84,13 @@ int main(int argc, char** argv) {
       QStringLiteral("run-demo"),
       QStringLiteral("With --screenshot: run a short demo optimization first (case II, "
                      "quasi-steady aerodynamics, population 4, 2 generations)."));
+  const QCommandLineOption tab(
+      QStringLiteral("tab"),
+      QStringLiteral("With --screenshot: show the tab NAME (plots, rotor, ...) in front."),
+      QStringLiteral("NAME"));
   parser.addOption(screenshot);
   parser.addOption(run_demo);
+  parser.addOption(tab);
   parser.addPositionalArgument(QStringLiteral("session"),
                                QStringLiteral("A study session (*.rotorstudy) to open."),
                                QStringLiteral("[FILE.rotorstudy]"));
@@ -92,16 +107,19 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "rotorstudio: give at most one session file\n");
     return 2;
   }
-  if (parser.isSet(run_demo) && !parser.isSet(screenshot)) {
-    std::fprintf(stderr, "rotorstudio: --run-demo goes with --screenshot FILE\n");
+  if ((parser.isSet(run_demo) || parser.isSet(tab)) && !parser.isSet(screenshot)) {
+    std::fprintf(stderr, "rotorstudio: --run-demo and --tab go with --screenshot FILE\n");
     return 2;
   }
 
   // The demo of a window without a session runs into a temporary one, so its runs list shows it.
   QTemporaryDir demo_dir(QDir::tempPath() + QStringLiteral("/rotorstudio-demo-XXXXXX"));
   rotorstudio::ui::MainWindow window;
-  if (parser.isSet(run_demo) && files.isEmpty() && demo_dir.isValid())
-    window.newSession(demo_dir.filePath(QStringLiteral("demo.rotorstudy")));
+  const QString demo_session = demo_dir.filePath(QStringLiteral("demo.rotorstudy"));
+  if (parser.isSet(run_demo) && files.isEmpty() && demo_dir.isValid()) {
+    window.newSession(demo_session);
+    window.recentFiles()->remove(demo_session);  // a temporary file: not worth remembering
+  }
   if (!files.isEmpty() && !window.openSession(files.front()) && parser.isSet(screenshot)) {
     std::fprintf(stderr, "rotorstudio: %s\n", qPrintable(window.message()));
     return 2;
@@ -111,6 +129,11 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "rotorstudio: the demo run did not finish: %s\n",
                    qPrintable(window.message()));
       return 1;
+    }
+    if (parser.isSet(tab) && !window.showTab(parser.value(tab))) {
+      std::fprintf(stderr, "rotorstudio: --tab: no tab named \"%s\"\n",
+                   qPrintable(parser.value(tab)));
+      return 2;
     }
     const QString error = rotorstudio::ui::saveScreenshot(window, parser.value(screenshot));
     if (!error.isEmpty()) {

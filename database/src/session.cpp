@@ -1,5 +1,6 @@
 #include "rotorstudio/database/session.hpp"
 
+#include <sqlite3.h>
 #include <unistd.h>
 #include <chrono>
 #include <cmath>
@@ -250,6 +251,27 @@ void Session::finishRun(long long run, const study::StudyResult& r) {
 
 void Session::markInterrupted() {
   db_.execute("UPDATE runs SET status = 'interrupted' WHERE status = 'running'");
+}
+
+void Session::backupTo(const fs::path& target) {
+  if (fs::exists(target))
+    throw DatabaseError(target.string() + ": already exists (Save As never writes over a file)");
+  try {
+    Connection copy(target, Connection::Mode::Create);
+    sqlite3_backup* backup = sqlite3_backup_init(copy.handle(), "main", db_.handle(), "main");
+    if (!backup)
+      throw DatabaseError(target.string() +
+                          ": cannot start the copy: " + sqlite3_errmsg(copy.handle()));
+    const int stepped = sqlite3_backup_step(backup, -1);  // every page in one step
+    sqlite3_backup_finish(backup);
+    if (stepped != SQLITE_DONE)
+      throw DatabaseError(target.string() + ": the copy failed: " + sqlite3_errstr(stepped));
+  } catch (const DatabaseError&) {
+    std::error_code ignored;
+    for (const char* suffix : {"", "-wal", "-shm"})
+      fs::remove(target.string() + suffix, ignored);
+    throw;
+  }
 }
 
 std::vector<RunRecord> Session::runs() {

@@ -18,4 +18,13 @@ inline study::StudySpec shortStudy(int population, int generations) {
   return s;
 }
 
+// The short study's rotor with a third station at x = 0.5 (the shipped blade has two, at 0 and 1),
+// so that tests can edit and remove a station between the ends.
+inline model::RotorSpec threeStationRotor() {
+  model::RotorSpec r = shortStudy(4, 1).rotor;
+  r.sections.insert(r.sections.begin() + 1,
+                    model::SectionProperties::lerp(r.sections[0], r.sections[1], 0.5));
+  return r;
+}
+
 }  // namespace rotorstudio::ui::testing

@@ -4,6 +4,7 @@
 #include <qwt_plot_barchart.h>
 #include <qwt_plot_curve.h>
 
+#include <QAction>
 #include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
@@ -12,6 +13,7 @@
 #include <QPointer>
 #include <QPushButton>
 #include <QSignalSpy>
+#include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QThread>
 #include <QtTest>
@@ -22,6 +24,8 @@
 #include "rotorstudio/ui/main_window.hpp"
 #include "rotorstudio/ui/plot_refresher.hpp"
 #include "rotorstudio/ui/reduction_plot.hpp"
+#include "rotorstudio/ui/rotor_document.hpp"
+#include "rotorstudio/ui/rotor_form.hpp"
 #include "rotorstudio/ui/run_controller.hpp"
 #include "rotorstudio/ui/runs_list.hpp"
 #include "rotorstudio/ui/settings_panel.hpp"
@@ -42,6 +46,9 @@ class TestMainWindowRun : public QObject {
   Q_OBJECT
 
  private slots:
+  // The sessions these tests open must not reach the user's recent-files list.
+  void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
   void aRunFillsThePlotsAndTheSession() {
     QTemporaryDir dir;
     const QString path = dir.filePath(QStringLiteral("window.rotorstudy"));
@@ -50,13 +57,28 @@ class TestMainWindowRun : public QObject {
     window.settingsPanel()->setStudy(shortStudy(4, 1));
     QVERIFY(window.newSession(path));
     QVERIFY(!window.stopButton()->isEnabled());
+    // An undoable rotor edit; undo is off while the run goes (the rotor editor is locked).
+    const double lock = window.rotorDocument()->rotor().lock_number;
+    QCOMPARE(window.rotorDocument()->setValue(
+                 rotorstudio::ui::RotorValueKey::parameter(
+                     rotorstudio::ui::RotorForm::indexOf(QStringLiteral("lock_number"))),
+                 lock + 0.01),
+             QString());
+    QAction* undo = nullptr;
+    for (QAction* a : window.findChildren<QAction*>()) {
+      if (a->shortcut() == QKeySequence(QKeySequence::Undo))
+        undo = a;
+    }
+    QVERIFY(undo != nullptr && undo->isEnabled());
     QSignalSpy finished(window.runController(), &RunController::finished);
     QVERIFY(window.startRun());
     QVERIFY(window.stopButton()->isEnabled());
     QVERIFY(!window.runButton()->isEnabled());
+    QVERIFY(!undo->isEnabled());
     QVERIFY(finished.wait(kRunTimeoutMs));
     QVERIFY(!window.stopButton()->isEnabled());
     QVERIFY(window.runButton()->isEnabled());
+    QVERIFY(undo->isEnabled());
 
     QCOMPARE(window.convergencePlot()->bestCurve()->dataSize(), std::size_t{2});
     QCOMPARE(window.convergencePlot()->meanCurve()->dataSize(), std::size_t{2});

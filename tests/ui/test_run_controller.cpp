@@ -2,7 +2,6 @@
 // runs written to a session file, a stop that ends a run within a deadline with its thread
 // finished and deleted, and errors in the worker delivered as a signal.
 #include <QElapsedTimer>
-#include <QFile>
 #include <QPointer>
 #include <QSignalSpy>
 #include <QTemporaryDir>
@@ -14,6 +13,7 @@
 #include "rotorstudio/database/session.hpp"
 #include "rotorstudio/ui/run_controller.hpp"
 #include "short_study.hpp"
+#include "write_file.hpp"
 
 using rotorstudio::ui::RunController;
 using rotorstudio::ui::RunSnapshot;
@@ -156,10 +156,8 @@ class TestRunController : public QObject {
   void aCorruptSessionFileFailsWithAMessage() {
     QTemporaryDir dir;
     const QString path = dir.filePath(QStringLiteral("corrupt.rotorstudy"));
-    QFile file(path);
-    QVERIFY(file.open(QIODevice::WriteOnly));
-    file.write(QByteArray(4096, 'x'));
-    file.close();
+    QVERIFY(
+        rotorstudio::ui::testing::writeFile(path, rotorstudio::ui::testing::corruptSessionBytes()));
     RunController controller;
     QSignalSpy failed(&controller, &RunController::failed);
     QSignalSpy finished(&controller, &RunController::finished);

@@ -4,6 +4,7 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QLabel>
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QStandardItemModel>
@@ -114,6 +115,52 @@ class TestSettingsPanel : public QObject {
     panel.variable(1)->activeBox()->setChecked(false);
     QVERIFY(panel.problem().contains(QStringLiteral("No design variable")));
     QVERIFY(!panel.study().has_value());
+  }
+
+  void theWeightedObjectiveTakesItsWeights() {
+    SettingsPanel panel(shortStudy(4, 1));
+    QVERIFY(!panel.weightBox(0)->isEnabled());  // min-max: no weights
+    panel.objectiveBox()->setCurrentText(QStringLiteral("weighted"));
+    QVERIFY(panel.weightBox(0)->isEnabled());
+    panel.weightBox(2)->setValue(2.5);  // Fz
+    panel.weightBox(5)->setValue(0.0);  // Mz
+    const auto s = panel.study();
+    QVERIFY(s.has_value());
+    QVERIFY(s->objective.kind == rotorstudio::study::ObjectiveKind::Weighted);
+    QCOMPARE(s->objective.weights[2], 2.5);
+    QCOMPARE(s->objective.weights[5], 0.0);
+    QCOMPARE(s->objective.weights[0], 1.0);
+    SettingsPanel reopened(*s);  // a weighted study shows as such
+    QCOMPARE(reopened.objectiveBox()->currentText(), QStringLiteral("weighted"));
+    QCOMPARE(reopened.weightBox(2)->value(), 2.5);
+  }
+
+  void allWeightsZeroIsRefused() {
+    SettingsPanel panel(shortStudy(4, 1));
+    panel.objectiveBox()->setCurrentText(QStringLiteral("weighted"));
+    for (std::size_t i = 0; i < 6; ++i)
+      panel.weightBox(i)->setValue(0.0);
+    QVERIFY(panel.problem().contains(QStringLiteral("every weight is zero")));
+    QVERIFY(!panel.study().has_value());
+    panel.objectiveBox()->setCurrentText(QStringLiteral("minmax"));  // weights not used
+    QVERIFY(panel.study().has_value());
+  }
+
+  void paperBoundsFollowTheRotorsBaseline() {
+    SettingsPanel panel(shortStudy(4, 1));
+    auto rotor = shortStudy(4, 1).rotor;
+    for (auto& station : rotor.sections)
+      station.EIy *= 2.0;
+    panel.setRotor(rotor);
+    panel.paperBoundsButton()->click();
+    const auto s = panel.study();
+    QVERIFY(s.has_value());
+    const double eiy = rotor.sections[0].EIy;
+    QCOMPARE(s->variables[0].lower, 0.7 * eiy);
+    QCOMPARE(s->variables[0].upper, 1.3 * eiy);
+    QVERIFY(s->variables[3].active);  // all four active, mass within +-20 %
+    QCOMPARE(s->variables[3].lower, 0.8 * rotor.sections[0].mass);
+    QCOMPARE(s->rotor.sections[0].EIy, eiy);  // the run uses the rotor given
   }
 
   void lockedWhileRunning() {

@@ -26,7 +26,7 @@ QwtPlotCurve* makeCurve(const QString& title, const QColor& colour, Qt::PenStyle
 
 }  // namespace
 
-ConvergencePlot::ConvergencePlot(QWidget* parent) : LivePlot(tr("GA convergence"), parent) {
+ConvergencePlot::ConvergencePlot(QWidget* parent) : GenerationPlot(tr("GA convergence"), parent) {
   setObjectName(QStringLiteral("convergencePlot"));
   setAxisTitle(QwtAxis::XBottom, tr("generation"));
   setAxisTitle(QwtAxis::YLeft, tr("objective J"));
@@ -38,26 +38,9 @@ ConvergencePlot::ConvergencePlot(QWidget* parent) : LivePlot(tr("GA convergence"
   updateCurves();
 }
 
-void ConvergencePlot::clear() {
-  points_.clear();
-  updateCurves();
-}
-
-void ConvergencePlot::append(const ConvergencePoint& point) {
-  while (!points_.empty() && points_.back().generation >= point.generation)
-    points_.pop_back();
-  points_.push_back(point);
-  updateCurves();
-}
-
-void ConvergencePlot::setHistory(const std::vector<ConvergencePoint>& points) {
-  points_ = points;
-  updateCurves();
-}
-
 void ConvergencePlot::updateCurves() {
   QVector<QPointF> best, mean;
-  for (const ConvergencePoint& p : points_) {
+  for (const ConvergencePoint& p : points()) {
     if (std::isfinite(p.best))
       best.push_back(QPointF(p.generation, p.best));
     if (std::isfinite(p.mean))
@@ -65,16 +48,14 @@ void ConvergencePlot::updateCurves() {
   }
   best_->setSamples(best);
   mean_->setSamples(mean);
-  // Integer generations: at least 0..1 so that a single point is not on the frame.
-  const int last = points_.empty() ? 1 : std::max(points_.back().generation, 1);
-  setAxisScale(QwtAxis::XBottom, 0.0, last, last <= 10 ? 1.0 : 0.0);
+  scaleGenerationAxis();
   setAxisAutoScale(QwtAxis::YLeft, true);
   markDirty();
 }
 
 QString ConvergencePlot::csv() const {
   QString out = QStringLiteral("generation,best,mean\n");
-  for (const ConvergencePoint& p : points_) {
+  for (const ConvergencePoint& p : points()) {
     out += QString::number(p.generation) + QLatin1Char(',') + csvNumber(p.best) + QLatin1Char(',') +
            csvNumber(p.mean) + QLatin1Char('\n');
   }

@@ -14,10 +14,14 @@
 #include <QMenuBar>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QSignalBlocker>
 #include <QSplitter>
 #include <QStatusBar>
+#include <QTabWidget>
+#include <QUndoStack>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <exception>
 #include <filesystem>
 
@@ -26,9 +30,15 @@
 #include "rotorstudio/study/study_file.hpp"
 #include "rotorstudio/ui/azimuth_plot.hpp"
 #include "rotorstudio/ui/convergence_plot.hpp"
+#include "rotorstudio/ui/design_plot.hpp"
+#include "rotorstudio/ui/explore_panel.hpp"
+#include "rotorstudio/ui/fan_plot.hpp"
 #include "rotorstudio/ui/plot_refresher.hpp"
 #include "rotorstudio/ui/progress_text.hpp"
+#include "rotorstudio/ui/recent_files.hpp"
 #include "rotorstudio/ui/reduction_plot.hpp"
+#include "rotorstudio/ui/rotor_document.hpp"
+#include "rotorstudio/ui/rotor_panel.hpp"
 #include "rotorstudio/ui/run_controller.hpp"
 #include "rotorstudio/ui/runs_list.hpp"
 #include "rotorstudio/ui/settings_panel.hpp"
@@ -50,16 +60,42 @@ std::vector<ConvergencePoint> historyOf(const std::vector<database::GenerationRe
   return points;
 }
 
+std::array<double, 4> designOf(const std::vector<double>& values) {
+  std::array<double, 4> design{};
+  std::copy_n(values.begin(), std::min<std::size_t>(values.size(), 4), design.begin());
+  return design;
+}
+
+std::vector<DesignPoint> designHistoryOf(const std::vector<database::GenerationRecord>& records,
+                                         const model::DesignVector& baseline) {
+  std::vector<DesignPoint> points;
+  for (const database::GenerationRecord& g : records) {
+    if (g.best_design.size() == 4)
+      points.push_back(designPoint(g.generation, designOf(g.best_design), baseline.asArray()));
+  }
+  return points;
+}
+
 }  // namespace
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setObjectName(QStringLiteral("mainWindow"));
   controller_ = new RunController(this);
   refresher_ = new PlotRefresher(this);
+  recent_ = new RecentFiles(this);
+  const study::StudySpec study = defaultStudy();
+  rotor_ = new RotorDocument(study.rotor, this);
 
   auto* splitter = new QSplitter(Qt::Horizontal, this);
-  splitter->addWidget(buildControls());
-  splitter->addWidget(buildPlots());
+  splitter->addWidget(buildControls(study));
+  tabs_ = new QTabWidget(splitter);
+  tabs_->setObjectName(QStringLiteral("mainTabs"));
+  tabs_->addTab(buildPlots(), tr("&Plots"));
+  rotor_panel_ = new RotorPanel(rotor_, tabs_);
+  tabs_->addTab(rotor_panel_, tr("R&otor"));
+  explore_ = new ExplorePanel([this](QString* error) { return currentStudy(error); }, tabs_);
+  tabs_->addTab(explore_, tr("&Explore"));
+  splitter->addWidget(tabs_);
   splitter->setStretchFactor(0, 0);
   splitter->setStretchFactor(1, 1);
   splitter->setChildrenCollapsible(false);
@@ -79,10 +115,26 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(controller_, &RunController::failed, this, &MainWindow::onRunFailed);
   connect(controller_, &RunController::finished, this, &MainWindow::onRunFinished);
   connect(runs_list_, &RunsList::runSelected, this, &MainWindow::showStoredRun);
+  connect(runs_list_, &QListWidget::itemSelectionChanged, this, &MainWindow::updateResume);
+  connect(resume_button_, &QPushButton::clicked, this,
+          [this] { resumeRun(runs_list_->selectedRun()); });
   connect(settings_, &SettingsPanel::validityChanged, this,
           [this](bool) { setRunning(controller_->isRunning()); });
   connect(run_button_, &QPushButton::clicked, this, &MainWindow::startRun);
   connect(stop_button_, &QPushButton::clicked, this, &MainWindow::stopRun);
+  connect(rotor_, &RotorDocument::changed, this, [this] {
+    settings_->setRotor(rotor_->rotor());
+    showBaselineFan();
+  });
+  showBaselineFan();
+  // A new rotor: the bounds follow its baseline (the paper's move limits).
+  connect(rotor_panel_, &RotorPanel::imported, this, [this](const QString& path) {
+    settings_->usePaperBounds(true);
+    showMessage(
+        tr("Imported %1: the design bounds are now +-30 % / +-20 % of its baseline.").arg(path));
+  });
+  connect(rotor_->undoStack(), &QUndoStack::cleanChanged, this,
+          [this](bool clean) { setWindowModified(!clean); });
 
   setRunning(false);
   updateTitle();
@@ -96,10 +148,10 @@ MainWindow::~MainWindow() {
   controller_->stopAndWait();
 }
 
-QWidget* MainWindow::buildControls() {
+QWidget* MainWindow::buildControls(const study::StudySpec& study) {
   auto* panel = new QWidget;
   auto* layout = new QVBoxLayout(panel);
-  settings_ = new SettingsPanel(defaultStudy(), panel);
+  settings_ = new SettingsPanel(study, panel);
   layout->addWidget(settings_);
 
   auto* buttons = new QHBoxLayout;
@@ -122,6 +174,12 @@ QWidget* MainWindow::buildControls() {
   auto* runs_layout = new QVBoxLayout(runs);
   runs_list_ = new RunsList(runs);
   runs_layout->addWidget(runs_list_);
+  resume_button_ = new QPushButton(tr("Resume the selected run"), runs);
+  resume_button_->setObjectName(QStringLiteral("resumeButton"));
+  resume_button_->setToolTip(
+      tr("Continue a run that did not finish (stopped, interrupted, failed): its stored "
+         "generations replay from the session's evaluations, then it goes on"));
+  runs_layout->addWidget(resume_button_);
   layout->addWidget(runs, 1);
 
   auto* scroll = new QScrollArea;
@@ -137,14 +195,18 @@ QWidget* MainWindow::buildPlots() {
   auto* grid = new QGridLayout(area);
   convergence_plot_ = new ConvergencePlot(area);
   reduction_plot_ = new ReductionPlot(area);
+  design_plot_ = new DesignPlot(area);
+  fan_plot_ = new FanPlot(area);
   tip_plot_ = makeTipResponsePlot(area);
   hub_plot_ = makeHubLoadPlot(area);
   grid->addWidget(convergence_plot_, 0, 0);
   grid->addWidget(reduction_plot_, 0, 1);
-  grid->addWidget(tip_plot_, 1, 0);
-  grid->addWidget(hub_plot_, 1, 1);
-  for (LivePlot* plot :
-       std::initializer_list<LivePlot*>{convergence_plot_, reduction_plot_, tip_plot_, hub_plot_}) {
+  grid->addWidget(design_plot_, 1, 0);
+  grid->addWidget(fan_plot_, 1, 1);
+  grid->addWidget(tip_plot_, 2, 0);
+  grid->addWidget(hub_plot_, 2, 1);
+  for (LivePlot* plot : std::initializer_list<LivePlot*>{
+           convergence_plot_, reduction_plot_, design_plot_, fan_plot_, tip_plot_, hub_plot_}) {
     refresher_->add(plot);
     connect(plot, &LivePlot::exported, this, [this](const QString& text) { showMessage(text); });
   }
@@ -155,8 +217,27 @@ void MainWindow::buildMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   file->addAction(tr("&New session..."), this, &MainWindow::newSessionDialog);
   file->addAction(tr("&Open session..."), this, &MainWindow::openSessionDialog);
+  recent_menu_ = file->addMenu(tr("Open &recent"));
+  recent_menu_->setObjectName(QStringLiteral("recentMenu"));
+  connect(recent_menu_, &QMenu::aboutToShow, this, &MainWindow::fillRecentMenu);
+  connect(recent_, &RecentFiles::changed, this, &MainWindow::fillRecentMenu);
+  fillRecentMenu();
+  file->addAction(tr("Save session &as..."), this, &MainWindow::saveSessionAsDialog);
+  file->addSeparator();
+  file->addAction(tr("&Import rotor..."), rotor_panel_, &RotorPanel::importDialog);
+  file->addAction(tr("&Export rotor..."), rotor_panel_, &RotorPanel::exportDialog);
   file->addSeparator();
   file->addAction(tr("&Quit"), this, &QWidget::close);
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  QUndoStack* stack = rotor_->undoStack();
+  undo_ = edit->addAction(tr("&Undo"), stack, &QUndoStack::undo);
+  undo_->setShortcut(QKeySequence::Undo);
+  redo_ = edit->addAction(tr("&Redo"), stack, &QUndoStack::redo);
+  redo_->setShortcut(QKeySequence::Redo);
+  for (auto changed : {&QUndoStack::canUndoChanged, &QUndoStack::canRedoChanged})
+    connect(stack, changed, this, &MainWindow::updateUndoActions);
+  for (auto changed : {&QUndoStack::undoTextChanged, &QUndoStack::redoTextChanged})
+    connect(stack, changed, this, &MainWindow::updateUndoActions);
   QMenu* run = menuBar()->addMenu(tr("&Run"));
   run->addAction(tr("&Run"), this, &MainWindow::startRun);
   run->addAction(tr("&Stop"), this, &MainWindow::stopRun);
@@ -168,6 +249,16 @@ void MainWindow::showMessage(const QString& text, bool error) {
   statusBar()->showMessage(text);
 }
 
+bool MainWindow::showTab(const QString& title) {
+  for (int i = 0; i < tabs_->count(); ++i) {
+    if (tabs_->tabText(i).remove(QLatin1Char('&')).compare(title, Qt::CaseInsensitive) == 0) {
+      tabs_->setCurrentIndex(i);
+      return true;
+    }
+  }
+  return false;
+}
+
 QString MainWindow::message() const {
   return message_->text();
 }
@@ -175,15 +266,42 @@ QString MainWindow::message() const {
 void MainWindow::setRunning(bool running) {
   run_button_->setEnabled(!running && settings_->problem().isEmpty());
   stop_button_->setEnabled(running);
+  updateResume();
   settings_->setEditable(!running);
+  rotor_panel_->setEditable(!running);
+  updateUndoActions();
   runs_list_->setEnabled(!running);
+}
+
+void MainWindow::updateUndoActions() {
+  const QUndoStack* stack = rotor_->undoStack();
+  const bool editable = !controller_->isRunning();
+  undo_->setEnabled(editable && stack->canUndo());
+  redo_->setEnabled(editable && stack->canRedo());
+  undo_->setText(stack->canUndo() ? tr("&Undo %1").arg(stack->undoText()) : tr("&Undo"));
+  redo_->setText(stack->canRedo() ? tr("&Redo %1").arg(stack->redoText()) : tr("&Redo"));
 }
 
 void MainWindow::updateTitle() {
   QString title = QStringLiteral("RotorStudio %1").arg(QString::fromLatin1(rotorstudio::kVersion));
   if (!session_path_.isEmpty())
     title += QStringLiteral(" - ") + QFileInfo(session_path_).fileName();
-  setWindowTitle(title);
+  setWindowTitle(title + QStringLiteral("[*]"));
+}
+
+study::StudySpec MainWindow::attachSession(const QString& path) {
+  auto session = std::make_unique<database::Session>(
+      database::Session::open(std::filesystem::path(path.toStdString()), true));
+  const std::vector<database::RunRecord> runs = session->runs();
+  study::StudySpec study = runs.empty() ? session->study() : session->runStudy(runs.back().id);
+  session_ = std::move(session);
+  session_path_ = path;
+  recent_->add(path);
+  reductions_.clear();
+  clearPlots();
+  refreshRuns();
+  updateTitle();
+  return study;
 }
 
 bool MainWindow::openSession(const QString& path) {
@@ -192,20 +310,12 @@ bool MainWindow::openSession(const QString& path) {
     return false;
   }
   try {
-    auto session = std::make_unique<database::Session>(
-        database::Session::open(std::filesystem::path(path.toStdString()), true));
-    const study::StudySpec study = session->study();
-    session_ = std::move(session);
-    session_path_ = path;
-    settings_->setStudy(study);
+    showStudy(attachSession(path));
   } catch (const std::exception& e) {
+    recent_->remove(path);
     showMessage(tr("Could not open the session: %1").arg(QString::fromStdString(e.what())), true);
     return false;
   }
-  reductions_.clear();
-  clearPlots();
-  refreshRuns();
-  updateTitle();
   const long long last =
       runs_list_->count() > 0
           ? runs_list_->item(runs_list_->count() - 1)->data(Qt::UserRole).toLongLong()
@@ -213,6 +323,59 @@ bool MainWindow::openSession(const QString& path) {
   showMessage(tr("Opened %1: %n run(s)", nullptr, runs_list_->count()).arg(path));
   runs_list_->selectRun(last);
   return true;
+}
+
+bool MainWindow::saveSessionAs(const QString& path) {
+  if (controller_->isRunning()) {
+    showMessage(tr("Stop the run before saving the session under another name."), true);
+    return false;
+  }
+  try {
+    const std::filesystem::path target = path.toStdString();
+    if (session_) {
+      session_->backupTo(target);
+    } else {
+      QString error;
+      const std::optional<study::StudySpec> spec = currentStudy(&error);
+      if (!spec)
+        throw std::runtime_error(error.toStdString());
+      database::Session::create(target, *spec);
+    }
+    attachSession(path);
+  } catch (const std::exception& e) {
+    showMessage(tr("Could not save the session: %1").arg(QString::fromStdString(e.what())), true);
+    return false;
+  }
+  showMessage(tr("Saved the session as %1: new runs go there.").arg(path));
+  return true;
+}
+
+void MainWindow::saveSessionAsDialog() {
+  if (const QString path = askNewSessionPath(tr("Save session as")); !path.isEmpty())
+    saveSessionAs(path);
+}
+
+QString MainWindow::askNewSessionPath(const QString& title) {
+  QString path =
+      QFileDialog::getSaveFileName(this, title, QString(), tr("Study sessions (*.rotorstudy)"));
+  if (!path.isEmpty() && QFileInfo(path).suffix().isEmpty())
+    path += QStringLiteral(".rotorstudy");
+  return path;
+}
+
+void MainWindow::fillRecentMenu() {
+  recent_menu_->clear();
+  const QStringList files = recent_->files();
+  for (const QString& path : files) {
+    QAction* open = recent_menu_->addAction(QFileInfo(path).fileName(), this,
+                                            [this, path] { openSession(path); });
+    open->setToolTip(path);
+    open->setData(path);
+  }
+  if (files.isEmpty())
+    recent_menu_->addAction(tr("(none)"))->setEnabled(false);
+  else
+    recent_menu_->addAction(tr("Clear the list"), recent_, &RecentFiles::clear);
 }
 
 bool MainWindow::newSession(const QString& path) {
@@ -226,6 +389,7 @@ bool MainWindow::newSession(const QString& path) {
   }
   session_.reset();
   session_path_ = path;
+  recent_->add(path);
   reductions_.clear();
   runs_list_->clear();
   clearPlots();
@@ -242,13 +406,8 @@ void MainWindow::openSessionDialog() {
 }
 
 void MainWindow::newSessionDialog() {
-  QString path = QFileDialog::getSaveFileName(this, tr("New session"), QString(),
-                                              tr("Study sessions (*.rotorstudy)"));
-  if (path.isEmpty())
-    return;
-  if (QFileInfo(path).suffix().isEmpty())
-    path += QStringLiteral(".rotorstudy");
-  newSession(path);
+  if (const QString path = askNewSessionPath(tr("New session")); !path.isEmpty())
+    newSession(path);
 }
 
 bool MainWindow::startRun() {
@@ -257,7 +416,7 @@ bool MainWindow::startRun() {
     return false;
   }
   QString error;
-  const std::optional<study::StudySpec> spec = settings_->study(&error);
+  const std::optional<study::StudySpec> spec = currentStudy(&error);
   if (!spec) {
     showMessage(tr("Settings refused: %1").arg(error), true);
     return false;
@@ -280,8 +439,33 @@ bool MainWindow::startDemoRun() {
   demo.ga.population = 4;
   demo.ga.generations = 2;
   demo.threads = 2;
-  settings_->setStudy(demo);
+  showStudy(demo);
   return startRun();
+}
+
+void MainWindow::showStudy(const study::StudySpec& study) {
+  settings_->setStudy(study);
+  rotor_->load(study.rotor);
+}
+
+bool MainWindow::resumeRun(long long run_id) {
+  if (controller_->isRunning() || !session_ || run_id == 0) {
+    showMessage(tr("Select a run of the open session, with no run going, to resume it."), true);
+    return false;
+  }
+  clearPlots();
+  live_run_ = 0;
+  controller_->resume(session_path_, run_id);
+  setRunning(true);
+  showMessage(tr("Resuming run %1 in %2: its stored generations replay first")
+                  .arg(run_id)
+                  .arg(session_path_));
+  return true;
+}
+
+void MainWindow::updateResume() {
+  resume_button_->setEnabled(!controller_->isRunning() && session_ &&
+                             runs_list_->selectedRunResumable());
 }
 
 void MainWindow::stopRun() {
@@ -295,6 +479,7 @@ void MainWindow::stopRun() {
 void MainWindow::clearPlots() {
   convergence_plot_->clear();
   reduction_plot_->clear();
+  design_plot_->clear();
   reduction_plot_->setFooter(QwtText());
   tip_plot_->clear();
   hub_plot_->clear();
@@ -328,6 +513,7 @@ void MainWindow::onRunStarted(qint64 run_id) {
 void MainWindow::onGeneration(const RunSnapshot& s) {
   convergence_plot_->append({s.generation, s.best_objective, s.mean_objective});
   reduction_plot_->setReductions(s.reduction_percent);
+  design_plot_->append(designPoint(s.generation, s.best_design, s.baseline_design));
   tip_plot_->setResponses(s.baseline, s.best);
   hub_plot_->setResponses(s.baseline, s.best);
   if (live_run_ != 0)
@@ -345,6 +531,11 @@ void MainWindow::onRunFailed(const QString& text) {
 void MainWindow::onRunFinished(const RunSummary& summary) {
   setRunning(false);
   remaining_label_->clear();
+  if (summary.status != QStringLiteral("failed") && summary.run_id == 0) {  // in memory
+    const auto best = model::DesignVector::fromArray(summary.best_design);
+    fan_plot_->showDesign(summary.study.rotor, best, tr("best of the run"));
+    explore_->setRunBest(0, best, summary.study);
+  }
   if (summary.status != QStringLiteral("failed")) {
     const QLocale c = QLocale::c();
     showMessage(tr("Run %1 after generation %2 in %3 s, best J %4")
@@ -356,7 +547,12 @@ void MainWindow::onRunFinished(const RunSummary& summary) {
   if (summary.run_id != 0) {
     live_run_ = summary.run_id;
     onRunStarted(summary.run_id);  // opens the session if the run failed before generation 0
-    runs_list_->selectRun(summary.run_id);
+    {
+      const QSignalBlocker quiet(runs_list_);  // shown once, below
+      runs_list_->selectRun(summary.run_id);
+    }
+    showStoredRun(summary.run_id);
+    updateResume();
   }
   live_run_ = 0;
 }
@@ -365,7 +561,17 @@ void MainWindow::showStoredRun(qint64 run_id) {
   if (!session_ || controller_->isRunning())
     return;
   try {
-    convergence_plot_->setHistory(historyOf(session_->generations(run_id)));
+    const std::vector<database::GenerationRecord> generations = session_->generations(run_id);
+    const study::StudySpec study = session_->runStudy(run_id);
+    convergence_plot_->setHistory(historyOf(generations));
+    design_plot_->setHistory(designHistoryOf(generations, study.baseline()));
+    if (!generations.empty() && generations.back().best_design.size() == 4) {
+      const auto best = model::DesignVector::fromArray(designOf(generations.back().best_design));
+      fan_plot_->showDesign(study.rotor, best, tr("best of run %1").arg(run_id));
+      explore_->setRunBest(run_id, best, study);
+    } else {
+      explore_->clearRunBest();
+    }
     AzimuthResponse baseline, best;
     for (const database::ResponseRecord& r : session_->responses(run_id)) {
       if (r.label == "baseline")
@@ -387,6 +593,16 @@ void MainWindow::showStoredRun(qint64 run_id) {
     showMessage(tr("Could not read run %1: %2").arg(run_id).arg(QString::fromStdString(e.what())),
                 true);
   }
+}
+
+std::optional<study::StudySpec> MainWindow::currentStudy(QString* error) {
+  settings_->setRotor(rotor_->rotor());
+  return settings_->study(error);
+}
+
+void MainWindow::showBaselineFan() {
+  const model::RotorSpec& rotor = rotor_->rotor();
+  fan_plot_->showDesign(rotor, model::baselineDesign(rotor), tr("baseline of the edited rotor"));
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

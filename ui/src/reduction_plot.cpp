@@ -3,7 +3,6 @@
 #include <qwt_column_symbol.h>
 #include <qwt_plot_barchart.h>
 #include <qwt_plot_marker.h>
-#include <qwt_scale_draw.h>
 #include <qwt_text.h>
 
 #include <QVector>
@@ -12,21 +11,11 @@
 #include <cmath>
 
 #include "rotorstudio/loads/load_vector.hpp"
+#include "rotorstudio/ui/load_name_scale_draw.hpp"
 
 namespace rotorstudio::ui {
 
 namespace {
-
-// The bottom axis labels bar i with the name of load i.
-class LoadNameScaleDraw : public QwtScaleDraw {
- public:
-  QwtText label(double value) const override {
-    const long index = std::lround(value);
-    if (std::abs(value - static_cast<double>(index)) > 1e-6 || index < 0 || index > 5)
-      return {};
-    return QwtText(QString::fromLatin1(loads::kLoadNames[static_cast<std::size_t>(index)]));
-  }
-};
 
 // Green bars for reductions, red ones for increases.
 class SignedBarChart : public QwtPlotBarChart {
@@ -50,9 +39,7 @@ class SignedBarChart : public QwtPlotBarChart {
 ReductionPlot::ReductionPlot(QWidget* parent)
     : LivePlot(tr("4/rev hub-load reduction vs baseline"), parent) {
   setObjectName(QStringLiteral("reductionPlot"));
-  setAxisScaleDraw(QwtAxis::XBottom, new LoadNameScaleDraw);
-  setAxisScale(QwtAxis::XBottom, -0.5, 5.5, 1.0);
-  setAxisMaxMinor(QwtAxis::XBottom, 0);
+  setLoadNameAxis(*this);
   setAxisTitle(QwtAxis::XBottom, tr("4/rev hub load (fixed frame)"));
   setAxisTitle(QwtAxis::YLeft, tr("reduction (%)"));
   auto* zero = new QwtPlotMarker;

@@ -20,9 +20,21 @@ bool RunController::start(const study::StudySpec& spec, const QString& session_p
   if (running_)
     return false;
   stop_ = std::stop_source();
+  launch(new RunWorker(spec, session_path, stop_.get_token()));
+  return true;
+}
+
+bool RunController::resume(const QString& session_path, long long run_id) {
+  if (running_)
+    return false;
+  stop_ = std::stop_source();
+  launch(new RunWorker(session_path, run_id, stop_.get_token()));
+  return true;
+}
+
+void RunController::launch(RunWorker* worker) {
   auto* thread = new QThread;
   thread->setObjectName(QStringLiteral("rotorstudio-run"));
-  auto* worker = new RunWorker(spec, session_path, stop_.get_token());
   worker->moveToThread(thread);
   connect(thread, &QThread::started, worker, &RunWorker::run);
   // Direct: quit() is thread-safe, and a queued call would wait for the GUI thread's event loop,
@@ -38,7 +50,6 @@ bool RunController::start(const study::StudySpec& spec, const QString& session_p
   thread_ = thread;
   running_ = true;
   thread->start();
-  return true;
 }
 
 void RunController::requestStop() {

@@ -23,6 +23,7 @@ RunSnapshot snapshotOf(const study::StudySpec& spec, const study::StudyProgress&
   s.mean_objective = p.mean_objective;
   s.failed = p.failed;
   s.best_design = p.best.design.asArray();
+  s.baseline_design = spec.baseline().asArray();
   s.reduction_percent = p.reduction_percent;
   s.evaluations = p.evaluations;
   const auto per_generation =
@@ -36,8 +37,10 @@ RunSnapshot snapshotOf(const study::StudySpec& spec, const study::StudyProgress&
   return s;
 }
 
-RunSummary summaryOf(const study::StudyResult& r, long long run_id) {
+RunSummary summaryOf(const study::StudySpec& spec, const study::StudyResult& r, long long run_id) {
   RunSummary s;
+  s.best_design = r.best.design.asArray();
+  s.study = spec;
   s.status = QString::fromLatin1(optim::toString(r.ga.status));
   s.run_id = run_id;
   s.generations = r.history.empty() ? -1 : r.history.back().generation;
@@ -65,6 +68,9 @@ class BestTracker {
 RunWorker::RunWorker(study::StudySpec spec, QString session_path, std::stop_token stop)
     : spec_(std::move(spec)), session_path_(std::move(session_path)), stop_(std::move(stop)) {}
 
+RunWorker::RunWorker(QString session_path, long long run_id, std::stop_token stop)
+    : session_path_(std::move(session_path)), stop_(std::move(stop)), resume_run_(run_id) {}
+
 void RunWorker::run() {
   RunSummary summary;
   try {
@@ -87,19 +93,22 @@ RunSummary RunWorker::runInMemory() {
       best = azimuthResponse(runner.evaluateInDetail(p.best.design));
     emit generationCompleted(snapshotOf(spec_, p, baseline, best));
   };
-  return summaryOf(runner.run(observe, stop_), 0);
+  return summaryOf(spec_, runner.run(observe, stop_), 0);
 }
 
 RunSummary RunWorker::runInSession() {
   const std::filesystem::path path = session_path_.toStdString();
-  database::Session session = std::filesystem::exists(path)
+  database::Session session = std::filesystem::exists(path) || resume_run_ != 0
                                   ? database::Session::open(path)
                                   : database::Session::create(path, spec_);
   if (session.readOnly())
     throw database::DatabaseError(path.string() + ": is read-only: a run cannot be written to it");
+  if (resume_run_ != 0)
+    spec_ = session.runStudy(resume_run_);  // the snapshots count its generations
   // startRun writes the run's row before the baseline's response and its first generation: the
   // newest run of the session is this one when the observer is first called.
-  long long run_id = 0;
+  long long run_id = resume_run_;
+  bool started = false;
   AzimuthResponse baseline, best;
   BestTracker tracker;
   const auto storedResponse = [&](const std::string& label) {
@@ -110,8 +119,10 @@ RunSummary RunWorker::runInSession() {
     return AzimuthResponse{};
   };
   const study::StudyObserver observe = [&](const study::StudyProgress& p) {
-    if (run_id == 0) {
-      run_id = session.runs().back().id;
+    if (!started) {
+      started = true;
+      if (run_id == 0)
+        run_id = session.runs().back().id;
       emit runStarted(run_id);
       baseline = storedResponse("baseline");
     }
@@ -119,8 +130,11 @@ RunSummary RunWorker::runInSession() {
       best = storedResponse("best of generation " + std::to_string(p.generation));
     emit generationCompleted(snapshotOf(spec_, p, baseline, best));
   };
-  const database::RunOutcome outcome = database::startRun(session, spec_, observe, stop_);
-  return summaryOf(outcome.result, outcome.run_id);
+  const database::RunOutcome outcome =
+      resume_run_ != 0
+          ? database::resumeRun(session, resume_run_, std::nullopt, std::nullopt, observe, stop_)
+          : database::startRun(session, spec_, observe, stop_);
+  return summaryOf(spec_, outcome.result, outcome.run_id);
 }
 
 }  // namespace rotorstudio::ui

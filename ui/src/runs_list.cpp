@@ -11,6 +11,7 @@ namespace rotorstudio::ui {
 namespace {
 
 constexpr int kRunIdRole = Qt::UserRole;
+constexpr int kResumableRole = Qt::UserRole + 1;
 
 }  // namespace
 
@@ -47,6 +48,7 @@ void RunsList::setRuns(const std::vector<database::RunRecord>& runs) {
     for (const database::RunRecord& run : runs) {
       auto* item = new QListWidgetItem(describe(run), this);
       item->setData(kRunIdRole, run.id);
+      item->setData(kResumableRole, resumable(run));
       item->setToolTip(tr("seed %1, population %2, %3 evaluations (%4 computed), %5 s, started %6")
                            .arg(run.seed)
                            .arg(run.population)
@@ -66,6 +68,15 @@ void RunsList::selectRun(long long id) {
       return;
     }
   }
+}
+
+bool RunsList::resumable(const database::RunRecord& run) {
+  return run.status != "completed" && run.status != "stalled";
+}
+
+bool RunsList::selectedRunResumable() const {
+  const QList<QListWidgetItem*> selected = selectedItems();
+  return !selected.isEmpty() && selected.front()->data(kResumableRole).toBool();
 }
 
 long long RunsList::selectedRun() const {

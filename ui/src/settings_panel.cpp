@@ -1,17 +1,21 @@
 #include "rotorstudio/ui/settings_panel.hpp"
 
 #include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QGridLayout>
 #include <QGroupBox>
 #include <QLabel>
 #include <QLocale>
+#include <QPushButton>
 #include <QSpinBox>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <limits>
 
 #include "rotorstudio/input_error.hpp"
+#include "rotorstudio/loads/load_vector.hpp"
 #include "rotorstudio/ui/variable_editor.hpp"
 
 namespace rotorstudio::ui {
@@ -58,8 +62,13 @@ SettingsPanel::SettingsPanel(const study::StudySpec& study, QWidget* parent)
   generations_ = intBox(0, 100000, ga, QStringLiteral("generations"));
   seed_ = intBox(0, std::numeric_limits<int>::max(), ga, QStringLiteral("seed"));
   threads_ = intBox(1, 256, ga, QStringLiteral("threads"));
-  objective_ = choiceBox({QStringLiteral("euclidean"), QStringLiteral("minmax")}, ga,
-                         QStringLiteral("objective"));
+  objective_ =
+      choiceBox({QStringLiteral("euclidean"), QStringLiteral("minmax"), QStringLiteral("weighted")},
+                ga, QStringLiteral("objective"));
+  objective_->setItemData(static_cast<int>(study::ObjectiveKind::Weighted),
+                          tr("sum of the six 4/rev loads relative to the baseline, each with "
+                             "its weight"),
+                          Qt::ToolTipRole);
   inflow_ =
       choiceBox({QStringLiteral("uniform"), QStringLiteral("linear"), QStringLiteral("free_wake")},
                 ga, QStringLiteral("inflow"));
@@ -77,6 +86,12 @@ SettingsPanel::SettingsPanel(const study::StudySpec& study, QWidget* parent)
   form->addRow(tr("Inflow"), inflow_);
   form->addRow(tr("Aerodynamics"), aerodynamics_);
 
+  weights_group_ = buildWeights();
+  connect(objective_, &QComboBox::currentIndexChanged, this, [this] {
+    enableWeights();
+    check();
+  });
+
   auto* design = new QGroupBox(tr("Design variables (absolute bounds)"), this);
   auto* grid = new QGridLayout(design);
   grid->addWidget(new QLabel(tr("active"), design), 0, 0);
@@ -88,6 +103,13 @@ SettingsPanel::SettingsPanel(const study::StudySpec& study, QWidget* parent)
                                        baseline[k], grid, static_cast<int>(k) + 1, design);
     connect(variables_[k], &VariableEditor::changed, this, &SettingsPanel::check);
   }
+  paper_bounds_ = new QPushButton(tr("Paper bounds"), design);
+  paper_bounds_->setObjectName(QStringLiteral("paperBounds"));
+  paper_bounds_->setToolTip(
+      tr("All four active, within +-30 % (EIy, EIz, GJ) and +-20 % (mass) "
+         "of the rotor's baseline"));
+  grid->addWidget(paper_bounds_, 5, 0, 1, 3);
+  connect(paper_bounds_, &QPushButton::clicked, this, [this] { usePaperBounds(); });
 
   message_ = new QLabel(this);
   message_->setObjectName(QStringLiteral("settingsMessage"));
@@ -98,6 +120,7 @@ SettingsPanel::SettingsPanel(const study::StudySpec& study, QWidget* parent)
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(ga);
+  layout->addWidget(weights_group_);
   layout->addWidget(design);
   layout->addWidget(message_);
   setStudy(study);
@@ -110,16 +133,21 @@ void SettingsPanel::setStudy(const study::StudySpec& study) {
   seed_->setValue(static_cast<int>(std::min<std::uint64_t>(
       study.ga.seed, static_cast<std::uint64_t>(std::numeric_limits<int>::max()))));
   threads_->setValue(study.threads);
-  const int kind = static_cast<int>(study.objective.kind);
-  if (objective_->findData(kind) < 0)  // a weighted study keeps its objective
-    objective_->addItem(QString::fromLatin1(study::kObjectiveNames[static_cast<std::size_t>(kind)]),
-                        kind);
-  selectData(objective_, kind);
+  for (std::size_t i = 0; i < weights_.size(); ++i) {
+    const QSignalBlocker block(weights_[i]);
+    weights_[i]->setValue(study.objective.weights[i]);
+  }
+  selectData(objective_, static_cast<int>(study.objective.kind));
+  enableWeights();
   selectData(inflow_, static_cast<int>(study.rotor.analysis.inflow));
   selectData(aerodynamics_, static_cast<int>(study.rotor.analysis.aerodynamics));
   for (std::size_t k = 0; k < 4; ++k)
     variables_[k]->setSpec(study.variables[k]);
   check();
+}
+
+void SettingsPanel::setRotor(const model::RotorSpec& rotor) {
+  base_.rotor = rotor;
 }
 
 std::optional<study::StudySpec> SettingsPanel::study(QString* error) const {
@@ -137,6 +165,8 @@ std::optional<study::StudySpec> SettingsPanel::study(QString* error) const {
   s.ga.elitism = std::min(s.ga.elitism, s.ga.population - 1);
   s.ga.tournament_size = std::min(s.ga.tournament_size, s.ga.population);
   s.objective.kind = selected<study::ObjectiveKind>(objective_);
+  for (std::size_t i = 0; i < weights_.size(); ++i)
+    s.objective.weights[i] = weights_[i]->value();
   s.rotor.analysis.inflow = selected<model::InflowKind>(inflow_);
   s.rotor.analysis.aerodynamics = selected<model::Aerodynamics>(aerodynamics_);
   for (std::size_t k = 0; k < 4; ++k)
@@ -160,6 +190,9 @@ QString SettingsPanel::problem() const {
   }
   if (!any_active)
     return tr("No design variable is active: check at least one.");
+  if (weighted() &&
+      std::all_of(weights_.begin(), weights_.end(), [](auto* w) { return w->value() == 0.0; }))
+    return tr("Weighted objective: every weight is zero; give at least one load a weight.");
   return {};
 }
 
@@ -169,10 +202,53 @@ void SettingsPanel::setEditable(bool editable) {
     w->setEnabled(editable);
   for (VariableEditor* v : variables_)
     v->setEditable(editable);
+  enableWeights();
+  paper_bounds_->setEnabled(editable);
+}
+
+void SettingsPanel::usePaperBounds(bool keep_active) {
+  auto bounds = study::paperBounds(model::baselineDesign(base_.rotor));
+  for (std::size_t k = 0; k < 4; ++k) {
+    if (keep_active)
+      bounds[k].active = variables_[k]->spec().active;
+    variables_[k]->setSpec(bounds[k]);
+  }
+  check();
+}
+
+QGroupBox* SettingsPanel::buildWeights() {
+  auto* box = new QGroupBox(tr("Weights of the 4/rev loads (weighted objective)"), this);
+  auto* grid = new QGridLayout(box);
+  for (std::size_t i = 0; i < weights_.size(); ++i) {
+    const QString name = QString::fromLatin1(loads::kLoadNames[i]);
+    auto* w = new QDoubleSpinBox(box);
+    w->setLocale(QLocale::c());
+    w->setRange(0.0, 100.0);
+    w->setDecimals(2);
+    w->setSingleStep(0.1);
+    w->setKeyboardTracking(false);
+    w->setObjectName(QStringLiteral("weight") + name);
+    connect(w, &QDoubleSpinBox::valueChanged, this, &SettingsPanel::check);
+    const int row = static_cast<int>(i / 3), column = 2 * static_cast<int>(i % 3);
+    grid->addWidget(new QLabel(name, box), row, column);
+    grid->addWidget(w, row, column + 1);
+    weights_[i] = w;
+  }
+  return box;
+}
+
+void SettingsPanel::enableWeights() {
+  for (QDoubleSpinBox* w : weights_)
+    w->setEnabled(objective_->isEnabled() && weighted());
+  weights_group_->setVisible(weighted());
+}
+
+bool SettingsPanel::weighted() const {
+  return selected<study::ObjectiveKind>(objective_) == study::ObjectiveKind::Weighted;
 }
 
 void SettingsPanel::check() {
-  if (variables_.back() == nullptr)  // still being built
+  if (variables_.back() == nullptr || paper_bounds_ == nullptr)  // still being built
     return;
   const QString p = problem();
   message_->setText(p);

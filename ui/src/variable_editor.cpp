@@ -6,32 +6,9 @@
 #include <QLabel>
 #include <QLocale>
 
-#include <algorithm>
-#include <cmath>
+#include "rotorstudio/ui/design_spin_box.hpp"
 
 namespace rotorstudio::ui {
-
-namespace {
-
-// Enough decimals for three significant digits of 5 % steps of `baseline`.
-int decimalsFor(double baseline) {
-  const double step = 0.05 * baseline;
-  const int d = 3 - static_cast<int>(std::floor(std::log10(step)));
-  return std::clamp(d, 2, 8);
-}
-
-QDoubleSpinBox* boundBox(double baseline, QWidget* parent) {
-  auto* box = new QDoubleSpinBox(parent);
-  box->setLocale(QLocale::c());
-  box->setDecimals(decimalsFor(baseline));
-  box->setRange(std::pow(10.0, -box->decimals()), 1000.0 * baseline);
-  box->setSingleStep(0.05 * baseline);
-  box->setKeyboardTracking(false);
-  box->setAccelerated(true);
-  return box;
-}
-
-}  // namespace
 
 VariableEditor::VariableEditor(const QString& name, double baseline, QGridLayout* grid, int row,
                                QWidget* parent)
@@ -39,8 +16,8 @@ VariableEditor::VariableEditor(const QString& name, double baseline, QGridLayout
   active_ = new QCheckBox(name, parent);
   active_->setToolTip(tr("Optimize %1 (otherwise it stays at the baseline %2)")
                           .arg(name, QLocale::c().toString(baseline, 'g', 4)));
-  lower_ = boundBox(baseline, parent);
-  upper_ = boundBox(baseline, parent);
+  lower_ = designSpinBox(baseline, parent);
+  upper_ = designSpinBox(baseline, parent);
   lower_->setObjectName(name + QStringLiteral("Lower"));
   upper_->setObjectName(name + QStringLiteral("Upper"));
   active_->setObjectName(name + QStringLiteral("Active"));

@@ -79,6 +79,11 @@ class Session {
   void finishRun(long long run, const study::StudyResult& result);
   // Marks runs still "running" (no process finished them) as "interrupted".
   void markInterrupted();
+  // Writes a copy of the whole session to a new file at `target` (Save As) with SQLite's online
+  // backup API: a consistent snapshot even while a run writes through another connection, and
+  // it works on a read-only session. Refuses a target that exists; on failure nothing is left at
+  // `target` and DatabaseError names it.
+  void backupTo(const std::filesystem::path& target);
 
   std::vector<RunRecord> runs();
   RunRecord run(long long id);  // DatabaseError for an unknown id

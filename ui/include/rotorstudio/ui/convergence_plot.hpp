@@ -4,7 +4,7 @@
 // converged) are left out of the curves but kept in the CSV.
 #include <vector>
 
-#include "rotorstudio/ui/live_plot.hpp"
+#include "rotorstudio/ui/generation_plot.hpp"
 
 class QwtPlotCurve;
 
@@ -15,17 +15,11 @@ struct ConvergencePoint {
   double best = 0.0, mean = 0.0;
 };
 
-class ConvergencePlot : public LivePlot {
+class ConvergencePlot : public GenerationPlot<ConvergencePoint> {
   Q_OBJECT
 
  public:
   explicit ConvergencePlot(QWidget* parent = nullptr);
-
-  void clear();
-  // Appends a generation; one that is already shown (a replayed generation) replaces it.
-  void append(const ConvergencePoint& point);
-  void setHistory(const std::vector<ConvergencePoint>& points);
-  const std::vector<ConvergencePoint>& points() const { return points_; }
 
   const QwtPlotCurve* bestCurve() const { return best_; }
   const QwtPlotCurve* meanCurve() const { return mean_; }
@@ -33,9 +27,8 @@ class ConvergencePlot : public LivePlot {
   QString csv() const override;
 
  private:
-  void updateCurves();
+  void updateCurves() override;
 
-  std::vector<ConvergencePoint> points_;
   QwtPlotCurve* best_ = nullptr;
   QwtPlotCurve* mean_ = nullptr;
 };

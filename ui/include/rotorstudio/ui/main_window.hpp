@@ -1,9 +1,16 @@
 #pragma once
 // MainWindow: the RotorStudio main window. Left: the run settings (SettingsPanel), Run and Stop,
-// a message area and the runs of the open session (RunsList). Right: four live plots (GA
-// convergence, 4/rev load reductions, blade tip response and fixed-frame hub loads over
-// azimuth, baseline against best), redrawn by a PlotRefresher. The status bar shows the
-// generation, the evaluation rate and the estimated time left.
+// a message area and the runs of the open session (RunsList). Right, in tabs: the live plots (GA
+// convergence, 4/rev load reductions, the best design per generation over the baseline, the fan
+// plot of the design shown, blade tip response and fixed-frame hub loads over azimuth, baseline
+// against best), redrawn by a PlotRefresher, the rotor editor (RotorPanel over the window's
+// RotorDocument: the rotor a Run uses) and the Explore tab (ExplorePanel: a design set by hand
+// against the baseline and the shown run's best, and cross-evaluation with another inflow). The
+// status bar shows the generation, the evaluation rate and the estimated time left. Edit > Undo and
+// Redo act on the rotor's edits; the title marks unsaved rotor edits ([*]) until the rotor is
+// exported or loaded. File > Save session as copies the open session (database backup API) and
+// continues in the copy; File > Open recent lists the sessions used lately (RecentFiles). A run of
+// the session that did not finish can be resumed from the runs list.
 //
 // Runs go through a RunController (a worker thread per run); the window reads the open session
 // on its own read-only connection (GUI thread) for the runs list and for stored runs, while a
@@ -16,10 +23,14 @@
 #include <map>
 #include <memory>
 
+#include "rotorstudio/study/study_spec.hpp"
 #include "rotorstudio/ui/run_snapshot.hpp"
 
+class QAction;
 class QLabel;
+class QMenu;
 class QPushButton;
+class QTabWidget;
 
 namespace rotorstudio::database {
 class Session;
@@ -29,8 +40,14 @@ namespace rotorstudio::ui {
 
 class AzimuthPlot;
 class ConvergencePlot;
+class DesignPlot;
+class ExplorePanel;
+class FanPlot;
 class PlotRefresher;
+class RecentFiles;
 class ReductionPlot;
+class RotorDocument;
+class RotorPanel;
 class RunController;
 class RunsList;
 class SettingsPanel;
@@ -42,10 +59,17 @@ class MainWindow : public QMainWindow {
   explicit MainWindow(QWidget* parent = nullptr);
   ~MainWindow() override;
 
-  // Opens an existing session: its study goes into the settings, its runs into the list, and
-  // new runs are added to it. Returns false, with the reason shown, for a file that is not a
-  // session (or while a run is going).
+  // Opens an existing session: the study of its newest run (or, before any run, the study it was
+  // created with) goes into the settings and the rotor editor, its runs into the list, and new
+  // runs are added to it. Returns false, with the reason shown, for a file that is not a session
+  // (or while a run is going).
   bool openSession(const QString& path);
+  // Writes the open session to a new file at `path` and goes on in it (settings and rotor kept
+  // as they are); without a session file yet, creates one holding the settings as shown.
+  // Returns false, with the reason shown, when the file exists or cannot be written.
+  bool saveSessionAs(const QString& path);
+  // Continues run `run_id` of the open session (RunController::resume).
+  bool resumeRun(long long run_id);
   // New runs go to a session created at `path` by the first run (the file must not exist).
   bool newSession(const QString& path);
   const QString& sessionPath() const { return session_path_; }
@@ -57,11 +81,17 @@ class MainWindow : public QMainWindow {
   // The documentation demo: case II with quasi-steady aerodynamics, population 4, 2 generations.
   bool startDemoRun();
 
+  // Brings the tab titled `title` (without its "&", case-insensitive) to the front; returns
+  // false when there is none.
+  bool showTab(const QString& title);
+
   // The last message shown in the message area (errors included).
   QString message() const;
 
   ConvergencePlot* convergencePlot() const { return convergence_plot_; }
   ReductionPlot* reductionPlot() const { return reduction_plot_; }
+  DesignPlot* designPlot() const { return design_plot_; }
+  FanPlot* fanPlot() const { return fan_plot_; }
   AzimuthPlot* tipResponsePlot() const { return tip_plot_; }
   AzimuthPlot* hubLoadPlot() const { return hub_plot_; }
   SettingsPanel* settingsPanel() const { return settings_; }
@@ -69,35 +99,70 @@ class MainWindow : public QMainWindow {
   RunsList* runsList() const { return runs_list_; }
   QPushButton* runButton() const { return run_button_; }
   QPushButton* stopButton() const { return stop_button_; }
+  QPushButton* resumeButton() const { return resume_button_; }
+  RecentFiles* recentFiles() const { return recent_; }
+  QMenu* recentMenu() const { return recent_menu_; }
   PlotRefresher* plotRefresher() const { return refresher_; }
+  RotorDocument* rotorDocument() const { return rotor_; }
+  RotorPanel* rotorPanel() const { return rotor_panel_; }
+  ExplorePanel* explorePanel() const { return explore_; }
 
  protected:
   void closeEvent(QCloseEvent* event) override;
 
  private:
-  QWidget* buildControls();
+  QWidget* buildControls(const study::StudySpec& study);
   QWidget* buildPlots();
   void buildMenus();
+  // Shows `study` in the settings and loads its rotor into the rotor editor.
+  void showStudy(const study::StudySpec& study);
   void showMessage(const QString& text, bool error = false);
   void setRunning(bool running);
   void updateTitle();
+  // Undo and Redo name the edit they act on, and are off while a run is going (the rotor editor
+  // is locked then).
+  void updateUndoActions();
   void refreshRuns();
   void clearPlots();
   void openSessionDialog();
   void newSessionDialog();
+  void saveSessionAsDialog();
+  // A file name from a save dialog, with ".rotorstudy" added when it has no suffix (empty when
+  // the dialog was cancelled).
+  QString askNewSessionPath(const QString& title);
+  void fillRecentMenu();
+  // Reads the session at `path` on the window's connection and lists its runs; returns the
+  // study to show (see openSession). Throws DatabaseError.
+  study::StudySpec attachSession(const QString& path);
+  void updateResume();
   void onRunStarted(qint64 run_id);
   void onGeneration(const RunSnapshot& snapshot);
   void onRunFailed(const QString& message);
   void onRunFinished(const RunSummary& summary);
   void showStoredRun(qint64 run_id);
+  // The fan plot of the rotor being edited, at its baseline design.
+  void showBaselineFan();
+  // The study a Run would start now: the settings with the edited rotor.
+  std::optional<study::StudySpec> currentStudy(QString* error);
 
+  RotorDocument* rotor_ = nullptr;
+  RotorPanel* rotor_panel_ = nullptr;
+  ExplorePanel* explore_ = nullptr;
+  QTabWidget* tabs_ = nullptr;
   SettingsPanel* settings_ = nullptr;
   QPushButton* run_button_ = nullptr;
   QPushButton* stop_button_ = nullptr;
+  QPushButton* resume_button_ = nullptr;
+  QMenu* recent_menu_ = nullptr;
+  QAction* undo_ = nullptr;
+  QAction* redo_ = nullptr;
+  RecentFiles* recent_ = nullptr;
   QLabel* message_ = nullptr;
   RunsList* runs_list_ = nullptr;
   ConvergencePlot* convergence_plot_ = nullptr;
   ReductionPlot* reduction_plot_ = nullptr;
+  DesignPlot* design_plot_ = nullptr;
+  FanPlot* fan_plot_ = nullptr;
   AzimuthPlot* tip_plot_ = nullptr;
   AzimuthPlot* hub_plot_ = nullptr;
   QLabel* generation_label_ = nullptr;

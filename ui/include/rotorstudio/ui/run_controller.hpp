@@ -20,6 +20,8 @@
 
 namespace rotorstudio::ui {
 
+class RunWorker;
+
 class RunController : public QObject {
   Q_OBJECT
 
@@ -32,6 +34,10 @@ class RunController : public QObject {
   // new run of the session at `session_path` (created if missing). Returns false, doing nothing,
   // while a run is going.
   bool start(const study::StudySpec& spec, const QString& session_path = {});
+  // Continues run `run_id` of the session at `session_path` (RunWorker's resuming mode): its
+  // stored generations replay without computing, and it goes on to its requested generations.
+  // Returns false, doing nothing, while a run is going.
+  bool resume(const QString& session_path, long long run_id);
   // Asks the run to stop; returns at once. finished() follows with status "stopped".
   void requestStop();
   // Asks the run to stop and blocks until its thread has ended (window close). Signals the run
@@ -50,6 +56,8 @@ class RunController : public QObject {
   void finished(const rotorstudio::ui::RunSummary& summary);
 
  private:
+  // Runs `worker` on a new thread (the lifecycle above); the controller takes it.
+  void launch(RunWorker* worker);
   void onWorkerFinished(const RunSummary& summary);
 
   QPointer<QThread> thread_;

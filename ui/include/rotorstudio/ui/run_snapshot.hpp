@@ -10,6 +10,7 @@
 
 #include "rotorstudio/aeroelastic/rotor_evaluation.hpp"
 #include "rotorstudio/database/session.hpp"
+#include "rotorstudio/study/study_spec.hpp"
 
 namespace rotorstudio::ui {
 
@@ -33,6 +34,7 @@ struct RunSnapshot {
   double best_objective = 0.0, mean_objective = 0.0;  // +infinity when nothing converged
   int failed = 0;
   std::array<double, 4> best_design{};        // EIy, EIz, GJ, mass
+  std::array<double, 4> baseline_design{};    // the rotor's baseline X_b, same order
   std::array<double, 6> reduction_percent{};  // 4/rev loads of the best against the baseline
   std::size_t evaluations = 0;                // designs sent so far (cache hits included)
   std::size_t total_evaluations = 0;          // designs a run to the last generation sends
@@ -50,6 +52,8 @@ struct RunSummary {
   int generations = -1;  // the last complete generation (-1: none)
   double best_objective = 0.0;
   double wall_s = 0.0;
+  std::array<double, 4> best_design{};  // the best design found (the baseline if none)
+  study::StudySpec study;               // the study the run ran
 };
 
 }  // namespace rotorstudio::ui

@@ -3,7 +3,9 @@
 // (RunController owns the thread). It reads nothing from widgets: the study, the session path and
 // the stop token are copied in at construction. With a session path the run goes into that
 // session file (database::startRun on a connection of the worker thread; the file is created if
-// missing), otherwise it runs in memory (study::StudyRunner).
+// missing), otherwise it runs in memory (study::StudyRunner). A resuming worker continues a run
+// of a session instead (database::resumeRun: the stored generations replay from the evaluation
+// cache, then the run goes on to its requested generations), with the study stored for it.
 //
 // Responses over azimuth: in a session, startRun stores those of the baseline and of every new
 // best design before the observer is called, so the worker reads them back on its own connection
@@ -28,12 +30,14 @@ class RunWorker : public QObject {
 
  public:
   RunWorker(study::StudySpec spec, QString session_path, std::stop_token stop);
+  // Resumes run `run_id` of the session at `session_path`.
+  RunWorker(QString session_path, long long run_id, std::stop_token stop);
 
  public slots:
   void run();
 
  signals:
-  // The session's id of the new run (session runs only), before its first generation.
+  // The session's id of the run (session runs only), before its first generation.
   void runStarted(qint64 run_id);
   void generationCompleted(const rotorstudio::ui::RunSnapshot& snapshot);
   void failed(const QString& message);
@@ -46,6 +50,7 @@ class RunWorker : public QObject {
   study::StudySpec spec_;
   QString session_path_;
   std::stop_token stop_;
+  long long resume_run_ = 0;  // 0: a new run
 };
 
 }  // namespace rotorstudio::ui

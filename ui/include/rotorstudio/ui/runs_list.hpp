@@ -22,6 +22,11 @@ class RunsList : public QListWidget {
   void selectRun(long long id);
   // The selected run's id, or 0.
   long long selectedRun() const;
+  // Whether the selected run can be resumed (see resumable).
+  bool selectedRunResumable() const;
+  // A run that did not finish: stopped, interrupted, failed, or still marked running (by a
+  // process that ended without finishing it). Completed and stalled runs are finished.
+  static bool resumable(const database::RunRecord& run);
   // The one-line text of a run.
   static QString describe(const database::RunRecord& run);
 

@@ -1,11 +1,16 @@
 #pragma once
 // SettingsPanel: the run settings a user edits before pressing Run: GA population, generations,
-// seed and threads, the objective, the inflow and aerodynamic models and the four design
-// variables (VariableEditor). It edits a copy of a study (setStudy); everything it does not show
-// (the rotor, GA rates and operators, objective weights) is kept from that study.
+// seed and threads, the objective (Euclidean, min-max, or weighted with one weight per 4/rev
+// load, the weights shown and editable only for it), the inflow and aerodynamic models and the four
+// design variables (VariableEditor), which "Paper bounds" sets to +-30 % (stiffnesses) and +-20 %
+// (mass) of the rotor's baseline (study::paperBounds). It edits a copy of a study (setStudy);
+// everything it does not show (GA rates and operators, the Euclidean objective's settings) is kept
+// from that study. The rotor is the one setRotor last gave (the rotor editor's), with the panel's
+// inflow and aerodynamics.
 //
-// Invalid settings (a lower bound above its upper bound, no active variable) are refused: the
-// message label shows why and validityChanged(false) is emitted, so the window can disable Run.
+// Invalid settings (a lower bound above its upper bound, no active variable, all weights zero)
+// are refused: the message label shows why and validityChanged(false) is emitted, so the window
+// can disable Run.
 #include <QString>
 #include <QWidget>
 
@@ -15,7 +20,10 @@
 #include "rotorstudio/study/study_spec.hpp"
 
 class QComboBox;
+class QDoubleSpinBox;
+class QGroupBox;
 class QLabel;
+class QPushButton;
 class QSpinBox;
 
 namespace rotorstudio::ui {
@@ -30,6 +38,8 @@ class SettingsPanel : public QWidget {
 
   // Shows `study` (for example the study of an opened session) and keeps it as the base.
   void setStudy(const study::StudySpec& study);
+  // The rotor the study runs (its analysis inflow and aerodynamics are the panel's choices).
+  void setRotor(const model::RotorSpec& rotor);
   // The study as edited, or nullopt with `error` set (the refused bound, or what
   // study::validateStudy reports).
   std::optional<study::StudySpec> study(QString* error = nullptr) const;
@@ -37,6 +47,9 @@ class SettingsPanel : public QWidget {
   QString problem() const;
   // Locks the settings while a run is going.
   void setEditable(bool editable);
+  // Sets the paper's bounds about the current rotor's baseline, every variable active (the
+  // button) or with its active flag kept (after a rotor import).
+  void usePaperBounds(bool keep_active = false);
 
   QSpinBox* populationBox() const { return population_; }
   QSpinBox* generationsBox() const { return generations_; }
@@ -45,6 +58,8 @@ class SettingsPanel : public QWidget {
   QComboBox* objectiveBox() const { return objective_; }
   QComboBox* inflowBox() const { return inflow_; }
   QComboBox* aerodynamicsBox() const { return aerodynamics_; }
+  QDoubleSpinBox* weightBox(std::size_t load) const { return weights_.at(load); }
+  QPushButton* paperBoundsButton() const { return paper_bounds_; }
   VariableEditor* variable(std::size_t k) const { return variables_.at(k); }
   QLabel* messageLabel() const { return message_; }
 
@@ -53,6 +68,10 @@ class SettingsPanel : public QWidget {
 
  private:
   void check();
+  QGroupBox* buildWeights();
+  bool weighted() const;
+  // The weights can be edited while the panel is editable and the objective is weighted.
+  void enableWeights();
 
   study::StudySpec base_;
   QSpinBox* population_ = nullptr;
@@ -62,6 +81,9 @@ class SettingsPanel : public QWidget {
   QComboBox* objective_ = nullptr;
   QComboBox* inflow_ = nullptr;
   QComboBox* aerodynamics_ = nullptr;
+  std::array<QDoubleSpinBox*, 6> weights_{};
+  QGroupBox* weights_group_ = nullptr;  // shown for the weighted objective only
+  QPushButton* paper_bounds_ = nullptr;
   std::array<VariableEditor*, 4> variables_{};
   QLabel* message_ = nullptr;
   bool valid_ = true;

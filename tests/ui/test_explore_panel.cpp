@@ -1,0 +1,162 @@
+// The Explore tab: the comparison table passes QAbstractItemModelTester and shows loads, changes
+// against the baseline and untrimmed designs; a hand design is evaluated in the background (the
+// call returns at once) beside the baseline and a run's best; cross-evaluation uses the run's own
+// study with the chosen inflow; refused settings, an engine error and a cancel are messages,
+// never a crash.
+#include <qwt_plot_multi_barchart.h>
+
+#include <QAbstractItemModelTester>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include "rotorstudio/ui/comparison_plot.hpp"
+#include "rotorstudio/ui/comparison_table_model.hpp"
+#include "rotorstudio/ui/design_evaluator.hpp"
+#include "rotorstudio/ui/explore_panel.hpp"
+#include "short_study.hpp"
+
+using namespace rotorstudio::ui;
+using rotorstudio::ui::testing::shortStudy;
+
+namespace {
+
+constexpr int kEvaluationTimeoutMs = 60'000;
+
+ExplorePanel::StudySource shortStudySource() {
+  return [](QString*) { return std::optional(shortStudy(4, 1)); };
+}
+
+ComparisonColumn column(const QString& label, double scale, bool converged) {
+  ComparisonColumn c;
+  c.label = label;
+  c.result.converged = converged;
+  c.result.failure = converged ? "" : "the trim did not converge";
+  c.result.trim_iterations = 5;
+  c.result.normalized = {0.1 * scale, 0.2, 0.3, 0.4, 0.5, 0.6};
+  c.reduction_percent = {100.0 * (1.0 - scale), 0, 0, 0, 0, 0};
+  c.objective = scale;
+  return c;
+}
+
+}  // namespace
+
+class TestExplorePanel : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void theComparisonTable() {
+    ComparisonTableModel model;
+    QAbstractItemModelTester tester(&model, QAbstractItemModelTester::FailureReportingMode::QtTest);
+    QCOMPARE(model.rowCount(), 0);
+    Comparison c;
+    c.columns = {column(QStringLiteral("baseline"), 1.0, true),
+                 column(QStringLiteral("hand design"), 0.8, true),
+                 column(QStringLiteral("odd"), 2.0, false)};
+    model.setComparison(c);
+    QCOMPARE(model.rowCount(), 8);
+    QCOMPARE(model.columnCount(), 3);
+    QCOMPARE(model.headerData(1, Qt::Horizontal).toString(), QStringLiteral("hand design"));
+    QCOMPARE(model.headerData(0, Qt::Vertical).toString(), QStringLiteral("4/rev Fx"));
+    QCOMPARE(model.index(0, 0).data().toString(), QStringLiteral("0.1"));
+    QCOMPARE(model.index(0, 1).data().toString(), QStringLiteral("0.08 (-20.0 %)"));
+    QCOMPARE(model.index(ComparisonTableModel::kObjectiveRow, 1).data().toString(),
+             QStringLiteral("0.8000"));
+    QCOMPARE(model.index(0, 2).data().toString(), QStringLiteral("-"));
+    QCOMPARE(model.index(ComparisonTableModel::kTrimRow, 2).data().toString(),
+             QStringLiteral("no"));
+    QVERIFY(model.index(0, 2).data(Qt::ToolTipRole).toString().contains(QStringLiteral("trim")));
+    model.setComparison({});
+    QCOMPARE(model.columnCount(), 0);
+  }
+
+  void aHandDesignIsEvaluatedInTheBackground() {
+    ExplorePanel panel(shortStudySource());
+    const auto baseline = shortStudy(4, 1).baseline();
+    auto hand = baseline;
+    hand.EIy *= 1.2;
+    panel.setHandDesign(hand);
+    auto best = baseline;
+    best.GJ *= 0.9;
+    panel.setRunBest(3, best, shortStudy(4, 1));
+    QSignalSpy finished(panel.evaluator(), &DesignEvaluator::finished);
+    QVERIFY(panel.evaluate());
+    QVERIFY(panel.evaluator()->isBusy());  // returned at once
+    QVERIFY(!panel.evaluateButton()->isEnabled());
+    QVERIFY(panel.cancelButton()->isEnabled());
+    QVERIFY(!panel.evaluate());  // one at a time
+    QVERIFY(finished.wait(kEvaluationTimeoutMs));
+    ComparisonTableModel* model = panel.model();
+    QCOMPARE(model->columnCount(), 3);
+    QCOMPARE(model->headerData(0, Qt::Horizontal).toString(), QStringLiteral("baseline"));
+    QCOMPARE(model->headerData(1, Qt::Horizontal).toString(), QStringLiteral("best of run 3"));
+    QCOMPARE(model->headerData(2, Qt::Horizontal).toString(), QStringLiteral("hand design"));
+    const auto& columns = model->comparison().columns;
+    QVERIFY(columns[2].result.converged);
+    QCOMPARE(columns[2].result.design.EIy, hand.EIy);
+    QCOMPARE(columns[0].reduction_percent[0], 0.0);
+    QVERIFY(columns[2].reduction_percent[0] != 0.0);
+    QVERIFY(panel.message().contains(QStringLiteral("linear inflow")));
+    QVERIFY(panel.evaluateButton()->isEnabled());
+    QCOMPARE(panel.plot()->chart()->dataSize(), std::size_t{6});  // one group of bars per load
+    const QStringList csv = panel.plot()->csv().split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+    QCOMPARE(csv.size(), 4);
+    QVERIFY(csv[3].startsWith(QStringLiteral("\"hand design\",true,")));
+    QTemporaryDir dir;
+    const QString image = dir.filePath(QStringLiteral("comparison.png"));
+    QCOMPARE(panel.plot()->exportImage(image), QString());
+  }
+
+  void crossEvaluationUsesTheChosenInflow() {
+    ExplorePanel panel(shortStudySource());
+    QVERIFY(!panel.crossEvaluateButton()->isEnabled());  // no run yet
+    QVERIFY(!panel.crossEvaluate());
+    panel.setRunBest(1, shortStudy(4, 1).baseline(), shortStudy(4, 1));
+    panel.inflowBox()->setCurrentText(QStringLiteral("uniform"));
+    QSignalSpy finished(panel.evaluator(), &DesignEvaluator::finished);
+    QVERIFY(panel.crossEvaluateButton()->isEnabled());
+    panel.crossEvaluateButton()->click();
+    QVERIFY(finished.wait(kEvaluationTimeoutMs));
+    const Comparison& c = panel.model()->comparison();
+    QVERIFY2(c.model.startsWith(QStringLiteral("uniform inflow")), qPrintable(c.model));
+    QCOMPARE(c.columns.size(), std::size_t{2});
+    QCOMPARE(c.columns[1].reduction_percent[2], 0.0);  // the baseline design, same model
+  }
+
+  void problemsAreMessages() {
+    ExplorePanel refusing([](QString* error) {
+      if (error)  // may be null
+        *error = QStringLiteral("GJ: the lower bound exceeds the upper bound");
+      return std::optional<rotorstudio::study::StudySpec>();
+    });
+    QVERIFY(!refusing.evaluate());
+    QVERIFY(refusing.message().contains(QStringLiteral("Settings refused: GJ")));
+
+    ExplorePanel panel(shortStudySource());
+    auto bad = shortStudy(4, 1);
+    bad.ga.population = 1;  // the engine refuses the study
+    panel.setRunBest(2, bad.baseline(), bad);
+    QSignalSpy failed(panel.evaluator(), &DesignEvaluator::failed);
+    QVERIFY(panel.crossEvaluate());
+    QVERIFY(failed.wait(kEvaluationTimeoutMs));
+    QVERIFY2(panel.message().startsWith(QStringLiteral("The evaluation failed")),
+             qPrintable(panel.message()));
+    QVERIFY(panel.evaluateButton()->isEnabled());
+  }
+
+  void aCancelSkipsTheRest() {
+    ExplorePanel panel(shortStudySource());
+    QSignalSpy cancelled(panel.evaluator(), &DesignEvaluator::cancelled);
+    QVERIFY(panel.evaluate());
+    panel.cancelButton()->click();
+    QVERIFY(cancelled.wait(kEvaluationTimeoutMs));
+    QCOMPARE(panel.message(), QStringLiteral("Cancelled."));
+    QCOMPARE(panel.model()->columnCount(), 0);
+  }
+};
+
+QTEST_MAIN(TestExplorePanel)
+#include "test_explore_panel.moc"

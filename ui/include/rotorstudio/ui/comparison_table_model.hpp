@@ -1,0 +1,36 @@
+#pragma once
+// ComparisonTableModel: a Comparison (design_comparison.hpp) as a read-only table: one column
+// per compared design (the baseline first), one row per 4/rev hub load (its normalised amplitude
+// and, for the other designs, its change against the baseline in percent), then the study's
+// objective and whether the design trimmed. A design that did not trim shows no loads, and its
+// failure as the tooltip. setComparison replaces everything (a model reset).
+#include <QAbstractTableModel>
+
+#include "rotorstudio/ui/design_comparison.hpp"
+
+namespace rotorstudio::ui {
+
+class ComparisonTableModel : public QAbstractTableModel {
+  Q_OBJECT
+
+ public:
+  static constexpr int kObjectiveRow = 6, kTrimRow = 7;
+
+  using QAbstractTableModel::QAbstractTableModel;
+
+  void setComparison(const Comparison& comparison);
+  const Comparison& comparison() const { return comparison_; }
+
+  int rowCount(const QModelIndex& parent = {}) const override;
+  int columnCount(const QModelIndex& parent = {}) const override;
+  QVariant data(const QModelIndex& index, int role = Qt::DisplayRole) const override;
+  QVariant headerData(int section, Qt::Orientation orientation,
+                      int role = Qt::DisplayRole) const override;
+
+ private:
+  QString text(const ComparisonColumn& column, int row, bool reference) const;
+
+  Comparison comparison_;
+};
+
+}  // namespace rotorstudio::ui

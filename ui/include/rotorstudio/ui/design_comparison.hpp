@@ -1,0 +1,43 @@
+#pragma once
+// Designs compared side by side (the Explore tab): the baseline of a study and other designs,
+// each evaluated with the study's model (rotor, inflow, aerodynamics), with their 4/rev loads,
+// the reductions against the baseline and the study's objective. compareDesigns is a plain
+// function, run off the GUI thread by DesignEvaluator.
+#include <QString>
+
+#include <array>
+#include <optional>
+#include <stop_token>
+#include <vector>
+
+#include "rotorstudio/study/design_result.hpp"
+#include "rotorstudio/study/study_spec.hpp"
+
+namespace rotorstudio::ui {
+
+struct NamedDesign {
+  QString label;
+  model::DesignVector design;
+};
+
+struct ComparisonColumn {
+  QString label;
+  study::DesignResult result;
+  std::array<double, 6> reduction_percent{};  // against the baseline column (0 for itself)
+  double objective = 0.0;                     // the study's; +infinity when not trimmed
+};
+
+struct Comparison {
+  QString model;                          // "linear inflow, quasi_steady" (what was evaluated)
+  std::vector<ComparisonColumn> columns;  // the baseline first, then the designs in order
+};
+
+// Evaluates the study's baseline, then each design (warm-started from the baseline). Returns
+// nullopt when `stop` is requested (checked between evaluations). Throws what the engine
+// throws: InputError for a study or design it refuses, std::runtime_error when the baseline
+// does not trim (no reference then).
+std::optional<Comparison> compareDesigns(const study::StudySpec& study,
+                                         const std::vector<NamedDesign>& designs,
+                                         std::stop_token stop);
+
+}  // namespace rotorstudio::ui

@@ -1,0 +1,89 @@
+#pragma once
+// ExplorePanel: the Explore tab. A design set by hand (four spin boxes, EIy, EIz, GJ, mass in
+// model units; "Baseline" and "Run's best" fill them) is evaluated in the background
+// (DesignEvaluator) with the settings and rotor a Run would use and the inflow chosen here, side
+// by side with the baseline and the best design of the run shown in the window (six 4/rev
+// loads, objective, trim: ComparisonTableModel and ComparisonPlot). "Cross-evaluate" is the paper's
+// check of a result with another inflow model in one action: the run's best design and the baseline
+// of the run's own study, both with the inflow chosen here. Errors (settings refused, a baseline
+// that does not trim) are shown in the panel; Cancel skips the evaluations not yet started.
+#include <QString>
+#include <QWidget>
+
+#include <array>
+#include <functional>
+#include <optional>
+
+#include "rotorstudio/study/study_spec.hpp"
+#include "rotorstudio/ui/design_comparison.hpp"
+
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QPushButton;
+
+namespace rotorstudio::ui {
+
+class ComparisonPlot;
+class ComparisonTableModel;
+class DesignEvaluator;
+
+class ExplorePanel : public QWidget {
+  Q_OBJECT
+
+ public:
+  // The study a Run would start now, or nullopt with the reason in `error` (which may be null).
+  using StudySource = std::function<std::optional<study::StudySpec>(QString* error)>;
+
+  explicit ExplorePanel(StudySource current_study, QWidget* parent = nullptr);
+
+  // The best design of the run the window shows, with the study it ran (run_id 0: a run kept in
+  // memory); clearRunBest: none.
+  void setRunBest(long long run_id, const model::DesignVector& best, const study::StudySpec& run);
+  void clearRunBest();
+  void setHandDesign(const model::DesignVector& x);
+  model::DesignVector handDesign() const;
+
+  // Start a comparison; return false, with the reason shown, when it cannot start.
+  bool evaluate();
+  bool crossEvaluate();
+  void cancel();
+
+  QString message() const;
+  QComboBox* inflowBox() const { return inflow_; }
+  QDoubleSpinBox* handBox(std::size_t k) const { return hand_.at(k); }
+  QPushButton* evaluateButton() const { return evaluate_; }
+  QPushButton* crossEvaluateButton() const { return cross_; }
+  QPushButton* cancelButton() const { return cancel_; }
+  DesignEvaluator* evaluator() const { return evaluator_; }
+  ComparisonTableModel* model() const { return model_; }
+  ComparisonPlot* plot() const { return plot_; }
+
+ private:
+  struct RunBest {
+    QString label;  // "best of run N"
+    model::DesignVector design;
+    study::StudySpec study;
+  };
+  bool startComparison(study::StudySpec study, std::vector<NamedDesign> designs,
+                       const QString& what);
+  model::InflowKind chosenInflow() const;
+  void showMessage(const QString& text, bool error);
+  void updateButtons();
+
+  StudySource current_study_;
+  std::optional<RunBest> run_best_;
+  std::array<QDoubleSpinBox*, 4> hand_{};
+  QComboBox* inflow_ = nullptr;
+  QPushButton* baseline_ = nullptr;
+  QPushButton* take_best_ = nullptr;
+  QPushButton* evaluate_ = nullptr;
+  QPushButton* cross_ = nullptr;
+  QPushButton* cancel_ = nullptr;
+  QLabel* message_ = nullptr;
+  DesignEvaluator* evaluator_ = nullptr;
+  ComparisonTableModel* model_ = nullptr;
+  ComparisonPlot* plot_ = nullptr;
+};
+
+}  // namespace rotorstudio::ui

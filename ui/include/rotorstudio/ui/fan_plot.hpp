@@ -1,0 +1,74 @@
+#pragma once
+// FanPlot: the fan diagram of one design: the natural frequencies of the rotating blade's modes
+// (per nominal rev, structure::fanSweep) against the rotor speed over its nominal value, from
+// 0.2 to 1.2, one curve per mode coloured by its kind at the nominal speed (flap, lag, torsion,
+// axial), with the 1/rev to 6/rev excitation lines. The frequency axis ends at 8/rev; higher
+// modes are in the CSV.
+//
+// The sweep runs off the GUI thread (QtConcurrent, watched by a QFutureWatcher): showDesign
+// returns at once, and the curves change when the sweep ends (computed()). A request made while
+// a sweep runs waits, replacing any older waiting request, so a burst of edits costs at most one
+// sweep more. An error (a design the blade model refuses, an eigenproblem that fails) is shown in
+// the plot's footer instead of the curves.
+#include <QFutureWatcher>
+#include <QString>
+
+#include <optional>
+#include <vector>
+
+#include "rotorstudio/model/design_vector.hpp"
+#include "rotorstudio/structure/modes.hpp"
+#include "rotorstudio/ui/live_plot.hpp"
+
+class QwtPlotCurve;
+
+namespace rotorstudio::ui {
+
+class FanPlot : public LivePlot {
+  Q_OBJECT
+
+ public:
+  static constexpr double kFrom = 0.2, kTo = 1.2, kStep = 0.05;
+
+  explicit FanPlot(QWidget* parent = nullptr);
+  // Waits for a sweep in flight (it holds copies only, but its result has nowhere to go).
+  ~FanPlot() override;
+
+  // The fan diagram of `rotor` with its blade scaled to `design`, titled with `label`.
+  void showDesign(const model::RotorSpec& rotor, const model::DesignVector& design,
+                  const QString& label);
+  bool isComputing() const { return watcher_->isRunning() || pending_.has_value(); }
+
+  const std::vector<structure::FanPoint>& points() const { return points_; }
+  const QString& error() const { return error_; }
+  std::size_t modeCurveCount() const { return mode_curves_.size(); }
+
+  QString csv() const override;
+
+ signals:
+  void computed();
+
+ private:
+  struct Request {
+    model::RotorSpec rotor;
+    model::DesignVector design;
+    QString label;
+  };
+  struct Result {
+    std::vector<structure::FanPoint> points;
+    QString error;
+  };
+  static Result sweep(const Request& request);
+  void start(Request request);
+  void onFinished();
+  void updateCurves();
+
+  QFutureWatcher<Result>* watcher_ = nullptr;
+  std::optional<Request> pending_;
+  QString running_label_;
+  std::vector<structure::FanPoint> points_;
+  QString error_;
+  std::vector<QwtPlotCurve*> mode_curves_;
+};
+
+}  // namespace rotorstudio::ui
