@@ -3,6 +3,15 @@ file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(rotorstudio-cli ${CLI_SOURCES})
 target_link_libraries(rotorstudio-cli PRIVATE rotorstudio_engine rotorstudio_database rotorstudio_resources
   CLI11::CLI11 nlohmann_json::nlohmann_json rotorstudio_warnings)
+# With Qt, `reproduce` renders its figures as PNG (report/); without, it writes their data only.
+if(ROTORSTUDIO_GUI)
+  target_link_libraries(rotorstudio-cli PRIVATE rotorstudio_report)
+  target_compile_definitions(rotorstudio-cli PRIVATE ROTORSTUDIO_HAS_PLOTS=1)
+else()
+  # The chart data header (report/include/rotorstudio/report/charts.hpp) needs no Qt.
+  target_include_directories(rotorstudio-cli PRIVATE ${PROJECT_SOURCE_DIR}/report/include)
+  target_compile_definitions(rotorstudio-cli PRIVATE ROTORSTUDIO_HAS_PLOTS=0)
+endif()
 
 if(ROTORSTUDIO_GUI)
   file(GLOB GUI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.cpp)

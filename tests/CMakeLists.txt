@@ -24,7 +24,12 @@ rotorstudio_gtest(validation validation 300 rotorstudio_engine)
 rotorstudio_gtest(slow slow 600 rotorstudio_engine rotorstudio_database SQLite::SQLite3)
 rotorstudio_gtest(database database 120 rotorstudio_database SQLite::SQLite3)
 rotorstudio_gtest(cli cli 120 rotorstudio_engine nlohmann_json::nlohmann_json)
-foreach(cli_user IN ITEMS test_cli test_slow)
+# `reproduce --quick` end to end (minutes): run by ./dev test, left out of the sanitizer pass.
+rotorstudio_gtest(reproduce reproduce 1200 nlohmann_json::nlohmann_json)
+target_sources(test_reproduce PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli.cpp)
+target_compile_definitions(test_reproduce PRIVATE
+  ROTORSTUDIO_EXPECT_PNG=$<IF:$<BOOL:${ROTORSTUDIO_GUI}>,1,0>)
+foreach(cli_user IN ITEMS test_cli test_slow test_reproduce)
   if(TARGET ${cli_user})
     add_dependencies(${cli_user} rotorstudio-cli)
     target_compile_definitions(${cli_user} PRIVATE ROTORSTUDIO_CLI="$<TARGET_FILE:rotorstudio-cli>")
@@ -42,4 +47,13 @@ if(ROTORSTUDIO_GUI)
     set_tests_properties(ui.${name} PROPERTIES LABELS ui TIMEOUT 120
       ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
   endforeach()
+endif()
+
+# Report figures (rotorstudio_report): PNG charts rendered offscreen.
+if(ROTORSTUDIO_GUI)
+  add_executable(test_report ${CMAKE_CURRENT_SOURCE_DIR}/report/test_report_plots.cpp)
+  target_link_libraries(test_report PRIVATE rotorstudio_report Qt6::Widgets
+    GTest::gtest GTest::gtest_main rotorstudio_warnings)
+  gtest_discover_tests(test_report TEST_PREFIX "report." DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS report TIMEOUT 120 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 endif()

@@ -8,6 +8,7 @@ void register_commands(CLI::App& app, CommandRunner& runner) {
   addOptimizeCommand(app, runner);
   addReportCommand(app, runner);
   addCrossEvaluateCommand(app, runner);
+  addReproduceCommand(app, runner);
 }
 
 }  // namespace rotorstudio::cli

@@ -26,5 +26,6 @@ void addEvaluateCommand(CLI::App& app, CommandRunner& runner);
 void addOptimizeCommand(CLI::App& app, CommandRunner& runner);
 void addReportCommand(CLI::App& app, CommandRunner& runner);
 void addCrossEvaluateCommand(CLI::App& app, CommandRunner& runner);
+void addReproduceCommand(CLI::App& app, CommandRunner& runner);
 
 }  // namespace rotorstudio::cli

@@ -62,7 +62,7 @@ int runEvaluate(const EvaluateOptions& o) {
   numerics::ThreadPool pool(static_cast<std::size_t>(o.threads));
   aeroelastic::EvaluationOptions settings;
   settings.max_trim_iterations = o.max_trim_iterations;
-  settings.pool = &pool;
+  settings.pool = o.threads > 1 ? &pool : nullptr;  // one thread: the library default, exactly
   const aeroelastic::Evaluation e = aeroelastic::evaluateRotor(rotor, settings);
   double minmax = 1.0;
   if (!o.rotor.design.empty() && e.converged) {

@@ -151,6 +151,9 @@ class Evaluator {
     return out;
   }
 
+  // Why the evaluation failed so far (empty while nothing failed).
+  const std::string& failure() const { return failure_; }
+
  private:
   // Newton on the trim equations from (x, current) with the Broyden-updated Jacobian to
   // max |residual| < tolerance; sets out.converged, adds to out.trim_iterations and leaves
@@ -554,7 +557,18 @@ class Evaluator {
 Evaluation evaluateRotor(const model::RotorSpec& rotor, const EvaluationOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   Evaluator evaluator(rotor, options);
-  Evaluation out = evaluator.run();
+  Evaluation out;
+  try {
+    out = evaluator.run();
+  } catch (const InputError&) {
+    throw;  // settings the evaluation cannot honour: the caller's error
+  } catch (const std::runtime_error& e) {
+    // A numerical failure deep inside (a non-finite state the iterations ran into): the design
+    // did not converge, it is not an error of the program (the contract in the header).
+    out = Evaluation{};
+    out.failure = evaluator.failure().empty() ? std::string("numerical failure: ") + e.what()
+                                              : evaluator.failure() + " (then " + e.what() + ")";
+  }
   out.wall_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return out;

@@ -1,0 +1,236 @@
+#include "reproduction.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <optional>
+#include <stdexcept>
+
+#include "rotorstudio/aeroelastic/rotor_evaluation.hpp"
+#include "rotorstudio/database/session_run.hpp"
+#include "rotorstudio/input_error.hpp"
+#include "rotorstudio/optim/objectives.hpp"
+#include "rotorstudio/resources.hpp"
+#include "rotorstudio/study/study_file.hpp"
+#include "rotorstudio/study/study_runner.hpp"
+
+namespace rotorstudio::cli {
+
+namespace {
+
+constexpr int kQuickPopulation = 8;
+constexpr int kQuickGenerations = 2;
+
+std::string inflowName(model::InflowKind kind) {
+  switch (kind) {
+    case model::InflowKind::Uniform:
+      return "uniform";
+    case model::InflowKind::Linear:
+      return "linear";
+    case model::InflowKind::FreeWake:
+      return "free_wake";
+  }
+  return "unknown";
+}
+
+std::string inflowLabel(model::InflowKind kind) {
+  return kind == model::InflowKind::FreeWake ? "free wake" : inflowName(kind);
+}
+
+const char* caseNumeral(int case_number) {
+  static const char* numerals[] = {"0", "I", "II", "III"};
+  return case_number >= 1 && case_number <= 3 ? numerals[case_number] : "?";
+}
+
+study::StudySpec caseStudy(int case_number, std::uint64_t seed, const ReproductionSettings& s) {
+  study::StudySpec spec = study::presetStudy(case_number, resources::find);
+  spec.ga.seed = seed;
+  if (s.quick) {
+    spec.ga.population = kQuickPopulation;
+    spec.ga.generations = kQuickGenerations;
+  }
+  spec.threads = s.threads;
+  study::validateStudy(spec, "reproduce");
+  return spec;
+}
+
+// The study as it decides results: threads do not.
+std::string resultDefiningText(study::StudySpec spec) {
+  spec.threads = 1;
+  return study::writeStudy(spec);
+}
+
+// A run of the session with this study, if any (the last one).
+std::optional<database::RunRecord> findRun(database::Session& session,
+                                           const study::StudySpec& spec) {
+  const std::string wanted = resultDefiningText(spec);
+  std::optional<database::RunRecord> found;
+  for (const database::RunRecord& run : session.runs()) {
+    if (resultDefiningText(session.runStudy(run.id)) == wanted)
+      found = run;
+  }
+  return found;
+}
+
+CaseRun summarize(int case_number, const study::StudySpec& spec,
+                  const database::RunOutcome& outcome, bool primary, bool reused) {
+  const study::StudyResult& r = outcome.result;
+  CaseRun c;
+  c.case_number = case_number;
+  c.seed = spec.ga.seed;
+  c.primary = primary;
+  c.run_id = outcome.run_id;
+  c.reused = reused;
+  c.status = optim::toString(r.ga.status);
+  c.objective = study::kObjectiveNames[static_cast<std::size_t>(spec.objective.kind)];
+  c.inflow = inflowName(spec.rotor.analysis.inflow);
+  c.population = spec.ga.population;
+  c.generations = r.history.empty() ? 0 : r.history.back().generation;
+  c.evaluations = r.ga.evaluations;
+  c.computed = r.computed;
+  for (const study::StudyProgress& p : r.history)
+    c.failed += p.failed;
+  c.wall_s = r.wall_s;
+  c.baseline_design = r.baseline.design;
+  c.best_design = r.best.design;
+  c.baseline_objective = r.baseline_objective;
+  c.best_objective = r.best_objective;
+  c.baseline_normalized = r.baseline.normalized;
+  c.best_normalized = r.best.normalized;
+  c.reduction = r.reduction_percent;
+  return c;
+}
+
+CaseRun runCase(database::Session& session, int case_number, std::uint64_t seed, bool primary,
+                const ReproductionSettings& s, const ReproductionLog& log) {
+  const study::StudySpec spec = caseStudy(case_number, seed, s);
+  char line[200];
+  std::snprintf(line, sizeof line, "case %s, seed %llu: population %d, %d generations",
+                caseNumeral(case_number), static_cast<unsigned long long>(seed), spec.ga.population,
+                spec.ga.generations);
+  const std::optional<database::RunRecord> existing = findRun(session, spec);
+  const auto progress = [&](const study::StudyProgress& p) {
+    char g[160];
+    std::snprintf(g, sizeof g, "  generation %d: best %.5f, %zu evaluations (%zu computed), %.0f s",
+                  p.generation, p.best_objective, p.evaluations, p.computed, p.wall_s);
+    log(g);
+  };
+  if (existing) {
+    log(std::string(line) + ": run " + std::to_string(existing->id) + " of the session (" +
+        existing->status + "), replayed from its evaluations");
+    const database::RunOutcome outcome =
+        database::resumeRun(session, existing->id, std::nullopt, s.threads, progress);
+    return summarize(case_number, spec, outcome, primary,
+                     existing->status == "completed" && outcome.result.computed == 0);
+  }
+  log(std::string(line) + ": a new run");
+  return summarize(case_number, spec, database::startRun(session, spec, progress), primary, false);
+}
+
+ResponseCurves curves(const std::string& label, model::InflowKind inflow, bool optimum,
+                      const aeroelastic::Evaluation& e) {
+  ResponseCurves c;
+  c.label = label;
+  c.inflow = inflowName(inflow);
+  c.optimum = optimum;
+  c.psi = e.psi;
+  c.tip_flap = e.tip_flap;
+  c.tip_lag = e.tip_lag;
+  c.tip_torsion = e.tip_torsion;
+  c.hub_loads = e.hub_loads;
+  return c;
+}
+
+// The best design of `from` evaluated with `inflow`, stored in the session like
+// `cross-evaluate` stores it; its responses are added to `out`.
+// `spec` is the case's study as caseStudy() makes it (not the session's copy: its JSON round
+// trip moves angles given in degrees by an ulp, and the numbers must be evaluate's exactly).
+CrossEvaluation crossEvaluate(database::Session& session, const CaseRun& from,
+                              study::StudySpec spec, model::InflowKind inflow, Reproduction& out) {
+  spec.rotor.analysis.inflow = inflow;
+  study::StudyRunner runner(spec);
+  const study::DesignResult& baseline = runner.baseline();
+  // Cold, as `evaluate` computes it (a warm start from the baseline would move the free-wake
+  // coupling's result within its tolerance), so the reported numbers are evaluate's exactly.
+  const aeroelastic::Evaluation e =
+      aeroelastic::evaluateRotor(model::applyDesign(spec.rotor, from.best_design, "reproduce"));
+  const study::DesignResult result = study::toDesignResult(from.best_design, e);
+  session.storeEvaluation(runner.modelKey(), result);
+  session.storeResponse(from.run_id, "cross-evaluate " + inflowName(inflow), runner.modelKey(),
+                        from.best_design, e);
+  CrossEvaluation c;
+  c.label =
+      std::string("case ") + caseNumeral(from.case_number) + " optimum, " + inflowLabel(inflow);
+  c.from_case = from.case_number;
+  c.inflow = inflowName(inflow);
+  c.design = from.best_design;
+  c.converged = result.converged;
+  c.failure = result.failure;
+  c.baseline_normalized = baseline.normalized;
+  if (result.converged) {
+    c.normalized = result.normalized;
+    c.reduction = study::reductionPercent(result.normalized, baseline.normalized);
+    c.minmax = optim::minMaxObjective(result.normalized, baseline.normalized);
+    out.responses.push_back(curves(c.label, inflow, true, e));
+  }
+  return c;
+}
+
+// The baseline and optimum responses of a case with its own inflow.
+void caseResponses(const CaseRun& run, const study::StudySpec& spec, Reproduction& out) {
+  study::StudyRunner runner(spec);
+  const model::InflowKind inflow = spec.rotor.analysis.inflow;
+  out.responses.push_back(
+      curves("baseline, " + inflowLabel(inflow), inflow, false, runner.baselineEvaluation()));
+  const aeroelastic::Evaluation best = runner.evaluateInDetail(run.best_design);
+  if (best.converged) {
+    out.responses.push_back(curves(
+        std::string("case ") + caseNumeral(run.case_number) + " optimum, " + inflowLabel(inflow),
+        inflow, true, best));
+  }
+}
+
+}  // namespace
+
+const CaseRun& Reproduction::primary(int case_number) const {
+  for (const CaseRun& r : runs) {
+    if (r.case_number == case_number && r.primary)
+      return r;
+  }
+  throw std::out_of_range("no primary run of case " + std::to_string(case_number));
+}
+
+Reproduction reproduce(const ReproductionSettings& s, const ReproductionLog& log) {
+  if (s.seeds < 1 || s.seeds > 20)
+    throw InputError("--seeds", "", "must be between 1 and 20");
+  if (s.threads < 1 || s.threads > 256)
+    throw InputError("--threads", "", "must be between 1 and 256");
+  const auto start = std::chrono::steady_clock::now();
+  Reproduction out;
+  out.db = s.db;
+  out.quick = s.quick;
+  const int seeds = s.quick ? 1 : s.seeds;
+  auto session = std::filesystem::exists(s.db)
+                     ? database::Session::open(s.db)
+                     : database::Session::create(s.db, caseStudy(1, 1, s));
+  if (session.readOnly())
+    throw InputError(s.db.string(), "(file)", "is read-only: the reproduction cannot be stored");
+  for (int case_number = 1; case_number <= 3; ++case_number) {
+    const std::uint64_t seed0 = study::presetStudy(case_number, resources::find).ga.seed;
+    for (int k = 0; k < seeds; ++k) {
+      out.runs.push_back(
+          runCase(session, case_number, seed0 + static_cast<std::uint64_t>(k), k == 0, s, log));
+    }
+  }
+  log("cross-evaluations and responses");
+  const CaseRun &two = out.primary(2), &three = out.primary(3);
+  const study::StudySpec two_spec = caseStudy(2, two.seed, s),
+                         three_spec = caseStudy(3, three.seed, s);
+  caseResponses(two, two_spec, out);
+  caseResponses(three, three_spec, out);
+  out.cross.push_back(crossEvaluate(session, two, two_spec, model::InflowKind::FreeWake, out));
+  out.cross.push_back(crossEvaluate(session, three, three_spec, model::InflowKind::Linear, out));
+  out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+}  // namespace rotorstudio::cli

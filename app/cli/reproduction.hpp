@@ -1,0 +1,91 @@
+#pragma once
+// The paper's reproduction (issue 10, `rotorstudio-cli reproduce`): the three cases of
+// resources/studies/ with several seeds each, run into one session database, the two
+// cross-evaluations of the paper (the case-II optimum with the free wake, Fig. 3; the case-III
+// optimum with linear inflow, Fig. 5) and the azimuthal responses of the baseline and the optima
+// with both inflow models (Fig. 7-12).
+//
+// Runs already in the session are reused: a completed run of the same study (the preset with its
+// seed, population and generations; threads do not matter) is replayed from the session's
+// evaluation cache without computing, an interrupted one is resumed. So a reproduction can be
+// stopped and continued, and the report regenerated from a finished session in seconds.
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "rotorstudio/loads/load_vector.hpp"
+#include "rotorstudio/model/design_vector.hpp"
+
+namespace rotorstudio::cli {
+
+struct ReproductionSettings {
+  std::filesystem::path db;  // the session (created if missing)
+  bool quick = false;        // population 8, 2 generations, one seed per case
+  int seeds = 3;             // the study's own seed and the next seeds - 1
+  int threads = 2;           // evaluations in parallel (results do not depend on it)
+};
+
+// One GA run of one case.
+struct CaseRun {
+  int case_number = 0;
+  std::uint64_t seed = 0;
+  bool primary = false;  // the study's own seed: the run the figures show
+  long long run_id = 0;
+  bool reused = false;  // served from the session's cache (nothing computed)
+  std::string status;
+  std::string objective;  // euclidean | minmax
+  std::string inflow;     // linear | free_wake
+  int population = 0, generations = 0;
+  std::size_t evaluations = 0, computed = 0;
+  int failed = 0;  // failed evaluations over the run (designs that did not trim)
+  double wall_s = 0.0;
+  model::DesignVector baseline_design, best_design;
+  double baseline_objective = 0.0, best_objective = 0.0;
+  loads::LoadVector baseline_normalized{}, best_normalized{};
+  std::array<double, 6> reduction{};  // percent, positive = lower than the baseline
+};
+
+// A design of one case evaluated with another inflow model, against the baseline with that model.
+struct CrossEvaluation {
+  std::string label;  // e.g. "case II optimum, free wake"
+  int from_case = 0;
+  std::string inflow;
+  model::DesignVector design;
+  bool converged = false;
+  std::string failure;
+  loads::LoadVector normalized{}, baseline_normalized{};
+  std::array<double, 6> reduction{};
+  double minmax = 0.0;  // max_i f_i / f_i,baseline
+};
+
+// Azimuthal responses of one design with one model.
+struct ResponseCurves {
+  std::string label;   // e.g. "baseline, linear"
+  std::string inflow;  // linear | free_wake
+  bool optimum = false;
+  std::vector<double> psi;                             // rad
+  std::vector<double> tip_flap, tip_lag, tip_torsion;  // w/R, v/R, rad
+  std::vector<loads::LoadVector> hub_loads;            // fixed frame, model units
+};
+
+struct Reproduction {
+  std::filesystem::path db;
+  bool quick = false;
+  std::vector<CaseRun> runs;
+  std::vector<CrossEvaluation> cross;
+  std::vector<ResponseCurves> responses;
+  double wall_s = 0.0;
+
+  const CaseRun& primary(int case_number) const;  // std::out_of_range if absent
+};
+
+// Progress lines for the user (stderr in the CLI).
+using ReproductionLog = std::function<void(const std::string& line)>;
+
+// Runs (or reuses) everything; throws InputError / DatabaseError for bad settings or files.
+Reproduction reproduce(const ReproductionSettings& settings, const ReproductionLog& log);
+
+}  // namespace rotorstudio::cli
