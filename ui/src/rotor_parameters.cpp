@@ -89,6 +89,7 @@ std::vector<RotorParameter> makeParameters() {
   const QString airfoil = QObject::tr("Airfoil");
   const QString flight = QObject::tr("Flight condition and trim");
   const QString numerics = QObject::tr("Numerical model");
+  const QString wake = QObject::tr("Free wake (inflow \"free wake\")");
   // clang-format off
   return {
     integer("blades", "Blades", rotor, 1, 12, [](auto& r) -> auto& { return r.blades; }),
@@ -164,6 +165,21 @@ std::vector<RotorParameter> makeParameters() {
            [](auto& r) -> auto& { return r.analysis.tip_loss; }),
     real("analysis.structural_damping", "Structural damping ratio", numerics, 0.0, 0.999, 3,
          [](auto& r) -> auto& { return r.analysis.structural_damping; }),
+    real("analysis.free_wake.dpsi_deg", "Azimuth and age step (deg)", wake, 1.0, 30.0, 2,
+         [](auto& r) -> auto& { return r.analysis.free_wake.dpsi; }, kDeg),
+    real("analysis.free_wake.wake_turns", "Wake length (turns)", wake, positive(2), 20.0, 2,
+         [](auto& r) -> auto& { return r.analysis.free_wake.wake_turns; }),
+    real("analysis.free_wake.core_radius_chords", "Initial core radius (chords)", wake,
+         positive(3), 10.0, 3,
+         [](auto& r) -> auto& { return r.analysis.free_wake.core_radius_chords; }),
+    real("analysis.free_wake.core_growth_delta", "Core growth factor delta", wake, 0.0, kLarge, 1,
+         [](auto& r) -> auto& { return r.analysis.free_wake.core_growth_delta; }),
+    real("analysis.free_wake.relaxation", "Relaxation factor", wake, positive(2), 1.0, 2,
+         [](auto& r) -> auto& { return r.analysis.free_wake.relaxation; }),
+    real("analysis.free_wake.tolerance", "RMS tolerance (R)", wake, positive(5), 1.0, 5,
+         [](auto& r) -> auto& { return r.analysis.free_wake.tolerance; }),
+    integer("analysis.free_wake.max_iterations", "Relaxation iterations at most", wake, 1, 10000,
+            [](auto& r) -> auto& { return r.analysis.free_wake.max_iterations; }),
   };
   // clang-format on
 }
