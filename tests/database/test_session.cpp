@@ -306,3 +306,35 @@ TEST(Session, ReaderReadsWhileAWriterWrites) {
   EXPECT_GT(reads.load(), 0);
   EXPECT_EQ(Session::open(path, true).generations(1).size(), 40u);
 }
+
+// Save As: the copy (SQLite's backup API, from a read-only session) reopens with the same runs,
+// generations and study; an existing target is refused untouched, and a target in a folder that
+// does not exist gives a DatabaseError naming it and leaves no file.
+TEST(Session, BackupCopiesTheWholeSession) {
+  const auto path = writtenSession("backup-source.rotorstudy");
+  const auto copy = tempPath("backup-copy.rotorstudy");
+  {
+    auto source = Session::open(path, true);
+    source.backupTo(copy);
+  }
+  auto original = Session::open(path, true);
+  auto copied = Session::open(copy, true);
+  ASSERT_EQ(copied.runs().size(), original.runs().size());
+  EXPECT_EQ(copied.runs()[0].best_objective, original.runs()[0].best_objective);
+  EXPECT_EQ(copied.generations(1).size(), 2u);
+  EXPECT_EQ(study::writeStudy(copied.study()), study::writeStudy(original.study()));
+  EXPECT_EQ(copied.responses(1).size(), 1u);
+
+  const std::string before = bytesOf(copy);
+  EXPECT_THROW(original.backupTo(copy), DatabaseError);
+  EXPECT_TRUE(bytesOf(copy) == before);
+
+  const fs::path broken = fs::temp_directory_path() / "rotorstudio-no-such-folder" / "x.rotorstudy";
+  try {
+    original.backupTo(broken);
+    ADD_FAILURE() << broken << " was written";
+  } catch (const DatabaseError& e) {
+    EXPECT_NE(std::string(e.what()).find(broken.string()), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(broken));
+}

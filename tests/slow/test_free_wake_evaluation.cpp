@@ -80,3 +80,21 @@ TEST(FreeWakeEvaluation, TwoThreadsGiveTheSameEvaluation) {
   EXPECT_EQ(one.vibratory.normalized, two.vibratory.normalized);
   EXPECT_EQ(one.wake.couplings, two.wake.couplings);
 }
+
+TEST(FreeWakeEvaluation, ADivergingResponseIsAFailedEvaluationNotAnException) {
+  // A light blade (mass 0.84) that a quick case-III run met: the periodic response diverges to a
+  // non-finite state, which used to escape as an exception and end the whole GA run.
+  auto rotor = model::applyDesign(test::baselineRotor(),
+                                  model::DesignVector{0.011008056437617026, 0.03387540914675054,
+                                                      0.005954767708760834, 0.8440694623454227},
+                                  "test");
+  rotor.analysis.inflow = model::InflowKind::FreeWake;
+  aeroelastic::Evaluation e;
+  ASSERT_NO_THROW(e = aeroelastic::evaluateRotor(rotor));
+  // Today it fails ("periodic response: non-finite residual ..."); a better solver may trim it.
+  if (!e.converged) {
+    EXPECT_NE(e.failure.find("periodic response"), std::string::npos) << e.failure;
+  }
+  for (const double f : e.vibratory.normalized)
+    EXPECT_FALSE(std::isnan(f));
+}
