@@ -2,6 +2,7 @@
 
 #include <sqlite3.h>
 #include <unistd.h>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <ctime>
@@ -359,6 +360,22 @@ std::vector<GenerationRecord> Session::generations(long long run, bool with_popu
     }
   }
   return out;
+}
+
+std::optional<std::array<double, 6>> Session::bestReduction(long long run_id) {
+  const RunRecord record = run(run_id);
+  const std::vector<GenerationRecord> stored = generations(run_id);
+  if (stored.empty() || stored.back().best_normalized.size() != 6)
+    return std::nullopt;
+  study::EvaluationCache cache;
+  loadCache(cache);
+  const auto baseline = cache.find(record.model_key, runStudy(run_id).baseline());
+  if (!baseline || !baseline->converged)
+    return std::nullopt;
+  loads::LoadVector best{};
+  std::copy(stored.back().best_normalized.begin(), stored.back().best_normalized.end(),
+            best.begin());
+  return study::reductionPercent(best, baseline->normalized);
 }
 
 std::size_t Session::loadCache(study::EvaluationCache& cache) {

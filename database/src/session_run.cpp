@@ -18,6 +18,8 @@ RunOutcome record(Session& session, long long id, study::StudyRunner& runner,
   };
   session.storeResponse(id, "baseline", runner.modelKey(), runner.study().baseline(),
                         runner.baselineEvaluation());
+  // The baseline's loads too: a reopened run's reductions are measured against them.
+  session.storeEvaluation(runner.modelKey(), runner.baseline());
   std::optional<model::DesignVector> shown_best;
   const study::StudyObserver write = [&](const study::StudyProgress& p) {
     session.recordGeneration(id, p);

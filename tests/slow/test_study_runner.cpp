@@ -5,11 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
 #include <stop_token>
 
+#include "rotorstudio/database/session_run.hpp"
 #include "rotorstudio/study/study_file.hpp"
 #include "rotorstudio/study/study_runner.hpp"
 #include "support/test_rotors.hpp"
@@ -107,4 +109,25 @@ TEST(StudyRunner, ShortCaseTwoRunReducesEveryLoad) {
   std::printf("case II, population 10, 8 generations: min-max %.4f, design [%.5g %.5g %.5g %.4g]\n",
               r.best_objective, r.best.design.EIy, r.best.design.EIz, r.best.design.GJ,
               r.best.design.mass);
+}
+
+TEST(StudyRunner, AReopenedSessionGivesTheRunsReductions) {
+  // The session keeps the baseline's loads with the run, so a reopened run's reductions (the
+  // GUI's bars) are those the run reported.
+  const auto path = std::filesystem::temp_directory_path() / "rotorstudio_reductions.rotorstudy";
+  std::filesystem::remove(path);
+  long long id = 0;
+  study::StudyResult result;
+  {
+    auto session = database::Session::create(path, smallStudy(1));
+    database::RunOutcome outcome = database::startRun(session, smallStudy(1));
+    id = outcome.run_id;
+    result = std::move(outcome.result);
+  }
+  auto reopened = database::Session::open(path);
+  const auto reduction = reopened.bestReduction(id);
+  ASSERT_TRUE(reduction.has_value());
+  for (std::size_t i = 0; i < 6; ++i)
+    EXPECT_DOUBLE_EQ((*reduction)[i], result.reduction_percent[i]) << i;
+  std::filesystem::remove(path);
 }

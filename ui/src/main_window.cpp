@@ -581,13 +581,16 @@ void MainWindow::showStoredRun(qint64 run_id) {
     }
     tip_plot_->setResponses(baseline, best);
     hub_plot_->setResponses(baseline, best);
-    if (const auto seen = reductions_.find(run_id); seen != reductions_.end()) {
-      reduction_plot_->setReductions(seen->second);
+    const auto seen = reductions_.find(run_id);
+    const auto reduction =
+        seen != reductions_.end() ? std::optional(seen->second) : session_->bestReduction(run_id);
+    if (reduction) {
+      reduction_plot_->setReductions(*reduction);
       reduction_plot_->setFooter(QwtText());
     } else {
       reduction_plot_->clear();
-      // The session keeps the best design's normalised loads but not the baseline's.
-      reduction_plot_->setFooter(tr("(not kept in the session file)"));
+      // Sessions written before the baseline's loads were stored with the run.
+      reduction_plot_->setFooter(tr("(the baseline's loads are not in this session file)"));
     }
   } catch (const std::exception& e) {
     showMessage(tr("Could not read run %1: %2").arg(run_id).arg(QString::fromStdString(e.what())),

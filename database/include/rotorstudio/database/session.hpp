@@ -7,6 +7,7 @@
 // Values are stored exactly: designs, genes and load vectors as blobs of doubles, objectives as
 // REAL (an infinite objective, a failed design, as NULL), so a stored evaluation replays bit for
 // bit. Every failure throws DatabaseError naming the file.
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -90,6 +91,10 @@ class Session {
   study::StudySpec runStudy(long long id);
   std::vector<GenerationRecord> generations(long long run, bool with_population = false);
 
+  // The 4/rev reductions (percent) of the run's best design against its baseline, from the
+  // stored evaluations; empty when the session does not hold the baseline's loads (runs written
+  // before the baseline was stored) or the run has no generation yet.
+  std::optional<std::array<double, 6>> bestReduction(long long run);
   // Every stored evaluation into `cache`; returns how many.
   std::size_t loadCache(study::EvaluationCache& cache);
   void storeEvaluation(const std::string& model_key, const study::DesignResult& result);
