@@ -70,7 +70,7 @@ FanPlot::~FanPlot() {
 void FanPlot::showDesign(const model::RotorSpec& rotor, const model::DesignVector& design,
                          const QString& label) {
   Request request{rotor, design, label};
-  if (watcher_->isRunning())
+  if (busy_)
     pending_ = std::move(request);
   else
     start(std::move(request));
@@ -89,11 +89,13 @@ FanPlot::Result FanPlot::sweep(const Request& request) {
 }
 
 void FanPlot::start(Request request) {
+  busy_ = true;
   running_label_ = request.label;
   watcher_->setFuture(QtConcurrent::run([request = std::move(request)] { return sweep(request); }));
 }
 
 void FanPlot::onFinished() {
+  busy_ = false;
   const Result result = watcher_->result();
   points_ = result.points;
   error_ = result.error;

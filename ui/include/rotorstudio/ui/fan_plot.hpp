@@ -37,7 +37,7 @@ class FanPlot : public LivePlot {
   // The fan diagram of `rotor` with its blade scaled to `design`, titled with `label`.
   void showDesign(const model::RotorSpec& rotor, const model::DesignVector& design,
                   const QString& label);
-  bool isComputing() const { return watcher_->isRunning() || pending_.has_value(); }
+  bool isComputing() const { return busy_ || pending_.has_value(); }
 
   const std::vector<structure::FanPoint>& points() const { return points_; }
   const QString& error() const { return error_; }
@@ -65,6 +65,9 @@ class FanPlot : public LivePlot {
 
   QFutureWatcher<Result>* watcher_ = nullptr;
   std::optional<Request> pending_;
+  // From start() until its finished signal is handled (the future may have finished before
+  // that; a request arriving in between waits, so each result is shown once, in order).
+  bool busy_ = false;
   QString running_label_;
   std::vector<structure::FanPoint> points_;
   QString error_;
