@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 
@@ -114,13 +115,26 @@ CaseRun runCase(database::Session& session, int case_number, std::uint64_t seed,
                   p.generation, p.best_objective, p.evaluations, p.computed, p.wall_s);
     log(g);
   };
+  if (existing && existing->status == "completed") {
+    // Replayed in memory from the session's evaluations: the stored run is not rewritten, and
+    // its own computed count and wall time are reported.
+    log(std::string(line) + ": run " + std::to_string(existing->id) +
+        " of the session (completed), replayed from its evaluations");
+    auto cache = std::make_shared<study::EvaluationCache>();
+    session.loadCache(*cache);
+    study::StudyRunner runner(spec, cache);
+    database::RunOutcome outcome{existing->id, runner.run(progress)};
+    const bool replayed = outcome.result.computed == 0;
+    outcome.result.computed = static_cast<std::size_t>(existing->computed);
+    outcome.result.wall_s = existing->wall_s;
+    return summarize(case_number, spec, outcome, primary, replayed);
+  }
   if (existing) {
     log(std::string(line) + ": run " + std::to_string(existing->id) + " of the session (" +
-        existing->status + "), replayed from its evaluations");
-    const database::RunOutcome outcome =
-        database::resumeRun(session, existing->id, std::nullopt, s.threads, progress);
-    return summarize(case_number, spec, outcome, primary,
-                     existing->status == "completed" && outcome.result.computed == 0);
+        existing->status + "), resumed");
+    return summarize(case_number, spec,
+                     database::resumeRun(session, existing->id, std::nullopt, s.threads, progress),
+                     primary, false);
   }
   log(std::string(line) + ": a new run");
   return summarize(case_number, spec, database::startRun(session, spec, progress), primary, false);

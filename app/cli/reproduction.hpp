@@ -6,9 +6,10 @@
 // with both inflow models (Fig. 7-12).
 //
 // Runs already in the session are reused: a completed run of the same study (the preset with its
-// seed, population and generations; threads do not matter) is replayed from the session's
-// evaluation cache without computing, an interrupted one is resumed. So a reproduction can be
-// stopped and continued, and the report regenerated from a finished session in seconds.
+// seed, population and generations; threads do not matter) is replayed in memory from the
+// session's evaluation cache without computing or rewriting it, an interrupted one is resumed. So a
+// reproduction can be stopped and continued, and the report regenerated from a finished session in
+// seconds.
 #include <array>
 #include <cstdint>
 #include <filesystem>
@@ -34,7 +35,7 @@ struct CaseRun {
   std::uint64_t seed = 0;
   bool primary = false;  // the study's own seed: the run the figures show
   long long run_id = 0;
-  bool reused = false;  // served from the session's cache (nothing computed)
+  bool reused = false;  // replayed from the session's cache (nothing computed now)
   std::string status;
   std::string objective;  // euclidean | minmax
   std::string inflow;     // linear | free_wake

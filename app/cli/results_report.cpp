@@ -200,7 +200,7 @@ Conclusion gaIsEfficient(const Reproduction& r) {
                " generations, " + std::to_string(three.evaluations) + " candidates of which " +
                std::to_string(three.computed) + " were computed (the rest from the cache) and " +
                std::to_string(three.failed) + " did not trim; " + number(three.wall_s, 0) +
-               " s on this machine" + (three.reused ? " when first run" : "") +
+               " s on this machine when it was computed" +
                ". Whether that is efficient is a judgement, not a measurement: the verdict only "
                "says that the run improved on the baseline.";
   return c;
@@ -215,8 +215,7 @@ void runsTable(std::ostream& md, const Reproduction& r) {
        << run.inflow << " | " << run.population << " | " << run.generations << " | "
        << run.evaluations << " | " << run.computed << " | " << run.failed << " | "
        << number(run.baseline_objective, 5) << " | " << number(run.best_objective, 5) << " | "
-       << designText(run.best_design) << " | " << number(run.wall_s, 0)
-       << (run.reused ? " (replayed)" : "") << " |\n";
+       << designText(run.best_design) << " | " << number(run.wall_s, 0) << " |\n";
   }
 }
 
@@ -361,6 +360,12 @@ void writeResultsMarkdown(const Reproduction& r, const std::vector<Figure>& figu
      << " s (runs already in the session are replayed from it, not recomputed; the wall time "
         "of each run when it was computed is in the table). Session: `"
      << r.db.filename().string() << "`.\n\n";
+  const std::size_t seeds = runsOf(r, 1).size();
+  if (!r.quick && seeds < 3) {
+    md << "**" << seeds << " seed" << (seeds == 1 ? "" : "s")
+       << " per case only:** the spread over seeds is not shown, and no conclusion below is "
+          "checked against another seed. `rotorstudio-cli reproduce` (three seeds) adds it.\n\n";
+  }
   md << "## Runs\n\n";
   runsTable(md, r);
   md << "\nJ is the study's objective (Euclidean norm for case I, min-max load ratio for cases II "

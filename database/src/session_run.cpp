@@ -10,9 +10,17 @@ namespace rotorstudio::database {
 
 namespace {
 
-// Executes `runner` as run `id` of the session, recording as it goes.
+// What a run had computed, and for how long, before this process took it over.
+struct EarlierWork {
+  std::size_t computed = 0;
+  double wall_s = 0.0;
+};
+
+// Executes `runner` as run `id` of the session, recording as it goes. The stored computed count
+// and wall time add `earlier` to this process's (a resumed run keeps its history).
 RunOutcome record(Session& session, long long id, study::StudyRunner& runner,
-                  const study::StudyObserver& observe, std::stop_token stop) {
+                  const study::StudyObserver& observe, std::stop_token stop,
+                  EarlierWork earlier = {}) {
   const auto storeResponse = [&](const std::string& label, const model::DesignVector& x) {
     session.storeResponse(id, label, runner.modelKey(), x, runner.evaluateInDetail(x));
   };
@@ -22,7 +30,10 @@ RunOutcome record(Session& session, long long id, study::StudyRunner& runner,
   session.storeEvaluation(runner.modelKey(), runner.baseline());
   std::optional<model::DesignVector> shown_best;
   const study::StudyObserver write = [&](const study::StudyProgress& p) {
-    session.recordGeneration(id, p);
+    study::StudyProgress stored = p;
+    stored.computed += earlier.computed;
+    stored.wall_s += earlier.wall_s;
+    session.recordGeneration(id, stored);
     if (!shown_best || !(*shown_best == p.best.design)) {
       storeResponse("best of generation " + std::to_string(p.generation), p.best.design);
       shown_best = p.best.design;
@@ -31,6 +42,8 @@ RunOutcome record(Session& session, long long id, study::StudyRunner& runner,
       observe(p);
   };
   RunOutcome out{id, runner.run(write, std::move(stop))};
+  out.result.computed += earlier.computed;
+  out.result.wall_s += earlier.wall_s;
   session.finishRun(id, out.result);
   return out;
 }
@@ -61,7 +74,8 @@ RunOutcome resumeRun(Session& session, long long run_id, std::optional<int> gene
   auto cache = std::make_shared<study::EvaluationCache>();
   session.loadCache(*cache);
   study::StudyRunner runner(spec, cache);
-  if (runner.modelKey() != session.run(run_id).model_key)
+  const RunRecord before = session.run(run_id);
+  if (runner.modelKey() != before.model_key)
     throw DatabaseError(session.path().string() + ": run " + std::to_string(run_id) +
                         " was computed with another model or engine version; it cannot be "
                         "replayed exactly");
@@ -69,7 +83,8 @@ RunOutcome resumeRun(Session& session, long long run_id, std::optional<int> gene
       .bind(1, study::writeStudy(spec))
       .bind(2, run_id)
       .run();
-  return record(session, run_id, runner, observe, std::move(stop));
+  return record(session, run_id, runner, observe, std::move(stop),
+                {static_cast<std::size_t>(before.computed), before.wall_s});
 }
 
 }  // namespace rotorstudio::database

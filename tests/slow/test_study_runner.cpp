@@ -129,5 +129,10 @@ TEST(StudyRunner, AReopenedSessionGivesTheRunsReductions) {
   ASSERT_TRUE(reduction.has_value());
   for (std::size_t i = 0; i < 6; ++i)
     EXPECT_DOUBLE_EQ((*reduction)[i], result.reduction_percent[i]) << i;
+  // Replaying the finished run keeps its history: totals, not the replay's own zero and seconds.
+  database::resumeRun(reopened, id, std::nullopt, 1);
+  const database::RunRecord after = reopened.run(id);
+  EXPECT_EQ(after.computed, static_cast<long long>(result.computed));
+  EXPECT_GE(after.wall_s, result.wall_s);
   std::filesystem::remove(path);
 }

@@ -25,7 +25,9 @@ RunOutcome startRun(Session& session, const study::StudySpec& spec,
                     const study::StudyObserver& observe = {}, std::stop_token stop = {});
 
 // Continues run `run_id`; `generations` (if given, not below the stored setting) extends it and
-// `threads` changes how many evaluations run in parallel (results do not depend on it).
+// `threads` changes how many evaluations run in parallel (results do not depend on it). The
+// run's computed count and wall time are totals: what it had stored plus this continuation's
+// (the result returned says the same).
 RunOutcome resumeRun(Session& session, long long run_id, std::optional<int> generations,
                      std::optional<int> threads, const study::StudyObserver& observe = {},
                      std::stop_token stop = {});
