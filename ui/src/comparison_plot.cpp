@@ -35,6 +35,9 @@ ComparisonPlot::ComparisonPlot(QWidget* parent)
   chart_->setItemAttribute(QwtPlotItem::Legend, true);
   chart_->attach(this);
   insertLegend(new QwtLegend, QwtPlot::BottomLegend);
+  // Before the first comparison: a neutral scale (Qwt's empty default is 0-1000) and a hint.
+  setAxisScale(QwtAxis::YLeft, 0.0, 1.0);
+  setFooter(tr("Evaluate a design to compare it with the baseline and the run's best"));
 }
 
 void ComparisonPlot::setComparison(const Comparison& comparison) {
@@ -59,6 +62,7 @@ void ComparisonPlot::setComparison(const Comparison& comparison) {
   }
   chart_->setSamples(samples);
   setAxisAutoScale(QwtAxis::YLeft, true);
+  setFooter(QwtText());
   markDirty();
 }
 
