@@ -79,31 +79,39 @@ struct Hover {
   bool converged = false;
   inflow::TipVortexGeometry geometry;
   std::vector<double> lambda;  // per station, psi-averaged
+  std::vector<double> gamma;   // per station
 };
 
-inflow::FreeWakeConfig hoverConfig(double dpsi) {
+inflow::FreeWakeConfig hoverConfig(double dpsi, inflow::NearWake near_wake) {
   inflow::FreeWakeConfig c;
   c.settings.dpsi = dpsi;
   c.settings.wake_turns = 2.0;  // hover: two free turns and a two-turn rigid far wake
   c.far_wake_turns = 2.0;
   c.settings.max_iterations = 60;
+  c.near_wake = near_wake;
   return c;
 }
 
-Hover trimHover(double dpsi) {
+Hover trimHover(double dpsi, inflow::NearWake near_wake) {
   const Span span = gaussStations(15, 0.2);
   inflow::CirculationGrid g = grid(span, 36);
   numerics::ThreadPool pool(2);
-  inflow::FreeWakeInflow model(hoverConfig(dpsi), &pool);
+  inflow::FreeWakeInflow model(hoverConfig(dpsi, near_wake), &pool);
   const double a = 5.73, chord = 0.055, twist = -8.0 * kDeg, theta75 = 8.5 * kDeg;
   const int blades = 4;
   std::vector<double> lambda(span.x.size(), std::sqrt(0.005 / 2.0));
   Hover h;
+  g.induced.resizeLike(g.gamma);
+  g.sensitivity.resizeLike(g.gamma);
   for (h.outer = 1; h.outer <= 40; ++h.outer) {
     for (std::size_t j = 0; j < span.x.size(); ++j) {
       const double x = span.x[j], theta = theta75 + twist * (x - 0.75);
-      g.gamma.row(static_cast<Eigen::Index>(j))
-          .setConstant(0.5 * chord * x * a * (theta - std::atan2(lambda[j], x)));
+      const auto row = static_cast<Eigen::Index>(j);
+      g.gamma.row(row).setConstant(0.5 * chord * x * a * (theta - std::atan2(lambda[j], x)));
+      // What the near wake's implicit step needs: the inflow seen and d Gamma / d lambda.
+      g.induced.row(row).setConstant(lambda[j]);
+      g.sensitivity.row(row).setConstant(-0.5 * chord * a * x * x /
+                                         (x * x + lambda[j] * lambda[j]));
     }
     inflow::InflowState state;
     state.ct = thrust(g, span, 0.0, blades);
@@ -136,16 +144,20 @@ Hover trimHover(double dpsi) {
   h.kappa = cp / (std::pow(h.ct, 1.5) / std::sqrt(2.0));
   h.geometry = model.wake().geometry;
   h.lambda = lambda;
+  for (std::size_t j = 0; j < span.x.size(); ++j)
+    h.gamma.push_back(g.gamma(static_cast<Eigen::Index>(j), 0));
   return h;
 }
 
-// The two hover trims are shared by the tests below (computed once per process).
-const Hover& hover(double dpsi_deg) {
-  static std::map<double, Hover> cache;
-  const auto it = cache.find(dpsi_deg);
+// The hover trims are shared by the tests below (computed once per process). The default near
+// wake is the blade's own tip vortex from age 0 (NearWake::TipVortex).
+const Hover& hover(double dpsi_deg, inflow::NearWake near_wake = inflow::NearWake::TipVortex) {
+  static std::map<std::pair<double, inflow::NearWake>, Hover> cache;
+  const auto key = std::pair{dpsi_deg, near_wake};
+  const auto it = cache.find(key);
   if (it != cache.end())
     return it->second;
-  return cache.emplace(dpsi_deg, trimHover(dpsi_deg * kDeg)).first->second;
+  return cache.emplace(key, trimHover(dpsi_deg * kDeg, near_wake)).first->second;
 }
 
 double radius(const Eigen::Vector3d& p) {
@@ -182,17 +194,46 @@ TEST(FreeWake, HoverHalfStepChangesThrustLittleItem12) {
   RecordProperty("hover_thrust", text.str());
 }
 
-// Item 12's inflow checks do NOT hold for this model (docs/free_wake.md, "Hover"): the mean
-// induced inflow comes out about 20 % below sqrt(CT/2) and the induced power factor about 0.7,
-// because the previous blade's tip vortex passes just under the tip of this tip-loaded test
-// blade (no tip loss) and puts its outer stations in upwash. Kept, disabled, with the published
-// bounds, so that the gap stays visible; run with --gtest_also_run_disabled_tests.
+// Item 12's inflow checks do NOT hold with the own tip vortex alone (docs/free_wake.md,
+// "Hover"): the mean induced inflow comes out about 20 % below sqrt(CT/2) and the induced power
+// factor about 0.7, because the previous blade's tip vortex passes just under the tip of this
+// tip-loaded test blade (no tip loss) and puts its outer stations in upwash. Kept, disabled, with
+// the published bounds, so that the gap stays visible; run with --gtest_also_run_disabled_tests.
 TEST(FreeWake, DISABLED_HoverMeanInflowAndInducedPowerItem12) {
   const Hover& h = hover(10.0);
   ASSERT_TRUE(h.converged);
   EXPECT_NEAR(h.lambda_mean / std::sqrt(h.ct / 2.0), 1.0, 0.15);
   EXPECT_GE(h.kappa, 1.0);
   EXPECT_LE(h.kappa, 1.3);
+}
+
+// With the near-wake trailers (NearWake::Trailers), solved implicitly with the blade elements,
+// the lifting line resolves its own tip loss and the mean inflow check holds.
+TEST(FreeWake, HoverNearWakeTrailersMeanInflowItem12) {
+  const Hover& h = hover(10.0, inflow::NearWake::Trailers);
+  ASSERT_TRUE(h.converged);
+  const double ratio = h.lambda_mean / std::sqrt(h.ct / 2.0);
+  EXPECT_NEAR(ratio, 1.0, 0.15);
+  // Tip loss: the outermost station carries less than its neighbour (with the tip vortex alone
+  // it carries the most of the span).
+  EXPECT_LT(h.gamma.back(), h.gamma[h.gamma.size() - 2]);
+  EXPECT_GT(hover(10.0).gamma.back(), hover(10.0).gamma[h.gamma.size() - 2]);
+  std::ostringstream text;
+  text << "CT " << h.ct << " mean lambda_i / sqrt(CT/2) " << ratio << " kappa " << h.kappa
+       << " z(90) " << h.geometry.marker(0, 9).z() << " r(360) "
+       << std::hypot(h.geometry.marker(0, 36).x(), h.geometry.marker(0, 36).y());
+  RecordProperty("hover_near_wake", text.str());
+}
+
+// What does NOT hold yet with the near-wake trailers: kappa comes out 0.96 (needs 1.0-1.3), and
+// the young tip vortex climbs (z(90) = +0.020 R) instead of descending slowly, in the upwash of
+// the previous blade's vortex, which then passes 0.02 R above the blade (docs/free_wake.md).
+TEST(FreeWake, DISABLED_HoverNearWakeTrailersInducedPowerAndDescentItem12) {
+  const Hover& h = hover(10.0, inflow::NearWake::Trailers);
+  ASSERT_TRUE(h.converged);
+  EXPECT_GE(h.kappa, 1.0);
+  EXPECT_LE(h.kappa, 1.3);
+  EXPECT_LT(h.geometry.marker(0, 9).z(), 0.0);
 }
 
 // ---- Forward flight: mu = 0.3, forward shaft tilt 5 deg, a prescribed circulation
@@ -257,6 +298,55 @@ TEST(FreeWake, ForwardFlightLongitudinalInflowHasTheDreesSignItem13) {
   text << "lambda0 " << fit(0) << " (momentum " << momentum.induced_lambda << ") kx " << fit(1)
        << " (Drees " << drees.kx << ") ky " << fit(2) << " iterations " << s.iterations;
   RecordProperty("forward_flight", text.str());
+}
+
+TEST(FreeWake, NearWakeImplicitStepKeepsTheFixedPoint) {
+  // The Newton step on the near wake returns the inflow unchanged when the blade already saw the
+  // inflow its circulation induces, whatever the sensitivity; elsewhere it depends on it.
+  const Forward f = forwardFlight();
+  inflow::FreeWakeConfig config;
+  config.near_wake = inflow::NearWake::Trailers;
+  const inflow::FreeWakeSolution s = inflow::FreeWake(config).solve(f.state);
+  const inflow::WakeInfluence& influence = s.influence;
+  const Eigen::Index n = f.circulation.gamma.size();
+  ASSERT_EQ(influence.near.rows(), n);
+  ASSERT_EQ(influence.near.cols(), n);
+  EXPECT_EQ(inflow::FreeWake(inflow::FreeWakeConfig{}).solve(f.state).influence.near.size(), 0);
+  inflow::CirculationGrid c = f.circulation;
+  const Eigen::MatrixXd explicit_inflow = influence.inducedInflow(c);
+  EXPECT_LT((influence.implicitInflow(c) - explicit_inflow).cwiseAbs().maxCoeff(), 1e-15);
+  c.induced = explicit_inflow;
+  for (const double sensitivity : {-0.05, -0.2}) {
+    c.sensitivity.setConstant(c.gamma.rows(), c.gamma.cols(), sensitivity);
+    const Eigen::MatrixXd step = influence.implicitInflow(c);
+    EXPECT_LT((step - explicit_inflow).cwiseAbs().maxCoeff(),
+              1e-12 * explicit_inflow.cwiseAbs().maxCoeff())
+        << sensitivity;
+  }
+  c.induced = 0.5 * explicit_inflow;  // not a fixed point: the step moves towards one
+  c.sensitivity.setConstant(c.gamma.rows(), c.gamma.cols(), -0.1);
+  const Eigen::MatrixXd a = influence.implicitInflow(c);
+  c.sensitivity.setConstant(c.gamma.rows(), c.gamma.cols(), -0.2);
+  const Eigen::MatrixXd b = influence.implicitInflow(c);
+  EXPECT_GT((a - b).cwiseAbs().maxCoeff(), 1e-4);
+  EXPECT_TRUE(a.allFinite() && b.allFinite());
+  // No trailers where the slowest tangential speed rho - mu is below near_wake_min_speed: at
+  // mu = 0.3 the station at x = 0.31 (boundaries 0.286, 0.341) reaches none with the default 0.2,
+  // but does with 0 (the boundary at 0.341 has rho - mu >= 0).
+  ASSERT_NEAR(f.circulation.x[3], 0.31, 0.005);
+  const auto column = [&](const inflow::WakeInfluence& w) {
+    double sum = 0.0;
+    for (Eigen::Index k = 0; k < f.circulation.gamma.cols(); ++k)
+      sum += w.near.col(3 + k * f.circulation.gamma.rows()).cwiseAbs().sum();
+    return sum;
+  };
+  EXPECT_EQ(column(influence), 0.0);
+  inflow::FreeWakeConfig slow = config;
+  slow.near_wake_min_speed = 0.0;
+  EXPECT_GT(column(inflow::FreeWake(slow).solve(f.state).influence), 0.0);
+  // The near wake is a real part of the inflow: a tenth of it or more at the tip.
+  const Eigen::VectorXd near = influence.near * f.circulation.gamma.reshaped();
+  EXPECT_GT(near.cwiseAbs().maxCoeff(), 0.1 * explicit_inflow.cwiseAbs().maxCoeff());
 }
 
 TEST(FreeWake, WakeInTheDiskPlaneStaysFiniteItem13) {
@@ -428,6 +518,8 @@ TEST(FreeWake, RejectsBadInput) {
                InputError);
   EXPECT_THROW(inflow::FreeWake(bad([](auto& c) { c.root_cutout = 1.0; })), InputError);
   EXPECT_THROW(inflow::FreeWake(bad([](auto& c) { c.sheet_trailers = 0; })), InputError);
+  EXPECT_THROW(inflow::FreeWake(bad([](auto& c) { c.near_wake_substeps = 0; })), InputError);
+  EXPECT_THROW(inflow::FreeWake(bad([](auto& c) { c.near_wake_min_speed = -0.1; })), InputError);
   EXPECT_THROW(inflow::FreeWake(bad([](auto& c) { c.sheet_on_wake_age = 0.1; })), InputError);
   EXPECT_THROW(inflow::FreeWake(bad([](auto& c) {
                  c.settings.wake_turns = 0.5;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <memory>
 #include <numbers>
+#include <string>
 
 #include "rotorstudio/inflow/drees_inflow.hpp"
 #include "rotorstudio/inflow/uniform_inflow.hpp"
@@ -104,7 +105,7 @@ TEST(InflowModels, ModelsAreUsableThroughTheInterface) {
                                                    std::make_unique<inflow::DreesInflow>()};
   inflow::InflowState state = forwardFlight(0.006, 0.2, -3.0 * kDeg);
   state.circulation =
-      inflow::CirculationGrid{{0.5, 1.0}, {0.0, pi}, Eigen::MatrixXd::Ones(2, 2), {}};
+      inflow::CirculationGrid{{0.5, 1.0}, {0.0, pi}, Eigen::MatrixXd::Ones(2, 2), {}, {}, {}};
   for (auto& m : models) {
     m->update(state);
     EXPECT_TRUE(std::isfinite(m->lambda(0.75, 0.3)));
@@ -115,7 +116,7 @@ TEST(InflowModels, ModelsAreUsableThroughTheInterface) {
 TEST(InflowModels, BadBladeHeightsNameTheField) {
   inflow::DreesInflow model;
   inflow::InflowState state = forwardFlight(0.005, 0.1, 0.0);
-  inflow::CirculationGrid grid{{0.5, 1.0}, {0.0, pi}, Eigen::MatrixXd::Ones(2, 2), {}};
+  inflow::CirculationGrid grid{{0.5, 1.0}, {0.0, pi}, Eigen::MatrixXd::Ones(2, 2), {}, {}, {}};
   grid.height = Eigen::MatrixXd::Zero(1, 2);
   state.circulation = grid;
   try {
@@ -135,6 +136,29 @@ TEST(InflowModels, BadBladeHeightsNameTheField) {
   }
 }
 
+TEST(InflowModels, BadNearWakeSensitivityNamesTheField) {
+  inflow::DreesInflow model;
+  inflow::InflowState state = forwardFlight(0.005, 0.1, 0.0);
+  inflow::CirculationGrid grid{{0.5, 1.0}, {0.0, pi}, Eigen::MatrixXd::Ones(2, 2), {}, {}, {}};
+  const auto expectKey = [&](const std::string& key, const char* what) {
+    state.circulation = grid;
+    try {
+      model.update(state);
+      FAIL() << what << " accepted";
+    } catch (const rotorstudio::InputError& e) {
+      EXPECT_EQ(e.key(), key) << what;
+    }
+  };
+  grid.induced = Eigen::MatrixXd::Zero(2, 1);
+  grid.sensitivity = Eigen::MatrixXd::Zero(2, 2);
+  expectKey("circulation.induced", "induced inflow of the wrong shape");
+  grid.induced = Eigen::MatrixXd::Zero(2, 2);
+  grid.sensitivity(0, 1) = std::nan("");
+  expectKey("circulation.sensitivity", "NaN sensitivity");
+  grid.sensitivity.resize(0, 0);
+  expectKey("circulation.sensitivity", "induced inflow without a sensitivity");
+}
+
 TEST(InflowModels, BadStateNamesTheField) {
   inflow::DreesInflow model;
   inflow::InflowState state = forwardFlight(std::nan(""), 0.3, 0.0);
@@ -152,7 +176,8 @@ TEST(InflowModels, BadStateNamesTheField) {
   state.blades = 0;
   EXPECT_THROW(model.update(state), rotorstudio::InputError);
   state.blades = 4;
-  state.circulation = inflow::CirculationGrid{{0.5}, {0.0, 1.0}, Eigen::MatrixXd::Zero(2, 2), {}};
+  state.circulation =
+      inflow::CirculationGrid{{0.5}, {0.0, 1.0}, Eigen::MatrixXd::Zero(2, 2), {}, {}, {}};
   try {
     model.update(state);
     FAIL() << "mismatched circulation grid accepted";

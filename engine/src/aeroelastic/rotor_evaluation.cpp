@@ -54,8 +54,9 @@ inflow::FreeWakeConfig wakeConfig(const model::RotorSpec& rotor) {
   // is the blade-element model's (model.md section 6), which then applies the tip loss
   // (FreeWakeInflow::resolvesTipVortex). Kept from age 0, a concentrated vortex a fraction of a
   // chord from the outer stations overloaded the tip station and made the coupling oscillate
-  // (docs/free_wake.md).
-  c.cut_own_tip_near_wake = true;
+  // (docs/free_wake.md). The near-wake trailers (NearWake::Trailers) are not used yet: in this
+  // coupling they do not converge at the baseline (docs/free_wake.md, "Near-wake trailers").
+  c.near_wake = inflow::NearWake::Cut;
   c.viscosity =
       inflow::modelViscosity(inflow::kAirKinematicViscosity, rotor.omega_rad_s, rotor.radius_m);
   return c;

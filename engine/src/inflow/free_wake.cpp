@@ -7,6 +7,8 @@
 #include <sstream>
 #include <utility>
 
+#include <Eigen/LU>
+
 #include "aero/check_input.hpp"
 #include "rotorstudio/inflow/biot_savart.hpp"
 #include "rotorstudio/inflow/uniform_inflow.hpp"
@@ -90,7 +92,11 @@ struct Setup {
   numerics::ThreadPool* pool = nullptr;
   int azimuths = 0, nodes = 0, free_nodes = 0, blades = 0, groups = 0;
   int stations = 0, grid_azimuths = 0, trailers = 0;
-  int sheet_first = 0;      // first wake node of the sheet (near-wake cut)
+  int sheet_first = 0;  // first wake node of the sheet (near-wake cut)
+  int near_first = 0;   // first station boundary with a near-wake trailer
+  // First node of the sheet acting on the tip-vortex markers: 0 with NearWake::Trailers (the
+  // inboard part of the near trailers, lumped as the sheet), else sheet_first.
+  int marker_sheet_first = 0;
   int sheet_last_free = 0;  // last node of the sheet part acting on the tip-vortex markers
   int sheet_stride = 1;     // wake steps per sheet segment acting on the tip-vortex markers
   double dpsi = 0.0;
@@ -100,7 +106,7 @@ struct Setup {
   std::vector<double> trailer_radius;  // lumped sheet trailers
   std::vector<double> tables;
   AzimuthInterpolator azimuth{std::vector<double>{0.0}};
-  double sheet_core = 0.0, bound_core = 0.0, blade_core = 0.0;
+  double sheet_core = 0.0, bound_core = 0.0, blade_core = 0.0, core0 = 0.0;
   std::vector<double> segment_core;  // tip-vortex core radius of segment j (ages j, j + 1)
   std::vector<double> tip_gamma;     // [i * (nodes - 1) + j]
   std::vector<SegmentBuffer> fixed;  // per group: the bound vortices of all blades
@@ -149,8 +155,8 @@ struct Setup {
   // segments of `stride` wake steps (the last one shorter). Each trailer at radius rho follows the
   // tip vortex's distortion from the rigid wake scaled by rho / r_tip.
   template <class Emit>
-  void emitSheet(double phi, const std::vector<Eigen::Vector3d>& tip_markers, int last, int stride,
-                 Emit&& emit) const {
+  void emitSheet(double phi, const std::vector<Eigen::Vector3d>& tip_markers, int first, int last,
+                 int stride, Emit&& emit) const {
     const double r_tip = config->tip_radius;
     for (int q = 0; q < trailers; ++q) {
       const double rho = trailer_radius[toSize(q)], scale = rho / r_tip;
@@ -160,12 +166,54 @@ struct Setup {
                 scale * (tip_markers[toSize(j)] - rigid(r_tip, phi - age, age)))
             .eval();
       };
-      Eigen::Vector3d a = point(sheet_first);
-      for (int j = sheet_first; j < last; j += stride) {
+      Eigen::Vector3d a = point(first);
+      for (int j = first; j < last; j += stride) {
         const int next = std::min(j + stride, last);
         const Eigen::Vector3d b = point(next);
         emit(a, b, azimuth.at(phi - 0.5 * (j + next) * dpsi, grid_azimuths * (1 + q)),
              std::max(sheet_core, segment_core[toSize(j)]));
+        a = b;
+      }
+    }
+  }
+
+  // emit(start, end, boundary m, release azimuth, age at the segment's middle) for the near-wake
+  // trailers (NearWake::Trailers) of the blade at azimuth phi whose tip-vortex markers are
+  // tip_markers: every station boundary m = 0 .. stations from age 0 to the cut (node
+  // sheet_first), near_wake_substeps segments per wake step. A trailer point keeps its release
+  // radius: in the plane it moves only along the circle the blade came on, by the free stream's
+  // tangential component, so that it lags the blade by U_T times its age (U_T = rho + mu sin psi;
+  // ahead of the blade in reverse flow); the free stream's radial component is left out, since
+  // near U_T = 0 it would lay the trailers along the span, through the blade's own collocation
+  // points. In height it follows the rigid wake plus the tip vortex's vertical distortion scaled
+  // by its radius, like the sheet.
+  template <class Emit>
+  void emitNearTrailers(double phi, const std::vector<Eigen::Vector3d>& tip_markers,
+                        Emit&& emit) const {
+    const double r_tip = config->tip_radius;
+    const int substeps = config->near_wake_substeps, steps = sheet_first * substeps;
+    const double h = dpsi / substeps;
+    for (int m = near_first; m <= stations; ++m) {
+      const double rho = boundary[toSize(m)], scale = rho / r_tip;
+      const auto point = [&](int step) {
+        const int j = std::min(step / substeps, nodes - 2);
+        const double f = static_cast<double>(step - j * substeps) / substeps, age = step * h;
+        const double released = phi - age;
+        const Eigen::Vector3d tip_at =
+            (1.0 - f) * tip_markers[toSize(j)] + f * tip_markers[toSize(j + 1)];
+        const double distortion = (tip_at - rigid(r_tip, released, age)).z();
+        const double advance =
+            age * convection.dot(Eigen::Vector3d(-std::sin(released), std::cos(released), 0.0));
+        const double along = released + advance / rho;  // azimuth on the circle of radius rho
+        return (radial(rho, along) +
+                Eigen::Vector3d(
+                    0.0, 0.0, heightAt(rho, released) + age * convection.z() + scale * distortion))
+            .eval();
+      };
+      Eigen::Vector3d a = point(0);
+      for (int step = 0; step < steps; ++step) {
+        const Eigen::Vector3d b = point(step + 1);
+        emit(a, b, m, phi - (step + 0.5) * h, (step + 0.5) * h);
         a = b;
       }
     }
@@ -199,6 +247,7 @@ Setup makeSetup(const FreeWakeConfig& config, numerics::ThreadPool* pool, int az
   s.dpsi = kTwoPi / azimuths;
   s.sheet_first =
       std::min(nodes - 1, static_cast<int>(std::ceil(config.near_wake_cut / s.dpsi - 1e-9)));
+  s.marker_sheet_first = config.near_wake == NearWake::Trailers ? 0 : s.sheet_first;
   const double sheet_nodes = std::floor(config.sheet_on_wake_age / s.dpsi + 1e-9);
   s.sheet_last_free =
       sheet_nodes >= nodes - 1 ? nodes - 1 : std::max(s.sheet_first, static_cast<int>(sheet_nodes));
@@ -211,6 +260,11 @@ Setup makeSetup(const FreeWakeConfig& config, numerics::ThreadPool* pool, int az
   for (std::size_t j = 0; j + 1 < grid.x.size(); ++j)
     s.boundary.push_back(0.5 * (grid.x[j] + grid.x[j + 1]));
   s.boundary.push_back(config.tip_radius);
+  // Near-wake trailers where the slowest tangential speed, rho - mu, reaches near_wake_min_speed.
+  s.near_first = 0;
+  while (s.near_first <= s.stations &&
+         s.boundary[toSize(s.near_first)] - state.mu < config.near_wake_min_speed)
+    ++s.near_first;
   s.trailer_radius.assign(toSize(s.trailers), 0.0);
   std::vector<int> members(toSize(s.trailers), 0);
   for (int m = 0; m < s.stations; ++m) {
@@ -226,6 +280,7 @@ Setup makeSetup(const FreeWakeConfig& config, numerics::ThreadPool* pool, int az
   s.height = grid.height;
   s.sheet_core = 0.5 * (config.tip_radius - config.root_cutout) / s.trailers;
   const double core0 = settings.core_radius_chords * config.chord;
+  s.core0 = core0;
   s.bound_core = std::max(core0, config.bound_core_chords * config.chord);
   s.blade_core = config.blade_core_chords * config.chord;
   for (int j = 0; j + 1 < nodes; ++j) {
@@ -274,7 +329,7 @@ void markerVelocities(const Setup& s, const std::vector<Eigen::Vector3d>& r,
       }
       tip.assign(r.begin() + static_cast<std::ptrdiff_t>(s.at(i, 0)),
                  r.begin() + static_cast<std::ptrdiff_t>(s.at(i, 0) + toSize(s.nodes)));
-      s.emitSheet(i * s.dpsi, tip, s.sheet_last_free, s.sheet_stride,
+      s.emitSheet(i * s.dpsi, tip, s.marker_sheet_first, s.sheet_last_free, s.sheet_stride,
                   [&](const Eigen::Vector3d& a, const Eigen::Vector3d& e,
                       const WakeInfluence::StrengthRef& ref, double core) {
                     const double gamma = evaluate(ref, s.tables);
@@ -367,6 +422,48 @@ void markersAt(const Setup& s, const TipVortexGeometry& geometry, double phi,
   out[0] = s.tip(phi);
 }
 
+// The rows of WakeInfluence::near for the blade points at grid azimuth k (see emitNearTrailers):
+// lambda_i(x_j, psi_k) = -sum over segments of w_z(j, segment) * strength, a segment's strength
+// the boundary's Gamma_(m-1) - Gamma_m interpolated at its release azimuth. The reference
+// blade's own trailers keep the tip vortex's core (grown with age); others' see the blade core.
+void addNearWakeRows(const Setup& s, const TipVortexGeometry& geometry, const CirculationGrid& grid,
+                     std::size_t k, const PointBuffer& points, Eigen::MatrixXd& near) {
+  const model::FreeWakeSettings& settings = s.config->settings;
+  SegmentBuffer segments;
+  std::vector<std::pair<int, AzimuthWeights>> sources;  // boundary m, release azimuth weights
+  std::vector<Eigen::Vector3d> tip;
+  for (int b = 0; b < s.blades; ++b) {
+    const double phi = grid.psi[k] + kTwoPi * b / s.blades;
+    markersAt(s, geometry, phi, tip);
+    s.emitNearTrailers(phi, tip,
+                       [&](const Eigen::Vector3d& a, const Eigen::Vector3d& e, int m,
+                           double psi_release, double age) {
+                         const double core = coreRadius(s.core0, settings.core_growth_delta,
+                                                        s.config->viscosity, age);
+                         segments.add(a, e, 1.0, b == 0 ? core : std::max(core, s.blade_core));
+                         sources.emplace_back(m, azimuthWeights(grid.psi, psi_release));
+                       });
+  }
+  Eigen::MatrixXd w;
+  axialInfluence(segments, points, w);
+  const auto nx = static_cast<Eigen::Index>(grid.x.size());
+  const auto row0 = static_cast<Eigen::Index>(k) * nx;
+  for (std::size_t q = 0; q < sources.size(); ++q) {
+    const auto [m, weights] = sources[q];
+    const auto column = static_cast<Eigen::Index>(q);
+    for (const auto& [kk, weight] : {std::pair{weights.k0, weights.w0}, {weights.k1, weights.w1}}) {
+      const auto col0 = static_cast<Eigen::Index>(kk) * nx;
+      for (Eigen::Index j = 0; j < nx; ++j) {
+        const double value = -w(j, column) * weight;
+        if (m > 0)
+          near(row0 + j, col0 + m - 1) += value;  // + Gamma_(m-1)
+        if (m < nx)
+          near(row0 + j, col0 + m) -= value;  // - Gamma_m
+      }
+    }
+  }
+}
+
 WakeInfluence buildInfluence(const Setup& s, const TipVortexGeometry& geometry,
                              const CirculationGrid& grid) {
   WakeInfluence influence;
@@ -378,6 +475,11 @@ WakeInfluence buildInfluence(const Setup& s, const TipVortexGeometry& geometry,
   influence.axial.resize(na);
   influence.source.resize(na);
   const FreeWakeConfig& config = *s.config;
+  const bool trailers = config.near_wake == NearWake::Trailers && s.sheet_first > 0;
+  if (trailers) {
+    const auto n = static_cast<Eigen::Index>(grid.x.size() * na);
+    influence.near = Eigen::MatrixXd::Zero(n, n);
+  }
   const auto body = [&](std::size_t begin, std::size_t end) {
     SegmentBuffer segments;
     PointBuffer points;
@@ -395,12 +497,12 @@ WakeInfluence buildInfluence(const Setup& s, const TipVortexGeometry& geometry,
       for (int b = 0; b < s.blades; ++b) {
         const double phi = psi + kTwoPi * b / s.blades;
         markersAt(s, geometry, phi, tip);
-        for (int j = b == 0 && config.cut_own_tip_near_wake ? s.sheet_first : 0; j + 1 < s.nodes;
-             ++j) {
+        const bool cut = trailers || (b == 0 && config.near_wake == NearWake::Cut);
+        for (int j = cut ? s.sheet_first : 0; j + 1 < s.nodes; ++j) {
           add(tip[toSize(j)], tip[toSize(j + 1)], s.azimuth.at(phi - (j + 0.5) * s.dpsi, 0),
               s.segment_core[toSize(j)]);
         }
-        s.emitSheet(phi, tip, s.nodes - 1, 1, add);
+        s.emitSheet(phi, tip, s.sheet_first, s.nodes - 1, 1, add);
         if (b != 0)
           s.emitBound(phi, add);
       }
@@ -408,6 +510,8 @@ WakeInfluence buildInfluence(const Setup& s, const TipVortexGeometry& geometry,
       for (const double x : grid.x)
         points.add(s.bladePoint(x, psi));
       axialInfluence(segments, points, influence.axial[k]);
+      if (trailers)
+        addNearWakeRows(s, geometry, grid, k, points, influence.near);
     }
   };
   if (s.pool != nullptr)
@@ -459,6 +563,11 @@ void FreeWakeConfig::validate(const std::string& source) const {
   if (sheet_trailers < 1) {
     throw InputError(source, "sheet_trailers",
                      "must be at least 1 (got " + std::to_string(sheet_trailers) + ")");
+  }
+  requireNonnegative(source, "near_wake_min_speed", near_wake_min_speed);
+  if (near_wake_substeps < 1) {
+    throw InputError(source, "near_wake_substeps",
+                     "must be at least 1 (got " + std::to_string(near_wake_substeps) + ")");
   }
   requireNonnegative(source, "bound_core_chords", bound_core_chords);
   requireNonnegative(source, "blade_core_chords", blade_core_chords);
@@ -538,6 +647,28 @@ Eigen::MatrixXd WakeInfluence::inducedInflow(const CirculationGrid& circulation)
       strength(static_cast<Eigen::Index>(s)) = evaluate(refs[s], tables);
     lambda.col(static_cast<Eigen::Index>(k)) = -(axial[k] * strength);
   }
+  if (near.size() != 0)
+    lambda.reshaped() += near * circulation.gamma.reshaped();
+  return lambda;
+}
+
+Eigen::MatrixXd WakeInfluence::implicitInflow(const CirculationGrid& circulation) const {
+  Eigen::MatrixXd lambda = inducedInflow(circulation);
+  if (near.size() == 0 || circulation.induced.size() == 0)
+    return lambda;
+  if (circulation.induced.rows() != circulation.gamma.rows() ||
+      circulation.induced.cols() != circulation.gamma.cols() ||
+      circulation.sensitivity.rows() != circulation.gamma.rows() ||
+      circulation.sensitivity.cols() != circulation.gamma.cols()) {
+    throw InputError("free wake", "circulation.sensitivity",
+                     "the induced inflow and the sensitivity must have the shape of gamma");
+  }
+  // (I - N S) lambda = far + N gamma - N S induced, S = diag(sensitivity).
+  const Eigen::VectorXd s = circulation.sensitivity.reshaped();
+  const Eigen::MatrixXd ns = near * s.asDiagonal();
+  const Eigen::MatrixXd system = Eigen::MatrixXd::Identity(ns.rows(), ns.cols()) - ns;
+  const Eigen::VectorXd rhs = lambda.reshaped() - ns * circulation.induced.reshaped();
+  lambda.reshaped() = system.partialPivLu().solve(rhs);
   return lambda;
 }
 
@@ -635,7 +766,7 @@ FreeWakeSolution FreeWake::solve(const InflowState& state,
   }
 
   solution.influence = buildInfluence(s, geometry, *state.circulation);
-  solution.induced_lambda = solution.influence.inducedInflow(*state.circulation);
+  solution.induced_lambda = solution.influence.implicitInflow(*state.circulation);
   if (!solution.induced_lambda.allFinite())
     throwDiverged(state, solution.iterations, "non-finite inflow at the blade");
   return solution;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
 
 #include "aero/check_input.hpp"
 #include "rotorstudio/input_error.hpp"
@@ -33,12 +34,21 @@ void InflowState::validate(const std::string& source) const {
   if (!grid.gamma.allFinite()) {
     throw InputError(source, "circulation.gamma", "must be finite numbers");
   }
-  if (grid.height.size() == 0)
-    return;
-  if (grid.height.rows() != grid.gamma.rows() || grid.height.cols() != grid.gamma.cols())
-    throw InputError(source, "circulation.height", "must have the shape of gamma (or be empty)");
-  if (!grid.height.allFinite())
-    throw InputError(source, "circulation.height", "must be finite numbers");
+  const auto check = [&](const Eigen::MatrixXd& m, const std::string& field) {
+    if (m.size() == 0)
+      return;
+    if (m.rows() != grid.gamma.rows() || m.cols() != grid.gamma.cols())
+      throw InputError(source, field, "must have the shape of gamma (or be empty)");
+    if (!m.allFinite())
+      throw InputError(source, field, "must be finite numbers");
+  };
+  check(grid.height, "circulation.height");
+  check(grid.induced, "circulation.induced");
+  check(grid.sensitivity, "circulation.sensitivity");
+  if ((grid.induced.size() == 0) != (grid.sensitivity.size() == 0)) {
+    throw InputError(source, "circulation.sensitivity",
+                     "the induced inflow and the sensitivity come together (both or neither)");
+  }
 }
 
 }  // namespace rotorstudio::inflow

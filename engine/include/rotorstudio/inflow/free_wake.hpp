@@ -51,14 +51,16 @@
 //
 // Inflow at the blade: lambda_i(x_j, psi_k) on the aerodynamic grid of the circulation, from the
 // Biot-Savart sum of every element of every blade except the reference blade's own bound vortex
-// (zero on its own line anyway) and its own near wake (the sheet before the cut always, its tip
-// vortex before the cut when cut_own_tip_near_wake), every element with a core of at least
-// blade_core_chords * chord (the lifting line averages over its chord). Wake geometry at an
-// azimuth between two wake steps is interpolated linearly in time, the age-0 marker put exactly at
-// the tip. It is stored as influence coefficients (axial velocity per unit strength of every
-// segment, and each segment's strength as an interpolation in the circulation tables), so
+// (zero on its own line anyway), with the near wake before the cut as NearWake says. Every
+// element has a core of at least blade_core_chords * chord (the lifting line averages a passing
+// vortex over its chord) except the reference blade's own near-wake trailers, which keep the tip
+// vortex's core (their collocation points lie between them: the discrete lifting line). Wake
+// geometry at an azimuth between two wake steps is interpolated linearly in time, the age-0 marker
+// put exactly at the tip. It is stored as influence coefficients (axial velocity per unit strength
+// of every segment, and each segment's strength as an interpolation in the circulation tables), so
 // inducedInflow() re-evaluates it for a new circulation with the geometry frozen at the cost of a
-// matrix-vector product.
+// matrix-vector product (plus, for the near wake's implicit step, one dense LU of the grid's
+// size).
 //
 // Failure: a marker that leaves the finite numbers, or an RMS change above divergence_rms, throws
 // InflowNotConverged (momentum_inflow.hpp) naming the iteration, the change and the rotor state;
@@ -83,6 +85,22 @@ class ThreadPool;
 
 namespace rotorstudio::inflow {
 
+// What the blade sees of the wake between its trailing edge and the near-wake cut.
+enum class NearWake {
+  // Every blade's tip vortex from age 0; the inboard sheet only from the cut.
+  TipVortex,
+  // Nothing of the reference blade's own wake before the cut (its tip vortex starts there like its
+  // sheet); the blade-element model's tip loss stands in for it. Other blades as TipVortex.
+  Cut,
+  // Every blade's trailed vorticity at all the station boundaries (Gamma_(m-1) - Gamma_m, the
+  // root -Gamma_0 and the tip +Gamma_last) from age 0 to the cut, in near_wake_substeps segments
+  // per wake step, each following the tip vortex's distortion scaled by its radius (as the
+  // sheet); the rolled-up tip vortex and the sheet from the cut on. The discrete lifting line:
+  // it resolves the tip loss, and, with the circulation's sensitivity, it is solved implicitly
+  // with the blade's response (WakeInfluence::implicitInflow).
+  Trailers,
+};
+
 struct FreeWakeConfig {
   model::FreeWakeSettings settings;  // dpsi, wake_turns, core, relaxation, tolerance, iterations
   double chord = 0.055;              // c/R, for the core radii
@@ -91,11 +109,16 @@ struct FreeWakeConfig {
   // nu / (Omega R^2); the default is air (kAirKinematicViscosity) on the baseline rotor
   // (Omega = 40.1 rad/s, R = 4.94 m): 1.49e-8.
   double viscosity = modelViscosity(kAirKinematicViscosity, 40.1, 4.94);
-  // Near-wake cut: the inboard sheet starts at the first wake node at or beyond this age; the
-  // reference blade's own tip vortex is cut there too, for its own inflow only, when
-  // cut_own_tip_near_wake.
+  // Near-wake cut: the inboard sheet starts at the first wake node at or beyond this age; what
+  // lies before it is chosen by near_wake.
   double near_wake_cut = std::numbers::pi / 6.0;
-  bool cut_own_tip_near_wake = false;
+  NearWake near_wake = NearWake::TipVortex;
+  int near_wake_substeps = 4;  // segments per wake step of the near-wake trailers
+  // Near-wake trailers only at the station boundaries rho whose slowest tangential speed over the
+  // revolution, rho - mu (Omega R), is at least this; inboard of them the near wake is cut. A
+  // lifting line's trailers are not a model of the slow root sections (U_T near 0, reverse flow,
+  // reduced frequencies above 1), where the implicit step does not converge (docs/free_wake.md).
+  double near_wake_min_speed = 0.2;
   int sheet_trailers = 5;  // lumped trailers of the inboard sheet
   // The sheet acts on the blades over the whole wake length and on the tip-vortex markers up to
   // this wake age (>= the cut; infinity: the whole wake). Shortening it trades fidelity (the
@@ -110,7 +133,8 @@ struct FreeWakeConfig {
   // Throws InputError(source, field, problem): dpsi must divide 2 pi into a whole number of
   // steps (>= 4), wake_turns give at least one step, core radius > 0, delta >= 0, relaxation in
   // (0, 1], tolerance > 0, max_iterations >= 1, chord > 0, 0 <= root_cutout < tip_radius,
-  // viscosity >= 0, 0 <= near_wake_cut <= sheet_on_wake_age, sheet_trailers >= 1, core chords
+  // viscosity >= 0, 0 <= near_wake_cut <= sheet_on_wake_age, sheet_trailers >= 1,
+  // near_wake_substeps >= 1, core chords
   // >= 0, far_wake_turns >= 0 (> 0 needs wake_turns >= 1), divergence_rms > 0.
   void validate(const std::string& source = "free wake") const;
 };
@@ -143,9 +167,20 @@ struct WakeInfluence {
   int trailers = 0;                              // sheet groups of circulationTables()
   std::vector<Eigen::MatrixXd> axial;            // per psi[k]: x.size() x segments
   std::vector<std::vector<StrengthRef>> source;  // per psi[k]: one per segment
+  // NearWake::Trailers: the near wake's lambda_i = near * vec(gamma), vec column-major (index
+  // j + k * x.size()); it is linear in the circulation. Empty otherwise.
+  Eigen::MatrixXd near;
 
-  // lambda_i(x_j, psi_k) for a circulation on the same grid (InputError otherwise).
+  // lambda_i(x_j, psi_k) that a circulation on the same grid induces (InputError otherwise).
   Eigen::MatrixXd inducedInflow(const CirculationGrid& circulation) const;
+  // The next inflow for the blade. Without a near wake, or without circulation.induced and
+  // .sensitivity, inducedInflow(). Otherwise one Newton step on the near wake: the blade is
+  // expected to answer lambda with gamma + S (lambda - induced) (S = sensitivity), so
+  //   (I - N S) lambda = far(gamma) + N gamma - N S induced,
+  // with the far wake explicit. A fixed point (induced = the result) is the same whatever S;
+  // a plain substitution would diverge, since the loop gain N S of trailers 0.01-0.05 R apart
+  // exceeds 1 near the tip.
+  Eigen::MatrixXd implicitInflow(const CirculationGrid& circulation) const;
 };
 
 struct FreeWakeSolution {
@@ -154,13 +189,15 @@ struct FreeWakeSolution {
   double rms_change = 0.0;  // RMS marker change of the last iteration, R
   bool converged = false;   // rms_change < tolerance
   std::vector<double> rms_history;
-  double momentum_lambda0 = 0.0;   // lambda_0 convecting the sheet (from state.ct)
-  Eigen::MatrixXd induced_lambda;  // lambda_i(x_j, psi_k) on the circulation grid, positive down
+  double momentum_lambda0 = 0.0;  // lambda_0 convecting the sheet (from state.ct)
+  // lambda_i(x_j, psi_k) on the circulation grid, positive down: influence.implicitInflow of the
+  // circulation solved for.
+  Eigen::MatrixXd induced_lambda;
   WakeInfluence influence;
 
-  // = influence.inducedInflow(circulation): new circulation, same geometry.
+  // = influence.implicitInflow(circulation): new circulation, same geometry.
   Eigen::MatrixXd inducedInflow(const CirculationGrid& circulation) const {
-    return influence.inducedInflow(circulation);
+    return influence.implicitInflow(circulation);
   }
 };
 

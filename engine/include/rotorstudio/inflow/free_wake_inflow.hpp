@@ -41,8 +41,8 @@ class FreeWakeInflow : public InflowModel {
   double lambda(double x, double psi) const override;
   double inducedLambda(double x, double psi) const override;
   // Whether the wake resolves the blade's own tip vortex next to the blade (it does not when
-  // FreeWakeConfig::cut_own_tip_near_wake leaves the near wake to the blade-element model).
-  bool resolvesTipVortex() const override { return !wake_.config().cut_own_tip_near_wake; }
+  // NearWake::Cut leaves the near wake to the blade-element model).
+  bool resolvesTipVortex() const override { return wake_.config().near_wake != NearWake::Cut; }
 
   // Whether the values come from the wake (false: uniform momentum or not updated yet).
   bool usesWake() const { return uses_wake_; }

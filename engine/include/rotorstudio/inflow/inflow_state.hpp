@@ -18,6 +18,13 @@ struct CirculationGrid {
   // deflection), the shape of gamma; empty: the blade lies in the shaft plane. Wake models
   // release their vortices from, and evaluate the inflow at, the deflected blade.
   Eigen::MatrixXd height;
+  // Optional, both or neither (the shape of gamma): the induced inflow lambda_i the blade saw when
+  // it produced gamma, and the sensitivity d gamma / d lambda_i of each section (negative: more
+  // downwash, less lift). With them a wake model that resolves the blade's own near wake solves
+  // it implicitly with the blade-element response (FreeWakeSolution::induced_lambda); the fixed
+  // point does not depend on the sensitivity, only how fast it is reached.
+  Eigen::MatrixXd induced;
+  Eigen::MatrixXd sensitivity;
 };
 
 struct InflowState {
@@ -29,7 +36,8 @@ struct InflowState {
 
   // Throws InputError(source, field, problem) for a non-finite CT, a negative or non-finite mu,
   // |shaft_tilt| >= pi/2, blades < 1, or a circulation grid whose sizes do not agree (a height
-  // grid, when given, the shape of gamma) or whose values are not finite.
+  // grid and the induced/sensitivity pair, when given, the shape of gamma) or whose values are
+  // not finite.
   void validate(const std::string& source = "inflow state") const;
 };
 
