@@ -25,12 +25,12 @@ struct CrossEvaluateOptions {
 };
 
 model::InflowKind inflowKind(const std::string& name) {
-  if (name == "uniform")
-    return model::InflowKind::Uniform;
-  if (name == "linear")
-    return model::InflowKind::Linear;
-  if (name == "free_wake")
-    return model::InflowKind::FreeWake;
+  int i = 0;
+  for (const char* n : model::kInflowNames) {
+    if (name == n)
+      return static_cast<model::InflowKind>(i);
+    ++i;
+  }
   throw InputError("--inflow", "", "unknown value \"" + name + "\" (uniform, linear, free_wake)");
 }
 

@@ -51,9 +51,8 @@ void choose(const std::string& flag, const std::string& value,
 
 int runEvaluate(const EvaluateOptions& o) {
   model::RotorSpec rotor = o.rotor.load();
-  choose("--inflow", o.inflow, {"uniform", "linear", "free_wake"}, rotor.analysis.inflow);
-  choose("--aerodynamics", o.aerodynamics, {"quasi_steady", "unsteady"},
-         rotor.analysis.aerodynamics);
+  choose("--inflow", o.inflow, model::kInflowNames, rotor.analysis.inflow);
+  choose("--aerodynamics", o.aerodynamics, model::kAerodynamicsNames, rotor.analysis.aerodynamics);
   choose("--trim", o.trim, {"propulsive", "wind_tunnel"}, rotor.flight.trim);
   if (o.max_trim_iterations < 1)
     throw InputError("--max-trim-iterations", "", "must be at least 1");

@@ -21,20 +21,8 @@ namespace {
 constexpr int kQuickPopulation = 8;
 constexpr int kQuickGenerations = 2;
 
-std::string inflowName(model::InflowKind kind) {
-  switch (kind) {
-    case model::InflowKind::Uniform:
-      return "uniform";
-    case model::InflowKind::Linear:
-      return "linear";
-    case model::InflowKind::FreeWake:
-      return "free_wake";
-  }
-  return "unknown";
-}
-
 std::string inflowLabel(model::InflowKind kind) {
-  return kind == model::InflowKind::FreeWake ? "free wake" : inflowName(kind);
+  return kind == model::InflowKind::FreeWake ? "free wake" : model::nameOf(kind);
 }
 
 const char* caseNumeral(int case_number) {
@@ -83,7 +71,7 @@ CaseRun summarize(int case_number, const study::StudySpec& spec,
   c.reused = reused;
   c.status = optim::toString(r.ga.status);
   c.objective = study::kObjectiveNames[static_cast<std::size_t>(spec.objective.kind)];
-  c.inflow = inflowName(spec.rotor.analysis.inflow);
+  c.inflow = model::nameOf(spec.rotor.analysis.inflow);
   c.population = spec.ga.population;
   c.generations = r.history.empty() ? 0 : r.history.back().generation;
   c.evaluations = r.ga.evaluations;
@@ -144,7 +132,7 @@ ResponseCurves curves(const std::string& label, model::InflowKind inflow, bool o
                       const aeroelastic::Evaluation& e) {
   ResponseCurves c;
   c.label = label;
-  c.inflow = inflowName(inflow);
+  c.inflow = model::nameOf(inflow);
   c.optimum = optimum;
   c.psi = e.psi;
   c.tip_flap = e.tip_flap;
@@ -169,13 +157,13 @@ CrossEvaluation crossEvaluate(database::Session& session, const CaseRun& from,
       aeroelastic::evaluateRotor(model::applyDesign(spec.rotor, from.best_design, "reproduce"));
   const study::DesignResult result = study::toDesignResult(from.best_design, e);
   session.storeEvaluation(runner.modelKey(), result);
-  session.storeResponse(from.run_id, "cross-evaluate " + inflowName(inflow), runner.modelKey(),
-                        from.best_design, e);
+  session.storeResponse(from.run_id, std::string("cross-evaluate ") + model::nameOf(inflow),
+                        runner.modelKey(), from.best_design, e);
   CrossEvaluation c;
   c.label =
       std::string("case ") + caseNumeral(from.case_number) + " optimum, " + inflowLabel(inflow);
   c.from_case = from.case_number;
-  c.inflow = inflowName(inflow);
+  c.inflow = model::nameOf(inflow);
   c.design = from.best_design;
   c.converged = result.converged;
   c.failure = result.failure;

@@ -74,7 +74,7 @@ class TestSettingsPanel : public QObject {
     auto* items = qobject_cast<QStandardItemModel*>(inflow->model());
     QVERIFY(items != nullptr);
     QVERIFY(items->item(index)->isEnabled());
-    QVERIFY(inflow->itemData(index, Qt::ToolTipRole).toString().contains(QStringLiteral("5 s")));
+    QVERIFY(inflow->itemData(index, Qt::ToolTipRole).toString().contains(QStringLiteral("2 s")));
     inflow->setCurrentIndex(index);
     const auto s = panel.study();
     QVERIFY(s.has_value());

@@ -9,11 +9,9 @@ namespace rotorstudio::ui {
 namespace {
 
 QString modelName(const model::AnalysisSettings& a) {
-  static const std::array<const char*, 3> inflows = {"uniform", "linear", "free_wake"};
-  static const std::array<const char*, 2> aerodynamics = {"quasi_steady", "unsteady"};
   return QStringLiteral("%1 inflow, %2")
-      .arg(QString::fromLatin1(inflows.at(static_cast<std::size_t>(a.inflow))),
-           QString::fromLatin1(aerodynamics.at(static_cast<std::size_t>(a.aerodynamics))));
+      .arg(QString::fromLatin1(model::nameOf(a.inflow)),
+           QString::fromLatin1(model::nameOf(a.aerodynamics)));
 }
 
 }  // namespace

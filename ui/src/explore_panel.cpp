@@ -15,6 +15,7 @@
 #include "rotorstudio/ui/comparison_table_model.hpp"
 #include "rotorstudio/ui/design_evaluator.hpp"
 #include "rotorstudio/ui/design_spin_box.hpp"
+#include "rotorstudio/ui/enum_names.hpp"
 
 namespace rotorstudio::ui {
 
@@ -45,8 +46,7 @@ ExplorePanel::ExplorePanel(StudySource current_study, QWidget* parent)
 
   inflow_ = new QComboBox(this);
   inflow_->setObjectName(QStringLiteral("exploreInflow"));
-  inflow_->addItems(
-      {QStringLiteral("uniform"), QStringLiteral("linear"), QStringLiteral("free_wake")});
+  inflow_->addItems(enumNames(model::kInflowNames));
   if (study)
     inflow_->setCurrentIndex(static_cast<int>(study->rotor.analysis.inflow));
   evaluate_ = new QPushButton(tr("Evaluate: baseline, run's best, hand design"), this);

@@ -16,6 +16,7 @@
 
 #include "rotorstudio/input_error.hpp"
 #include "rotorstudio/loads/load_vector.hpp"
+#include "rotorstudio/ui/enum_names.hpp"
 #include "rotorstudio/ui/variable_editor.hpp"
 
 namespace rotorstudio::ui {
@@ -69,15 +70,13 @@ SettingsPanel::SettingsPanel(const study::StudySpec& study, QWidget* parent)
                           tr("sum of the six 4/rev loads relative to the baseline, each with "
                              "its weight"),
                           Qt::ToolTipRole);
-  inflow_ =
-      choiceBox({QStringLiteral("uniform"), QStringLiteral("linear"), QStringLiteral("free_wake")},
-                ga, QStringLiteral("inflow"));
+  inflow_ = choiceBox(enumNames(model::kInflowNames), ga, QStringLiteral("inflow"));
   inflow_->setItemData(static_cast<int>(model::InflowKind::FreeWake),
-                       tr("free vortex wake coupled with the trim: about 5 s per evaluation, and "
+                       tr("free vortex wake coupled with the trim: about 2 s per evaluation, and "
                           "designs far from the baseline may not converge (docs/free_wake.md)"),
                        Qt::ToolTipRole);
-  aerodynamics_ = choiceBox({QStringLiteral("quasi_steady"), QStringLiteral("unsteady")}, ga,
-                            QStringLiteral("aerodynamics"));
+  aerodynamics_ =
+      choiceBox(enumNames(model::kAerodynamicsNames), ga, QStringLiteral("aerodynamics"));
   form->addRow(tr("Population"), population_);
   form->addRow(tr("Generations"), generations_);
   form->addRow(tr("Seed"), seed_);

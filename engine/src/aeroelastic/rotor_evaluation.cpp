@@ -507,9 +507,7 @@ class Evaluator {
     out.trim.beta1c = b1.cos;
     out.trim.beta1s = b1.sin;
 
-    out.inflow.model = rotor_.analysis.inflow == model::InflowKind::Uniform  ? "uniform"
-                       : rotor_.analysis.inflow == model::InflowKind::Linear ? "linear"
-                                                                             : "free_wake";
+    out.inflow.model = model::nameOf(rotor_.analysis.inflow);
     if (wake_ && wake_->usesWake()) {
       out.wake.used = true;
       out.wake.iterations = wake_->wake().iterations;

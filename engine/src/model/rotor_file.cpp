@@ -21,8 +21,6 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr std::initializer_list<const char*> kRootTypes = {"cantilever", "flap_hinge",
                                                            "flap_lag_hinge"};
 constexpr std::initializer_list<const char*> kTrimKinds = {"propulsive", "wind_tunnel"};
-constexpr std::initializer_list<const char*> kAerodynamics = {"quasi_steady", "unsteady"};
-constexpr std::initializer_list<const char*> kInflows = {"uniform", "linear", "free_wake"};
 
 template <typename Enum>
 const char* nameOf(std::initializer_list<const char*> names, Enum value) {
@@ -135,11 +133,11 @@ AnalysisSettings readAnalysis(const JsonReader& r) {
   a.aero_stations = r.integer("aero_stations", 1, 100, a.aero_stations);
   a.azimuth_steps = r.integer("azimuth_steps", 8, 3600, a.azimuth_steps);
   a.aerodynamics = static_cast<Aerodynamics>(
-      r.choice("aerodynamics", kAerodynamics, static_cast<int>(a.aerodynamics)));
+      r.choice("aerodynamics", kAerodynamicsNames, static_cast<int>(a.aerodynamics)));
   a.tip_loss = r.boolean("tip_loss", a.tip_loss);
   a.rotary_inertia = r.boolean("rotary_inertia", a.rotary_inertia);
   a.structural_damping = r.numberIn("structural_damping", 0.0, 1.0, false, a.structural_damping);
-  a.inflow = static_cast<InflowKind>(r.choice("inflow", kInflows, static_cast<int>(a.inflow)));
+  a.inflow = static_cast<InflowKind>(r.choice("inflow", kInflowNames, static_cast<int>(a.inflow)));
   if (r.has("free_wake"))
     a.free_wake = readFreeWake(r.object("free_wake"));
   return a;
@@ -258,11 +256,11 @@ std::string writeRotor(const RotorSpec& r) {
                       {"time_order", a.time_order},
                       {"aero_stations", a.aero_stations},
                       {"azimuth_steps", a.azimuth_steps},
-                      {"aerodynamics", nameOf(kAerodynamics, a.aerodynamics)},
+                      {"aerodynamics", nameOf(a.aerodynamics)},
                       {"tip_loss", a.tip_loss},
                       {"rotary_inertia", a.rotary_inertia},
                       {"structural_damping", a.structural_damping},
-                      {"inflow", nameOf(kInflows, a.inflow)},
+                      {"inflow", nameOf(a.inflow)},
                       {"free_wake",
                        {{"dpsi_deg", w.dpsi / kDeg},
                         {"wake_turns", w.wake_turns},

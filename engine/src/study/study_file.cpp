@@ -20,8 +20,6 @@ using model::Bound;
 using model::JsonReader;
 using nlohmann::json;
 
-constexpr std::initializer_list<const char*> kInflows = {"uniform", "linear", "free_wake"};
-constexpr std::initializer_list<const char*> kAerodynamics = {"quasi_steady", "unsteady"};
 constexpr std::initializer_list<const char*> kVariables = {"EIy", "EIz", "GJ", "mass"};
 constexpr std::initializer_list<const char*> kObjectives = {"euclidean", "minmax", "weighted"};
 constexpr std::array<const char*, 3> kOperators = {"averaging", "heuristic", "mutation"};
@@ -64,10 +62,10 @@ model::RotorSpec readRotor(const JsonReader& top, const json& document, const st
 }
 
 void readModel(const JsonReader& r, model::AnalysisSettings& a) {
-  a.inflow =
-      static_cast<model::InflowKind>(r.choice("inflow", kInflows, static_cast<int>(a.inflow)));
+  a.inflow = static_cast<model::InflowKind>(
+      r.choice("inflow", model::kInflowNames, static_cast<int>(a.inflow)));
   a.aerodynamics = static_cast<model::Aerodynamics>(
-      r.choice("aerodynamics", kAerodynamics, static_cast<int>(a.aerodynamics)));
+      r.choice("aerodynamics", model::kAerodynamicsNames, static_cast<int>(a.aerodynamics)));
 }
 
 void readVariables(const JsonReader& top, StudySpec& s) {

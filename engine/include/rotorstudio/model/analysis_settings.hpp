@@ -1,11 +1,26 @@
 #pragma once
 // AnalysisSettings: the numerical model (rotor file `analysis`). Free-wake parameters are
 // validated and kept here for the free-wake issue; angles in radians.
+#include <initializer_list>
 
 namespace rotorstudio::model {
 
 enum class Aerodynamics { QuasiSteady, Unsteady };
 enum class InflowKind { Uniform, Linear, FreeWake };
+
+// The spellings of the enumerators in rotor and study files, on the command line and in the GUI,
+// indexed by the enumerator's value.
+inline constexpr std::initializer_list<const char*> kAerodynamicsNames = {"quasi_steady",
+                                                                          "unsteady"};
+inline constexpr std::initializer_list<const char*> kInflowNames = {"uniform", "linear",
+                                                                    "free_wake"};
+
+constexpr const char* nameOf(Aerodynamics value) {
+  return kAerodynamicsNames.begin()[static_cast<int>(value)];
+}
+constexpr const char* nameOf(InflowKind value) {
+  return kInflowNames.begin()[static_cast<int>(value)];
+}
 
 struct FreeWakeSettings {
   double dpsi = 0.17453292519943295;  // azimuth and wake-age step (10 deg)
