@@ -3,12 +3,30 @@
 #include <qwt_plot.h>
 #include <qwt_text.h>
 
+#include <QAbstractButton>
+#include <QApplication>
 #include <QImage>
+#include <QMessageBox>
 #include <QTemporaryDir>
+#include <QTimer>
 #include <QtTest>
 
 #include "rotorstudio/ui/main_window.hpp"
+#include "rotorstudio/ui/rotor_document.hpp"
+#include "rotorstudio/ui/rotor_form.hpp"
+#include "rotorstudio/ui/rotor_value_key.hpp"
 #include "rotorstudio/ui/screenshot.hpp"
+
+// Answers the next modal question box with `button` once it is shown; sets *asked then.
+void answerNextQuestion(QMessageBox::StandardButton button, bool* asked) {
+  QTimer::singleShot(0, [button, asked] {
+    auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+    if (box == nullptr)
+      return;  // no question: nothing to answer (a later close may still ask; the test checks)
+    *asked = true;
+    box->button(button)->click();
+  });
+}
 
 class TestMainWindow : public QObject {
   Q_OBJECT
@@ -19,6 +37,33 @@ class TestMainWindow : public QObject {
     auto* plot = window.findChild<QwtPlot*>(QStringLiteral("convergencePlot"));
     QVERIFY(plot != nullptr);
     QCOMPARE(plot->title().text(), QStringLiteral("GA convergence"));
+  }
+
+  void closingWithUnsavedRotorEditsAsksFirst() {
+    using rotorstudio::ui::RotorForm;
+    using rotorstudio::ui::RotorValueKey;
+    rotorstudio::ui::MainWindow window;
+    window.show();
+    // Clean: closes without a question.
+    bool asked = false;
+    answerNextQuestion(QMessageBox::Cancel, &asked);
+    QVERIFY(window.close());
+    QVERIFY(!asked);
+    window.show();
+    const double lock = window.rotorDocument()->rotor().lock_number;
+    QCOMPARE(window.rotorDocument()->setValue(
+                 RotorValueKey::parameter(RotorForm::indexOf(QStringLiteral("lock_number"))),
+                 lock + 0.01),
+             QString());
+    answerNextQuestion(QMessageBox::Cancel, &asked);
+    QVERIFY(!window.close());  // Cancel: the window and the edit stay
+    QVERIFY(asked);
+    QVERIFY(window.isVisible());
+    QCOMPARE(window.rotorDocument()->rotor().lock_number, lock + 0.01);
+    asked = false;
+    answerNextQuestion(QMessageBox::Discard, &asked);
+    QVERIFY(window.close());
+    QVERIFY(asked);
   }
 
   void screenshotIsNotBlank() {

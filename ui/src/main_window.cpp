@@ -12,6 +12,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QMenuBar>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSignalBlocker>
@@ -608,7 +609,28 @@ void MainWindow::showBaselineFan() {
   fan_plot_->showDesign(rotor, model::baselineDesign(rotor), tr("baseline of the edited rotor"));
 }
 
+bool MainWindow::confirmUnsavedRotor() {
+  if (rotor_->undoStack()->isClean())
+    return true;
+  const QMessageBox::StandardButton answer = QMessageBox::question(
+      this, tr("Unsaved rotor edits"),
+      tr("The rotor has edits that are not exported to a rotor file. A session keeps only the "
+         "studies of its runs. Export the rotor before closing?"),
+      QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+  if (answer == QMessageBox::Discard)
+    return true;
+  if (answer == QMessageBox::Save) {
+    rotor_panel_->exportDialog();
+    return rotor_->undoStack()->isClean();  // exported (a cancelled dialog keeps the window)
+  }
+  return false;
+}
+
 void MainWindow::closeEvent(QCloseEvent* event) {
+  if (!confirmUnsavedRotor()) {
+    event->ignore();
+    return;
+  }
   if (controller_->isRunning())
     showMessage(tr("Stopping the run..."));
   controller_->stopAndWait();

@@ -108,9 +108,13 @@ class MainWindow : public QMainWindow {
   ExplorePanel* explorePanel() const { return explore_; }
 
  protected:
+  // With rotor edits not exported (the undo stack is not clean) asks first: Save (the export
+  // dialog; the window closes only if the rotor was written), Discard, or Cancel (it stays).
   void closeEvent(QCloseEvent* event) override;
 
  private:
+  // Whether closing may go on as far as the rotor's unexported edits go (closeEvent).
+  bool confirmUnsavedRotor();
   QWidget* buildControls(const study::StudySpec& study);
   QWidget* buildPlots();
   void buildMenus();
