@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <map>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -89,8 +90,41 @@ CaseRun summarize(int case_number, const study::StudySpec& spec,
   return c;
 }
 
-CaseRun runCase(database::Session& session, int case_number, std::uint64_t seed, bool primary,
-                const ReproductionSettings& s, const ReproductionLog& log) {
+// The session's evaluations, loaded on first use and shared by every replayed run.
+class ReplayCache {
+ public:
+  explicit ReplayCache(database::Session& session) : session_(session) {}
+  const std::shared_ptr<study::EvaluationCache>& get() {
+    if (!cache_) {
+      cache_ = std::make_shared<study::EvaluationCache>();
+      session_.loadCache(*cache_);
+    }
+    return cache_;
+  }
+
+ private:
+  database::Session& session_;
+  std::shared_ptr<study::EvaluationCache> cache_;
+};
+
+// One StudyRunner per model (StudyRunner::modelKey), so that a model's baseline is evaluated
+// once for the responses and the cross-evaluations; what they use of a runner (baseline loads,
+// full evaluations) does not depend on the study's objective.
+class Runners {
+ public:
+  study::StudyRunner& of(const study::StudySpec& spec) {
+    auto runner = std::make_unique<study::StudyRunner>(spec);
+    const std::string key = runner->modelKey();
+    return *by_model_.try_emplace(key, std::move(runner)).first->second;
+  }
+
+ private:
+  std::map<std::string, std::unique_ptr<study::StudyRunner>> by_model_;
+};
+
+CaseRun runCase(database::Session& session, ReplayCache& replay, int case_number,
+                std::uint64_t seed, bool primary, const ReproductionSettings& s,
+                const ReproductionLog& log) {
   const study::StudySpec spec = caseStudy(case_number, seed, s);
   char line[200];
   std::snprintf(line, sizeof line, "case %s, seed %llu: population %d, %d generations",
@@ -108,9 +142,7 @@ CaseRun runCase(database::Session& session, int case_number, std::uint64_t seed,
     // its own computed count and wall time are reported.
     log(std::string(line) + ": run " + std::to_string(existing->id) +
         " of the session (completed), replayed from its evaluations");
-    auto cache = std::make_shared<study::EvaluationCache>();
-    session.loadCache(*cache);
-    study::StudyRunner runner(spec, cache);
+    study::StudyRunner runner(spec, replay.get());
     database::RunOutcome outcome{existing->id, runner.run(progress)};
     const bool replayed = outcome.result.computed == 0;
     outcome.result.computed = static_cast<std::size_t>(existing->computed);
@@ -146,10 +178,10 @@ ResponseCurves curves(const std::string& label, model::InflowKind inflow, bool o
 // `cross-evaluate` stores it; its responses are added to `out`.
 // `spec` is the case's study as caseStudy() makes it (not the session's copy: its JSON round
 // trip moves angles given in degrees by an ulp, and the numbers must be evaluate's exactly).
-CrossEvaluation crossEvaluate(database::Session& session, const CaseRun& from,
+CrossEvaluation crossEvaluate(database::Session& session, Runners& runners, const CaseRun& from,
                               study::StudySpec spec, model::InflowKind inflow, Reproduction& out) {
   spec.rotor.analysis.inflow = inflow;
-  study::StudyRunner runner(spec);
+  study::StudyRunner& runner = runners.of(spec);
   const study::DesignResult& baseline = runner.baseline();
   // Cold, as `evaluate` computes it (a warm start from the baseline would move the free-wake
   // coupling's result within its tolerance), so the reported numbers are evaluate's exactly.
@@ -178,8 +210,9 @@ CrossEvaluation crossEvaluate(database::Session& session, const CaseRun& from,
 }
 
 // The baseline and optimum responses of a case with its own inflow.
-void caseResponses(const CaseRun& run, const study::StudySpec& spec, Reproduction& out) {
-  study::StudyRunner runner(spec);
+void caseResponses(Runners& runners, const CaseRun& run, const study::StudySpec& spec,
+                   Reproduction& out) {
+  study::StudyRunner& runner = runners.of(spec);
   const model::InflowKind inflow = spec.rotor.analysis.inflow;
   out.responses.push_back(
       curves("baseline, " + inflowLabel(inflow), inflow, false, runner.baselineEvaluation()));
@@ -216,21 +249,25 @@ Reproduction reproduce(const ReproductionSettings& s, const ReproductionLog& log
                      : database::Session::create(s.db, caseStudy(1, 1, s));
   if (session.readOnly())
     throw InputError(s.db.string(), "(file)", "is read-only: the reproduction cannot be stored");
+  ReplayCache replay(session);
   for (int case_number = 1; case_number <= 3; ++case_number) {
     const std::uint64_t seed0 = study::presetStudy(case_number, resources::find).ga.seed;
     for (int k = 0; k < seeds; ++k) {
-      out.runs.push_back(
-          runCase(session, case_number, seed0 + static_cast<std::uint64_t>(k), k == 0, s, log));
+      out.runs.push_back(runCase(session, replay, case_number,
+                                 seed0 + static_cast<std::uint64_t>(k), k == 0, s, log));
     }
   }
   log("cross-evaluations and responses");
   const CaseRun &two = out.primary(2), &three = out.primary(3);
   const study::StudySpec two_spec = caseStudy(2, two.seed, s),
                          three_spec = caseStudy(3, three.seed, s);
-  caseResponses(two, two_spec, out);
-  caseResponses(three, three_spec, out);
-  out.cross.push_back(crossEvaluate(session, two, two_spec, model::InflowKind::FreeWake, out));
-  out.cross.push_back(crossEvaluate(session, three, three_spec, model::InflowKind::Linear, out));
+  Runners runners;
+  caseResponses(runners, two, two_spec, out);
+  caseResponses(runners, three, three_spec, out);
+  out.cross.push_back(
+      crossEvaluate(session, runners, two, two_spec, model::InflowKind::FreeWake, out));
+  out.cross.push_back(
+      crossEvaluate(session, runners, three, three_spec, model::InflowKind::Linear, out));
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
 }
