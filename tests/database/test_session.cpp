@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -277,7 +278,7 @@ TEST(Session, VersionOneFixtureMigrates) {
 
 TEST(Session, ReaderReadsWhileAWriterWrites) {
   const auto path = writtenSession("concurrent.rotorstudy");
-  std::atomic<bool> done{false};
+  std::atomic<bool> done{false}, reader_ended{false};
   std::atomic<int> reads{0};
   std::string reader_error;
   std::thread reader([&] {
@@ -294,16 +295,33 @@ TEST(Session, ReaderReadsWhileAWriterWrites) {
     } catch (const std::exception& e) {
       reader_error = e.what();
     }
+    reader_ended = true;
   });
+  // The writer waits for the reader (a loaded machine may not schedule it before the writes are
+  // done): once before writing and once halfway, so that reads happen between writes.
+  const auto waitForReadsAbove = [&](int count) {
+    const auto start = std::chrono::steady_clock::now();
+    while (reads.load() <= count && !reader_ended &&
+           std::chrono::steady_clock::now() - start < std::chrono::seconds(60))
+      std::this_thread::yield();
+  };
+  int halfway = 0;
   {
     auto writer = Session::open(path);
-    for (int g = 2; g < 40; ++g)
+    waitForReadsAbove(0);
+    for (int g = 2; g < 40; ++g) {
       writer.recordGeneration(1, progress(g));
+      if (g == 20) {
+        halfway = reads.load();
+        waitForReadsAbove(halfway);
+      }
+    }
   }
+  const int after_halfway = reads.load();
   done = true;
   reader.join();
   EXPECT_EQ(reader_error, "");
-  EXPECT_GT(reads.load(), 0);
+  EXPECT_GT(after_halfway, halfway) << "no read between the writes";
   EXPECT_EQ(Session::open(path, true).generations(1).size(), 40u);
 }
 
