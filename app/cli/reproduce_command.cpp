@@ -109,7 +109,9 @@ void addReproduceCommand(CLI::App& app, CommandRunner& runner) {
                   "reused)");
   cmd->add_option("--out", options->out, "Directory of results.md and the figures");
   cmd->add_flag("--quick", options->quick,
-                "Population 8, 2 generations, one seed per case: a few minutes");
+                "Population " + std::to_string(kQuickPopulation) + ", " +
+                    std::to_string(kQuickGenerations) +
+                    " generations, one seed per case: a few minutes");
   cmd->add_option("--seeds", options->seeds, "Seeds per case (default 3)");
   cmd->add_option("--threads", options->threads, "Evaluations in parallel");
   cmd->callback([options, &runner] { runner.set([options] { return runReproduce(*options); }); });

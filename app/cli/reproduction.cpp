@@ -19,9 +19,6 @@ namespace rotorstudio::cli {
 
 namespace {
 
-constexpr int kQuickPopulation = 8;
-constexpr int kQuickGenerations = 2;
-
 std::string inflowLabel(model::InflowKind kind) {
   return kind == model::InflowKind::FreeWake ? "free wake" : model::nameOf(kind);
 }

@@ -22,9 +22,14 @@
 
 namespace rotorstudio::cli {
 
+// The GA of --quick: a smoke test in a few minutes. Two generations were too few for case III
+// to improve on its baseline after engine 0.3.0 (min-max 1.002 after 56 evaluations).
+inline constexpr int kQuickPopulation = 8;
+inline constexpr int kQuickGenerations = 4;
+
 struct ReproductionSettings {
   std::filesystem::path db;  // the session (created if missing)
-  bool quick = false;        // population 8, 2 generations, one seed per case
+  bool quick = false;        // kQuickPopulation, kQuickGenerations, one seed per case
   int seeds = 3;             // the study's own seed and the next seeds - 1
   int threads = 2;           // evaluations in parallel (results do not depend on it)
 };

@@ -47,7 +47,7 @@ TEST(CliModes, BaselineIsBo105Like) {
   const auto r = runCli("modes --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json j = json::parse(r.out);
-  ASSERT_EQ(j["modes"].size(), 8u);
+  ASSERT_EQ(j["modes"].size(), 9u);  // the preset's analysis.modes
   std::map<std::string, std::vector<double>> by_kind;
   for (const auto& m : j["modes"]) {
     by_kind[m["kind"].get<std::string>()].push_back(m["frequency_per_rev"].get<double>());
@@ -75,7 +75,7 @@ TEST(CliModes, SweepGivesOneRowPerSpeed) {
   const json j = json::parse(r.out);
   ASSERT_EQ(j["sweep"].size(), 5u);
   EXPECT_DOUBLE_EQ(j["sweep"][0]["omega_ratio"].get<double>(), 0.2);
-  EXPECT_EQ(j["sweep"][4]["frequencies_per_rev"].size(), 8u);
+  EXPECT_EQ(j["sweep"][4]["frequencies_per_rev"].size(), 9u);
 }
 
 TEST(CliModes, HumanReadableTableWithoutJson) {

@@ -173,6 +173,22 @@ TEST(RotorFile, RangesAndRootRulesAreChecked) {
             "analysis.free_wake.relaxation");
   EXPECT_EQ(errorAfter([](json& j) { j["flight"]["advance_ratio"] = -0.1; }).key(),
             "flight.advance_ratio");
+  EXPECT_EQ(errorAfter([](json& j) { j["analysis"]["aero_root_stations"] = -1; }).key(),
+            "analysis.aero_root_stations");
+  EXPECT_EQ(errorAfter([](json& j) { j["analysis"]["aero_root_stations"] = 2.5; }).key(),
+            "analysis.aero_root_stations");
+  EXPECT_EQ(errorAfter([](json& j) { j["analysis"]["aero_root_segment_end"] = 1.0; }).key(),
+            "analysis.aero_root_segment_end");
+  EXPECT_EQ(errorAfter([](json& j) { j["analysis"]["indicial_fade_start_deg"] = -5; }).key(),
+            "analysis.indicial_fade_start_deg");
+  EXPECT_EQ(errorAfter([](json& j) { j["analysis"]["indicial_fade_end_deg"] = 95; }).key(),
+            "analysis.indicial_fade_end_deg");
+  const InputError inverted = errorAfter([](json& j) {
+    j["analysis"]["indicial_fade_start_deg"] = 40;
+    j["analysis"]["indicial_fade_end_deg"] = 20;
+  });
+  EXPECT_EQ(inverted.key(), "analysis.indicial_fade_end_deg");
+  EXPECT_NE(inverted.problem().find("indicial_fade_start_deg"), std::string::npos);
   EXPECT_EQ(errorAfter([](json& j) {
               j["sections"][0]["km1"] = 0.0;
               j["sections"][0]["km2"] = 0.0;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 
 #include "rotorstudio/aeroelastic/rotor_evaluation.hpp"
 #include "rotorstudio/loads/harmonics.hpp"
@@ -92,15 +93,19 @@ TEST(BaselineEvaluation, WarmStartFromANearbyDesignGivesTheSameResult) {
   }
 }
 
-// model.md section 4: refining the time mesh changes the 4/rev hub loads by less than 1 %. The
-// preset's 16 time elements against 24 (at 8 elements the 4/rev Mz is still 3.4 % off: the
-// reason the preset does not use the 8 of the paper's solver; docs/evaluation.md).
-TEST(BaselineEvaluation, TimeMeshRefinementChangesVibratoryLoadsBelowOnePercent) {
+// Issue 5: refining the time mesh, the modes or the aerodynamic stations changes the 4/rev hub
+// loads by less than 1 %, with quasi-steady and with unsteady aerodynamics (docs/evaluation.md,
+// "Discretisation sensitivity"). The preset's 16 time elements (at the paper's 8 the 4/rev Mz is
+// 3.4 % off), 9 modes (the 9th, the fourth flap mode at 13.9/rev, moves the 4/rev Fz by 2.4 %)
+// and 8 + 15 stations against finer ones.
+namespace {
+
+void expectRefinementBelowOnePercent(model::Aerodynamics aerodynamics,
+                                     const std::function<void(model::AnalysisSettings&)>& refine) {
   auto rotor = test::baselineRotor();
-  rotor.analysis.aerodynamics = model::Aerodynamics::QuasiSteady;
+  rotor.analysis.aerodynamics = aerodynamics;
   const auto coarse = aeroelastic::evaluateRotor(rotor);
-  ASSERT_EQ(rotor.analysis.time_elements, 16);
-  rotor.analysis.time_elements = 24;
+  refine(rotor.analysis);
   const auto fine = aeroelastic::evaluateRotor(rotor);
   ASSERT_TRUE(coarse.converged && fine.converged) << coarse.failure << fine.failure;
   for (std::size_t c = 0; c < 6; ++c) {
@@ -108,4 +113,41 @@ TEST(BaselineEvaluation, TimeMeshRefinementChangesVibratoryLoadsBelowOnePercent)
                 0.01 * fine.vibratory.normalized[c])
         << loads::kLoadNames[c];
   }
+}
+
+void moreTimeElements(model::AnalysisSettings& a) {
+  ASSERT_EQ(a.time_elements, 16);
+  a.time_elements = 24;
+}
+
+void moreModes(model::AnalysisSettings& a) {
+  ASSERT_EQ(a.modes, 9);
+  a.modes = 12;
+}
+
+void moreStations(model::AnalysisSettings& a) {
+  ASSERT_EQ(a.aero_root_stations, 8);
+  ASSERT_EQ(a.aero_stations, 15);
+  a.aero_root_stations = 16;
+  a.aero_stations = 30;
+}
+
+}  // namespace
+
+TEST(BaselineEvaluation, TimeMeshRefinementChangesVibratoryLoadsBelowOnePercent) {
+  expectRefinementBelowOnePercent(model::Aerodynamics::QuasiSteady, moreTimeElements);
+  expectRefinementBelowOnePercent(model::Aerodynamics::Unsteady, moreTimeElements);
+}
+
+TEST(BaselineEvaluation, ModeRefinementChangesVibratoryLoadsBelowOnePercent) {
+  expectRefinementBelowOnePercent(model::Aerodynamics::QuasiSteady, moreModes);
+  expectRefinementBelowOnePercent(model::Aerodynamics::Unsteady, moreModes);
+}
+
+// Before the composite rule (15 Gauss points on [0.2, 1]) 15 -> 30 stations changed the 4/rev
+// Mz by 2.7 % (quasi-steady) and the 4/rev Fz by 6.6 % (unsteady): the airloads change steeply
+// with x where the retreating blade passes through reverse flow.
+TEST(BaselineEvaluation, StationRefinementChangesVibratoryLoadsBelowOnePercent) {
+  expectRefinementBelowOnePercent(model::Aerodynamics::QuasiSteady, moreStations);
+  expectRefinementBelowOnePercent(model::Aerodynamics::Unsteady, moreStations);
 }

@@ -84,8 +84,10 @@ MemoryStep IndicialModel::memoryStep(double mach, double ds) const {
   const std::array<double, 4> step = {options_.a1, options_.a2, 4.0 / t.impulse_mach,
                                       2.0 / t.impulse_mach};
   for (std::size_t v = 0; v < 4; ++v) {
-    m.decay[v] = std::exp(-rate[v] * ds);
-    m.gain[v] = step[v] * rampWeight(rate[v] * ds);
+    // One expm1 for both: decay = 1 + expm1(-z), ramp weight -expm1(-z) / z (1 at z = 0).
+    const double z = rate[v] * ds, e = std::expm1(-z);
+    m.decay[v] = 1.0 + e;
+    m.gain[v] = step[v] * (z > 0.0 ? -e / z : 1.0);
   }
   return m;
 }

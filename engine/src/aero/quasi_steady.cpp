@@ -7,15 +7,18 @@
 
 namespace rotorstudio::aero {
 
-double attachedFlowFade(double airfoil_alpha) {
-  const double a = std::abs(airfoil_alpha), start = std::numbers::pi / 3.0,
-               end = std::numbers::pi / 2.0;
+double smoothFade(double a, double start, double end) {
+  a = std::abs(a);
   if (a <= start)
     return 1.0;
   if (a >= end)
     return 0.0;
   const double t = (a - start) / (end - start);
   return 1.0 - t * t * (3.0 - 2.0 * t);
+}
+
+double attachedFlowFade(double airfoil_alpha) {
+  return smoothFade(airfoil_alpha, std::numbers::pi / 3.0, std::numbers::pi / 2.0);
 }
 
 SectionCoefficients quasiSteadyCoefficients(const FlowAngles& angles, double mach,

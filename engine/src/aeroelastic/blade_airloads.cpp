@@ -19,10 +19,20 @@ BladeAirloads::BladeAirloads(const model::RotorSpec& rotor)
   if (rotor.analysis.aerodynamics == model::Aerodynamics::Unsteady) {
     indicial_.emplace(rotor.airfoil, aero::IndicialOptions::beddoes());
   }
-  const auto rule = response::detail::gaussLegendre(rotor.analysis.aero_stations);
-  const double a = rotor.root_cutout, half = 0.5 * (1.0 - rotor.root_cutout);
+  const model::AnalysisSettings& a = rotor.analysis;
+  double outer_start = rotor.root_cutout;
+  if (a.aero_root_stations > 0 && a.aero_root_segment_end > rotor.root_cutout) {
+    addGaussSegment(rotor.root_cutout, a.aero_root_segment_end, a.aero_root_stations);
+    outer_start = a.aero_root_segment_end;
+  }
+  addGaussSegment(outer_start, 1.0, a.aero_stations);
+}
+
+void BladeAirloads::addGaussSegment(double from, double to, int points) {
+  const auto rule = response::detail::gaussLegendre(points);
+  const double half = 0.5 * (to - from);
   for (Eigen::Index i = 0; i < rule.points.size(); ++i) {
-    stations_.push_back(a + half * (rule.points(i) + 1.0));
+    stations_.push_back(from + half * (rule.points(i) + 1.0));
     weights_.push_back(half * rule.weights(i));
   }
 }
@@ -50,6 +60,11 @@ double BladeAirloads::tipLoss(std::size_t j, double psi, const inflow::InflowMod
   // Prandtl's factor with the local tip inflow angle of the inflow model (hover form).
   const double tip_angle = std::max(std::abs(inflow.lambda(1.0, psi)), 1e-3);
   return aero::prandtlTipLoss(stations_[j], rotor_.blades, tip_angle);
+}
+
+double BladeAirloads::indicialWeight(const aero::FlowAngles& angles) const {
+  return aero::smoothFade(angles.airfoil_alpha, rotor_.analysis.indicial_fade_start,
+                          rotor_.analysis.indicial_fade_end);
 }
 
 std::optional<aero::IndicialInput> BladeAirloads::inputOf(const aero::SectionFlow& flow,
@@ -83,7 +98,14 @@ aero::SectionLoads BladeAirloads::sectionLoads(std::size_t j, const StationMotio
     if (const auto input = inputOf(flow, angles, op.pitchRate(psi) + m.sd(5))) {
       aero::IndicialState state = *memory;
       state.input = *input;
-      c = indicial_->coefficients(state).section;
+      // The hand-over from the dynamic coefficients to the model's static ones (its steady state
+      // at this input: the Kirchhoff curve) at large angles (analysis_settings.hpp).
+      const double w = indicialWeight(angles);
+      const aero::SectionCoefficients dynamic = indicial_->coefficients(state).section;
+      c = indicial_->coefficients(indicial_->steadyState(*input)).section;
+      c.cl += w * (dynamic.cl - c.cl);
+      c.cd += w * (dynamic.cd - c.cd);
+      c.cm += w * (dynamic.cm - c.cm);
     }
   }
   c.cl *= tipLoss(j, psi, inflow);

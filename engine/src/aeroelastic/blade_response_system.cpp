@@ -99,21 +99,53 @@ void BladeResponseSystem::beginIteration(const std::vector<response::ModalPoint>
   }
   memory_psi_.resize(n);
   memory_.assign(n, std::vector<aero::IndicialState>(stations));
-  memory_steps_.assign(n, std::vector<aero::MemoryStep>(stations));
+  memory_steps_.assign(n, std::vector<MarchStep>(stations));
   std::vector<aero::IndicialState> state(stations);
   for (int revolution = 0; revolution < 2; ++revolution) {
     for (std::size_t k = 0; k < n; ++k) {
       const double psi = trajectory[k].psi;
       const double previous =
           k == 0 ? trajectory[n - 1].psi - 2.0 * std::numbers::pi : trajectory[k - 1].psi;
-      // The first step of the first revolution starts from rest (dpsi = 0: a step change).
-      const double dpsi = revolution == 0 && k == 0 ? 0.0 : psi - previous;
+      // The first step of the first revolution starts from rest (a step change).
+      const bool from_rest = revolution == 0 && k == 0;
+      const std::size_t before = (k + n - 1) % n;
       for (std::size_t j = 0; j < stations; ++j) {
-        airloads_.advanceMemory(j, motion[k * stations + j], psi, op_, mu_, inflow_, dpsi, state[j],
-                                &memory_steps_[k][j]);
+        if (from_rest) {
+          airloads_.advanceMemory(j, motion[k * stations + j], psi, op_, mu_, inflow_, 0.0,
+                                  state[j], &memory_steps_[k][j].step);
+        } else {
+          marchMemory(j, motion[before * stations + j], motion[k * stations + j], previous,
+                      psi - previous, state[j], memory_steps_[k][j]);
+        }
       }
       memory_psi_[k] = psi;
       memory_[k] = state;
+    }
+  }
+}
+
+void BladeResponseSystem::marchMemory(std::size_t j, const StationMotion& from,
+                                      const StationMotion& to, double psi_from, double dpsi,
+                                      aero::IndicialState& state, MarchStep& step) const {
+  // Over kMemorySubsteps equal sub-steps, x_i = d_i x_(i-1) + g_i (u_i - u_(i-1)): for inputs
+  // u_i = t_i du the whole step is x = D x_0 + G du with D = prod d_i and G <- d_i G + g_i / S;
+  // for u_i = b(t_i) du, x = D x_0 + B du with B <- d_i B + g_i (b(t_i) - b(t_(i-1))).
+  aero::MemoryStep& total = step.step;
+  total.decay.fill(1.0);
+  total.gain.fill(0.0);
+  step.bump.fill(0.0);
+  const double substeps = static_cast<double>(kMemorySubsteps);
+  const auto b = [](double t) { return t * (1.0 - t); };
+  for (int i = 1; i <= kMemorySubsteps; ++i) {
+    const double t = i / substeps, t_before = (i - 1) / substeps;
+    const StationMotion m{from.s + t * (to.s - from.s), from.sd + t * (to.sd - from.sd)};
+    aero::MemoryStep sub;
+    airloads_.advanceMemory(j, m, psi_from + t * dpsi, op_, mu_, inflow_, dpsi / substeps, state,
+                            &sub);
+    for (std::size_t v = 0; v < 4; ++v) {
+      total.gain[v] = sub.decay[v] * total.gain[v] + sub.gain[v] / substeps;
+      step.bump[v] = sub.decay[v] * step.bump[v] + sub.gain[v] * (b(t) - b(t_before));
+      total.decay[v] *= sub.decay[v];
     }
   }
 }
@@ -174,19 +206,48 @@ void BladeResponseSystem::memoryTangents(const std::vector<response::ModalPoint>
     }
   }
   // From every source point k, follow each station's memory response forward around the
-  // revolution: G(k) = gain(k), G(k+1) = decay(k+1) gain(k) - gain(k+1), then G *= decay.
+  // revolution. A change of the state at k changes the march's inputs by J(psi) times a hat
+  // function (0 at k - 1, 1 at k, 0 at k + 1), J the input sensitivity, taken linear in psi over
+  // each step: J(t) = J_k + t-weighted differences to the neighbours. So three chains per station
+  // (MarchStep): the hat, H(k) = gain(k), H(k+1) = decay(k+1) H(k) - gain(k+1), then H *= decay,
+  // acting with J_k; the bump of the step into k, bump(k), then decaying, acting with
+  // J_(k-1) - J_k; and the bump of the step out of k, bump(k+1) at k + 1, then decaying, acting
+  // with J_(k+1) - J_k.
   using V = aero::MemoryStep::Variable;
   constexpr double kCutoff = 1e-3;
+  struct Chains {
+    std::array<double, 4> hat{}, into{}, out{};
+  };
+  const auto chainWeights = [](const std::array<double, 4>& r) {
+    return Eigen::Vector3d(r[V::kX] + r[V::kY], r[V::kCnAlpha], r[V::kCnQ]);
+  };
+  // J_neighbour - J_k, or zero where the neighbour has no memory input.
+  const auto difference = [](const Eigen::MatrixXd& neighbour, const Eigen::MatrixXd& own) {
+    return neighbour.size() == 0 ? Eigen::MatrixXd::Zero(own.rows(), own.cols()).eval()
+                                 : Eigen::MatrixXd(neighbour - own);
+  };
   Eigen::MatrixXd dr_dp(n, n), dr_dpd(n, n);
   for (std::size_t k = 0; k < count; ++k) {
-    std::vector<std::array<double, 4>> response(stations), scale(stations);
+    const std::size_t before = (k + count - 1) % count, after = (k + 1) % count;
+    std::vector<Chains> chains(stations);
+    std::vector<std::array<double, 4>> scale(stations);
+    std::vector<Eigen::MatrixXd> into_dp(stations), into_dpd(stations), out_dp(stations),
+        out_dpd(stations);
     bool any = false;
     for (std::size_t j = 0; j < stations; ++j) {
-      if (local[k * stations + j].inputs_dp.size() == 0)
+      const Local& source = local[k * stations + j];
+      if (source.inputs_dp.size() == 0)
         continue;
-      response[j] = memory_steps_[k][j].gain;
+      const Local& prior = local[before * stations + j];
+      const Local& next = local[after * stations + j];
+      into_dp[j] = difference(prior.inputs_dp, source.inputs_dp);
+      into_dpd[j] = difference(prior.inputs_dpd, source.inputs_dpd);
+      out_dp[j] = difference(next.inputs_dp, source.inputs_dp);
+      out_dpd[j] = difference(next.inputs_dpd, source.inputs_dpd);
+      chains[j].hat = memory_steps_[k][j].step.gain;
+      chains[j].into = memory_steps_[k][j].bump;
       for (std::size_t v = 0; v < 4; ++v)
-        scale[j][v] = std::abs(response[j][v]);
+        scale[j][v] = std::abs(chains[j].hat[v]);
       any = true;
     }
     for (std::size_t step = 0; any && step < count; ++step) {
@@ -198,21 +259,29 @@ void BladeResponseSystem::memoryTangents(const std::vector<response::ModalPoint>
         const Local& target = local[i * stations + j];
         if (source.inputs_dp.size() == 0 || target.residual_dm.size() == 0)
           continue;
-        const auto& r = response[j];
-        const Eigen::Vector3d weights(r[V::kX] + r[V::kY], r[V::kCnAlpha], r[V::kCnQ]);
-        const Eigen::MatrixXd left = target.residual_dm * weights.asDiagonal();
-        dr_dp.noalias() += left * source.inputs_dp;
-        dr_dpd.noalias() += left * source.inputs_dpd;
+        const Eigen::Vector3d hat = chainWeights(chains[j].hat),
+                              into = chainWeights(chains[j].into),
+                              out = chainWeights(chains[j].out);
+        dr_dp.noalias() +=
+            target.residual_dm * (hat.asDiagonal() * source.inputs_dp +
+                                  into.asDiagonal() * into_dp[j] + out.asDiagonal() * out_dp[j]);
+        dr_dpd.noalias() +=
+            target.residual_dm * (hat.asDiagonal() * source.inputs_dpd +
+                                  into.asDiagonal() * into_dpd[j] + out.asDiagonal() * out_dpd[j]);
       }
       add(i, k, dr_dp, dr_dpd);
-      // The response at the next point, and whether any is still significant.
+      // The chains at the next point, and whether any is still significant.
       const std::size_t next = (i + 1) % count;
       any = false;
       for (std::size_t j = 0; j < stations; ++j) {
-        const aero::MemoryStep& s = memory_steps_[next][j];
+        const MarchStep& s = memory_steps_[next][j];
+        Chains& c = chains[j];
         for (std::size_t v = 0; v < 4; ++v) {
-          response[j][v] = s.decay[v] * response[j][v] - (step == 0 ? s.gain[v] : 0.0);
-          any = any || std::abs(response[j][v]) > kCutoff * scale[j][v];
+          const double d = s.step.decay[v];
+          c.hat[v] = d * c.hat[v] - (step == 0 ? s.step.gain[v] : 0.0);
+          c.into[v] = d * c.into[v];
+          c.out[v] = d * c.out[v] + (step == 0 ? s.bump[v] : 0.0);
+          any = any || std::abs(c.hat[v]) > kCutoff * scale[j][v];
         }
       }
     }

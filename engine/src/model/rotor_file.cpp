@@ -131,6 +131,15 @@ AnalysisSettings readAnalysis(const JsonReader& r) {
   a.time_elements = r.integer("time_elements", 1, 64, a.time_elements);
   a.time_order = r.integer("time_order", 1, 10, a.time_order);
   a.aero_stations = r.integer("aero_stations", 1, 100, a.aero_stations);
+  a.aero_root_stations = r.integer("aero_root_stations", 0, 100, a.aero_root_stations);
+  a.aero_root_segment_end =
+      r.numberIn("aero_root_segment_end", 0.0, 1.0, false, a.aero_root_segment_end);
+  a.indicial_fade_start =
+      r.numberIn("indicial_fade_start_deg", 0.0, 90.0, true, a.indicial_fade_start / kDeg) * kDeg;
+  a.indicial_fade_end =
+      r.numberIn("indicial_fade_end_deg", 0.0, 90.0, true, a.indicial_fade_end / kDeg) * kDeg;
+  if (a.indicial_fade_end <= a.indicial_fade_start)
+    r.fail("indicial_fade_end_deg", "must be above indicial_fade_start_deg");
   a.azimuth_steps = r.integer("azimuth_steps", 8, 3600, a.azimuth_steps);
   a.aerodynamics = static_cast<Aerodynamics>(
       r.choice("aerodynamics", kAerodynamicsNames, static_cast<int>(a.aerodynamics)));
@@ -255,6 +264,10 @@ std::string writeRotor(const RotorSpec& r) {
                       {"time_elements", a.time_elements},
                       {"time_order", a.time_order},
                       {"aero_stations", a.aero_stations},
+                      {"aero_root_stations", a.aero_root_stations},
+                      {"aero_root_segment_end", a.aero_root_segment_end},
+                      {"indicial_fade_start_deg", a.indicial_fade_start / kDeg},
+                      {"indicial_fade_end_deg", a.indicial_fade_end / kDeg},
                       {"azimuth_steps", a.azimuth_steps},
                       {"aerodynamics", nameOf(a.aerodynamics)},
                       {"tip_loss", a.tip_loss},

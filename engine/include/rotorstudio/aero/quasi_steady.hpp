@@ -20,7 +20,11 @@
 
 namespace rotorstudio::aero {
 
-// 1 for |alpha_a| <= pi/3, 0 at pi/2, C1 smoothstep between.
+// 1 for |a| <= start, 0 for |a| >= end, the C1 smoothstep 1 - t^2 (3 - 2 t) between
+// (t = (|a| - start) / (end - start)); requires start < end.
+double smoothFade(double a, double start, double end);
+
+// smoothFade(airfoil_alpha, pi/3, pi/2).
 double attachedFlowFade(double airfoil_alpha);
 
 SectionCoefficients quasiSteadyCoefficients(const FlowAngles& angles, double mach,

@@ -1,6 +1,8 @@
 #pragma once
 // BladeAirloads: blade-element airloads along the deformed, moving blade (model.md section 5),
-// quasi-steady strip theory at Gauss points over the aerodynamic span [root cut-out, 1].
+// strip theory at Gauss points over the aerodynamic span [root cut-out, 1]: a composite rule of
+// analysis.aero_root_stations points inboard of analysis.aero_root_segment_end (the reverse-flow
+// region) and analysis.aero_stations outboard (analysis_settings.hpp).
 //
 // Velocities (model units, rotating preconed blade frame, Omega = (sin beta_p, 0, cos beta_p)):
 // with the air moving at (mu, 0, -lambda) in hub axes (mu in the disk plane, lambda positive
@@ -17,9 +19,14 @@
 // Unsteady aerodynamics (analysis.aerodynamics = unsteady, Leishman-Beddoes with Kirchhoff
 // separation, indicial_model.hpp): the section's memory (deficiency functions, impulsive loads,
 // lagged separation point) is supplied by the caller as an IndicialState and the coefficients are
-// those of the current angle of attack with that memory. In reverse flow the quasi-steady
-// reverse-flow coefficients apply (unsteady_section.hpp). Without memory the loads are
-// quasi-steady.
+// those of the current angle of attack with that memory, c = c_static + w (c_dynamic - c_static):
+// c_static the model's coefficients at its steady state for the same input (the Kirchhoff curve),
+// w going from 1 to 0 as the airfoil angle goes from analysis.indicial_fade_start to
+// indicial_fade_end (the attached-flow indicial theory does not hold at large angles, and without
+// the hand-over the loads change so steeply near reverse flow that neither the spanwise
+// quadrature nor the time mesh converges; docs/aerodynamics.md).
+// In reverse flow the quasi-steady reverse-flow coefficients apply (unsteady_section.hpp).
+// Without memory the loads are quasi-steady.
 #include <Eigen/Core>
 
 #include <optional>
@@ -82,6 +89,11 @@ class BladeAirloads {
                                 const inflow::InflowModel& inflow) const;
 
  private:
+  // Appends the Gauss-Legendre rule of `points` points on [from, to] to the stations.
+  void addGaussSegment(double from, double to, int points);
+  // The dynamic (memory) part's share of the unsteady coefficients at these flow angles (1 below
+  // analysis.indicial_fade_start, 0 beyond indicial_fade_end).
+  double indicialWeight(const aero::FlowAngles& angles) const;
   // The indicial input of a flow with pitch rate d theta / d psi (nullopt as indicialInput).
   std::optional<aero::IndicialInput> inputOf(const aero::SectionFlow& flow,
                                              const aero::FlowAngles& angles,

@@ -17,9 +17,10 @@
 // differentiated along the trajectory (BladeModel::axialForceRates; dq/dp = T = Phi + E a'). Axial
 // inertia of the correction and the Coriolis force on it are neglected (their ratio to the
 // centrifugal force is about 1 %). Unsteady aerodynamics: beginIteration() marches every station's
-// indicial state around the revolution along the solver's trajectory (two revolutions from the
-// steady state: the memory of the indicial responses is a fraction of a radian, so the second is
-// periodic) and keeps it at each trajectory azimuth; residual() then uses the memory interpolated
+// indicial state around the revolution along the solver's trajectory, in kMemorySubsteps
+// sub-steps between its points (two revolutions from the steady state: the memory of the indicial
+// responses is a fraction of a radian, so the second is periodic) and keeps it at each trajectory
+// azimuth; residual() then uses the memory interpolated
 // at its azimuth with the current angle of attack. At convergence the memory is that of the
 // periodic solution itself. A solver that never calls beginIteration (time marching) sees
 // quasi-steady airloads. Tangents: the structural and inertial parts are exact (Phi^T K T, Phi^T C
@@ -28,6 +29,7 @@
 #include <Eigen/Core>
 #include <Eigen/LU>
 
+#include <array>
 #include <vector>
 
 #include "rotorstudio/aeroelastic/blade_airloads.hpp"
@@ -74,6 +76,26 @@ class BladeResponseSystem final : public response::ModalSystem {
   double advanceRatio() const { return mu_; }
 
  private:
+  // Sub-steps of the memory march between two trajectory points: the section flow (free stream,
+  // pitch, inflow) is evaluated exactly at each sub-step's azimuth and the station motion
+  // interpolated linearly. One step per point left the periodic solution dependent on the time
+  // mesh (16 -> 24 time elements moved the 4/rev Mz by 1.9 %; with 4 sub-steps 0.1 %, and 8
+  // sub-steps agree with 4 to 0.3 %; docs/aerodynamics.md).
+  static constexpr int kMemorySubsteps = 4;
+
+  // The linear part of one step of the march between trajectory points: `step` as in
+  // aero::MemoryStep for an input that changes evenly over the sub-steps, and `bump`, the change
+  // of each memory variable for an input b(t) du with b = t (1 - t), zero at both ends (what a
+  // sensitivity of the input to the state that varies over the step adds; memoryTangents).
+  struct MarchStep {
+    aero::MemoryStep step;
+    std::array<double, 4> bump{};
+  };
+
+  // Advances station j's memory from motion `from` at psi_from over dpsi > 0 to motion `to`,
+  // in kMemorySubsteps sub-steps, and the whole step's linear part into `step`.
+  void marchMemory(std::size_t j, const StationMotion& from, const StationMotion& to,
+                   double psi_from, double dpsi, aero::IndicialState& state, MarchStep& step) const;
   structure::BladeKinematics kinematics(double psi) const;
   StationMotion stationMotion(std::size_t j, const Eigen::VectorXd& p,
                               const Eigen::VectorXd& pd) const;
@@ -92,10 +114,10 @@ class BladeResponseSystem final : public response::ModalSystem {
   Eigen::MatrixXd phi_;
   Eigen::VectorXd q_static_;
   Eigen::MatrixXd mass_, damping_, stiffness_;
-  Eigen::VectorXd structural_damping_;                       // 2 zeta omega_k per mode
-  std::vector<double> memory_psi_;                           // trajectory azimuths, ascending
-  std::vector<std::vector<aero::IndicialState>> memory_;     // [azimuth][station]
-  std::vector<std::vector<aero::MemoryStep>> memory_steps_;  // the step into each azimuth
+  Eigen::VectorXd structural_damping_;                    // 2 zeta omega_k per mode
+  std::vector<double> memory_psi_;                        // trajectory azimuths, ascending
+  std::vector<std::vector<aero::IndicialState>> memory_;  // [azimuth][station]
+  std::vector<std::vector<MarchStep>> memory_steps_;      // the step into each azimuth
   // Per aerodynamic station: the point variables at q_s and their map from p.
   std::vector<Eigen::Matrix<double, 6, 1>> station_static_;
   std::vector<Eigen::Matrix<double, 6, Eigen::Dynamic>> station_map_;

@@ -2,6 +2,7 @@
 // AnalysisSettings: the numerical model (rotor file `analysis`). Free-wake parameters are
 // validated and kept here for the free-wake issue; angles in radians.
 #include <initializer_list>
+#include <numbers>
 
 namespace rotorstudio::model {
 
@@ -33,11 +34,25 @@ struct FreeWakeSettings {
 };
 
 struct AnalysisSettings {
-  int modes = 8;           // normal modes kept for the response
-  int elements = 10;       // beam finite elements in space
-  int time_elements = 8;   // finite elements in time over one revolution
-  int time_order = 5;      // Lagrange order of each time element
-  int aero_stations = 15;  // Gauss points along the span for the airloads
+  int modes = 8;          // normal modes kept for the response
+  int elements = 10;      // beam finite elements in space
+  int time_elements = 8;  // finite elements in time over one revolution
+  int time_order = 5;     // Lagrange order of each time element
+  // Airload stations along the span: aero_root_stations Gauss points on [root_cutout,
+  // aero_root_segment_end] and aero_stations on [aero_root_segment_end, 1] (docs/aerodynamics.md,
+  // "Spanwise stations"); with aero_root_stations = 0, or a root cut-out at or outboard of
+  // aero_root_segment_end, aero_stations on [root_cutout, 1]. The
+  // inner segment resolves the reverse-flow region (x < mu on the retreating side), where the
+  // airloads change steeply with x.
+  int aero_stations = 15;
+  int aero_root_stations = 8;
+  double aero_root_segment_end = 0.4;
+  // With unsteady aerodynamics the indicial model's dynamic coefficients (lift deficiency,
+  // impulsive loads, lagged separation) hand over to its static ones (the Kirchhoff curve) as the
+  // airfoil angle |alpha| goes from indicial_fade_start to indicial_fade_end (rad; a smooth step;
+  // docs/aerodynamics.md, "Hand-over").
+  double indicial_fade_start = 30.0 * std::numbers::pi / 180.0;
+  double indicial_fade_end = 50.0 * std::numbers::pi / 180.0;
   int azimuth_steps = 72;  // output resolution over one revolution
   Aerodynamics aerodynamics = Aerodynamics::Unsteady;
   bool tip_loss = true;

@@ -1,0 +1,130 @@
+// BladeAirloads: the composite spanwise rule (a root segment through the reverse-flow region and
+// the outboard span) and the hand-over from the indicial model's dynamic coefficients to its
+// static ones at large angles (analysis_settings.hpp, docs/aerodynamics.md).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <numeric>
+
+#include "rotorstudio/aero/indicial_model.hpp"
+#include "rotorstudio/aero/quasi_steady.hpp"
+#include "rotorstudio/aeroelastic/blade_airloads.hpp"
+#include "rotorstudio/inflow/inflow_state.hpp"
+#include "rotorstudio/inflow/uniform_inflow.hpp"
+#include "support/test_rotors.hpp"
+
+using namespace rotorstudio;
+
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+// The sum of w_j f(x_j) over the airload stations.
+template <class F>
+double integrate(const aeroelastic::BladeAirloads& airloads, F f) {
+  double sum = 0.0;
+  for (std::size_t j = 0; j < airloads.stations().size(); ++j)
+    sum += airloads.weights()[j] * f(airloads.stations()[j]);
+  return sum;
+}
+
+}  // namespace
+
+TEST(BladeAirloads, CompositeRuleHasARootSegmentAndIntegratesPolynomialsExactly) {
+  const auto rotor = test::baselineRotor();
+  ASSERT_EQ(rotor.analysis.aero_root_stations, 8);
+  ASSERT_EQ(rotor.analysis.aero_stations, 15);
+  ASSERT_DOUBLE_EQ(rotor.analysis.aero_root_segment_end, 0.4);
+  const aeroelastic::BladeAirloads airloads(rotor);
+  const auto& x = airloads.stations();
+  ASSERT_EQ(x.size(), 23u);
+  int inner = 0;
+  for (std::size_t j = 0; j < x.size(); ++j) {
+    EXPECT_GT(x[j], rotor.root_cutout);
+    EXPECT_LT(x[j], 1.0);
+    if (j > 0) {
+      EXPECT_GT(x[j], x[j - 1]);
+    }
+    inner += x[j] < 0.4 ? 1 : 0;
+  }
+  EXPECT_EQ(inner, 8);
+  // Gauss-Legendre with 8 and 15 points is exact to degree 15 on each segment.
+  const double a = rotor.root_cutout;
+  EXPECT_NEAR(integrate(airloads, [](double) { return 1.0; }), 1.0 - a, 1e-14);
+  EXPECT_NEAR(integrate(airloads, [](double r) { return std::pow(r, 15); }),
+              (1.0 - std::pow(a, 16)) / 16.0, 1e-14);
+  // A kink at the segment boundary is integrated exactly too (piecewise polynomial).
+  const auto kink = [](double r) { return std::abs(r - 0.4); };
+  EXPECT_NEAR(integrate(airloads, kink), 0.5 * (0.2 * 0.2 + 0.6 * 0.6), 1e-14);
+}
+
+TEST(BladeAirloads, NoRootSegmentWhenItIsSwitchedOffOrInsideTheCutOut) {
+  auto rotor = test::baselineRotor();
+  rotor.analysis.aero_root_stations = 0;
+  const aeroelastic::BladeAirloads single(rotor);
+  EXPECT_EQ(single.stations().size(), 15u);
+  EXPECT_NEAR(integrate(single, [](double) { return 1.0; }), 1.0 - rotor.root_cutout, 1e-14);
+
+  rotor = test::baselineRotor();
+  rotor.root_cutout = 0.45;  // outboard of aero_root_segment_end = 0.4
+  const aeroelastic::BladeAirloads outboard(rotor);
+  EXPECT_EQ(outboard.stations().size(), 15u);
+  EXPECT_GT(outboard.stations().front(), 0.45);
+  EXPECT_NEAR(integrate(outboard, [](double) { return 1.0; }), 0.55, 1e-14);
+}
+
+TEST(SmoothFade, IsOneThenASmoothStepThenZero) {
+  EXPECT_EQ(aero::smoothFade(0.1, 0.2, 0.4), 1.0);
+  EXPECT_EQ(aero::smoothFade(-0.2, 0.2, 0.4), 1.0);
+  EXPECT_DOUBLE_EQ(aero::smoothFade(0.3, 0.2, 0.4), 0.5);
+  EXPECT_DOUBLE_EQ(aero::smoothFade(-0.3, 0.2, 0.4), 0.5);
+  EXPECT_EQ(aero::smoothFade(0.4, 0.2, 0.4), 0.0);
+  EXPECT_EQ(aero::smoothFade(1.0, 0.2, 0.4), 0.0);
+  // C1 at both ends: the slope next to them is small.
+  EXPECT_NEAR(aero::smoothFade(0.2 + 1e-6, 0.2, 0.4), 1.0, 1e-9);
+  EXPECT_NEAR(aero::smoothFade(0.4 - 1e-6, 0.2, 0.4), 0.0, 1e-9);
+  EXPECT_EQ(aero::attachedFlowFade(50.0 * kDeg), 1.0);
+  EXPECT_NEAR(aero::attachedFlowFade(75.0 * kDeg), 0.5, 1e-12);
+}
+
+// The coefficients with an unsteady memory: the indicial model's dynamic ones below
+// indicial_fade_start (30 deg), their mean with its static ones (the steady state at the same
+// input) half way (40 deg), the static ones beyond indicial_fade_end (50 deg).
+TEST(BladeAirloads, DynamicCoefficientsHandOverToStaticOnesAtLargeAngles) {
+  auto rotor = test::baselineRotor();
+  rotor.analysis.tip_loss = false;
+  ASSERT_NEAR(rotor.analysis.indicial_fade_start, 30.0 * kDeg, 1e-12);
+  ASSERT_NEAR(rotor.analysis.indicial_fade_end, 50.0 * kDeg, 1e-12);
+  const aeroelastic::BladeAirloads airloads(rotor);
+  ASSERT_TRUE(airloads.unsteady());
+  inflow::UniformInflow inflow;
+  inflow::InflowState state;
+  state.ct = 0.005;
+  inflow.update(state);
+  const std::size_t j = 12;
+  const aeroelastic::StationMotion still{};
+  const aero::IndicialModel model(rotor.airfoil, aero::IndicialOptions::beddoes());
+  // The airfoil angle at zero collective fixes the collective for a wanted angle.
+  const double alpha_at_zero =
+      airloads.sectionLoads(j, still, 0.0, aeroelastic::OperatingPoint{}, 0.0, inflow).alpha;
+  for (const double alpha_deg : {10.0, 40.0, 60.0}) {
+    aeroelastic::OperatingPoint op;
+    op.theta0 = alpha_deg * kDeg - alpha_at_zero;
+    const auto input = airloads.indicialInput(j, still, 0.0, op, 0.0, inflow);
+    ASSERT_TRUE(input.has_value());
+    const aero::IndicialState steady = model.steadyState(*input);
+    aero::IndicialState memory = steady;
+    memory.x = -0.1;  // a lift deficiency and impulsive loads, so that the two differ
+    memory.cn_alpha = 0.3;
+    const auto loads = airloads.sectionLoads(j, still, 0.0, op, 0.0, inflow, &memory);
+    ASSERT_NEAR(loads.alpha, alpha_deg * kDeg, 1e-12);
+    const aero::SectionCoefficients dynamic = model.coefficients(memory).section;
+    const aero::SectionCoefficients static_ = model.coefficients(steady).section;
+    ASSERT_GT(std::abs(dynamic.cl - static_.cl), 0.05) << alpha_deg;
+    const double w = alpha_deg < 30.0 ? 1.0 : alpha_deg < 50.0 ? 0.5 : 0.0;
+    EXPECT_NEAR(loads.coefficients.cl, w * dynamic.cl + (1 - w) * static_.cl, 1e-12) << alpha_deg;
+    EXPECT_NEAR(loads.coefficients.cm, w * dynamic.cm + (1 - w) * static_.cm, 1e-12) << alpha_deg;
+    EXPECT_NEAR(loads.coefficients.cd, w * dynamic.cd + (1 - w) * static_.cd, 1e-12) << alpha_deg;
+  }
+}
