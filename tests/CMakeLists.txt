@@ -19,7 +19,9 @@ function(rotorstudio_gtest name label timeout)
 endfunction()
 
 rotorstudio_gtest(engine engine 120 rotorstudio_engine nlohmann_json::nlohmann_json)
-rotorstudio_gtest(validation validation 300 rotorstudio_engine)
+# 600 s: the FET-against-time-marching test takes about 15 s here and 15 times that under
+# AddressSanitizer (the CI's second pass).
+rotorstudio_gtest(validation validation 600 rotorstudio_engine)
 # Many full evaluations (minutes): run by ./dev test, left out of the sanitizer pass.
 rotorstudio_gtest(slow slow 600 rotorstudio_engine rotorstudio_database SQLite::SQLite3)
 rotorstudio_gtest(database database 120 rotorstudio_database SQLite::SQLite3)
