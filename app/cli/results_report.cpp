@@ -280,10 +280,10 @@ constexpr const char* kModellingDifferences = R"(## Modelling differences that e
 - **Free wake.** Ours (docs/free_wake.md) is a single tip vortex per blade with a lumped inboard
   sheet, the blade's own near wake left to the blade-element model with Prandtl tip loss. It
   converges robustly over the whole design space, but without the blade's own near trailed
-  vorticity its mean induced inflow is 0.7 times Glauert's and the induced power factor is far
-  below physical values (0.37 at the baseline); its hover check (validation.md item 12) fails.
-  Its 4/rev hub moments are 5-7 times those with linear inflow. Free-wake conclusions rest on
-  this model.
+  vorticity its mean induced inflow (the fitted lambda_0) is 0.64 times Glauert's and the
+  induced power factor is far below physical values (0.35 at the baseline, engine 0.3.0); its
+  hover check (validation.md item 12) fails. Its 4/rev pitch and roll moments are 5-6 times
+  those with linear inflow. Free-wake conclusions rest on this model.
 - **Structure and aerodynamics.** Modal reduction (9 modes), finite elements in time, quasi-
   steady or Leishman-Beddoes aerodynamics as docs/evaluation.md describes; doubling the time
   elements or the aerodynamic stations, or 12 modes instead of 9, changes no 4/rev load by 1 %
