@@ -102,10 +102,14 @@ aero::SectionLoads BladeAirloads::sectionLoads(std::size_t j, const StationMotio
       // at this input: the Kirchhoff curve) at large angles (analysis_settings.hpp).
       const double w = indicialWeight(angles);
       const aero::SectionCoefficients dynamic = indicial_->coefficients(state).section;
-      c = indicial_->coefficients(indicial_->steadyState(*input)).section;
-      c.cl += w * (dynamic.cl - c.cl);
-      c.cd += w * (dynamic.cd - c.cd);
-      c.cm += w * (dynamic.cm - c.cm);
+      if (w == 1.0) {
+        c = dynamic;  // most sections: no hand-over, so no static coefficients to compute
+      } else {
+        c = indicial_->coefficients(indicial_->steadyState(*input)).section;
+        c.cl += w * (dynamic.cl - c.cl);
+        c.cd += w * (dynamic.cd - c.cd);
+        c.cm += w * (dynamic.cm - c.cm);
+      }
     }
   }
   c.cl *= tipLoss(j, psi, inflow);
