@@ -68,10 +68,11 @@ TEST(MemoryTangents, MatchDifferencesOfTheRemarchedMemory) {
   const auto points = trajectory(n);
   system.beginIteration(points);
   std::map<std::pair<std::size_t, std::size_t>, std::pair<Eigen::MatrixXd, Eigen::MatrixXd>> blocks;
-  system.memoryTangents(points, [&](std::size_t i, std::size_t k, const Eigen::MatrixXd& dp,
-                                    const Eigen::MatrixXd& dpd) {
-    blocks[{i, k}] = {dp, dpd};
-  });
+  system.memoryTangents(
+      points, [&](std::size_t i, std::size_t k, const Eigen::Ref<const Eigen::MatrixXd>& dp,
+                  const Eigen::Ref<const Eigen::MatrixXd>& dpd) {
+        blocks[{i, k}] = {dp, dpd};
+      });
   ASSERT_GT(blocks.size(), points.size());  // non-local: more than one block per point
 
   // Perturb p (then p') of mode `mode` at point k only and re-march; the residual at a later

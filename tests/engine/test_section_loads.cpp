@@ -246,6 +246,38 @@ TEST(SectionLoads, UnsteadySectionThroughReverseFlowIsFinite) {
   expectFinite(aero::unsteadySectionLoads(model, scaling, still, 0.3, dpsi, state));
 }
 
+// The memory-only update (what the periodic response's march uses) leaves the same state and
+// reports the same step gains as the update that also computes the loads, in forward and reverse
+// flow alike.
+TEST(SectionLoads, MemoryOnlyAdvanceMatchesTheLoadsUpdate) {
+  const aero::SectionScaling scaling;
+  const aero::IndicialModel model(aero::Airfoil{}, aero::IndicialOptions::beddoes());
+  const double dpsi = 2.0 * pi / 180.0;
+  aero::IndicialState with_loads = model.steadyState({0.1, 0.0, 0.2});
+  aero::IndicialState memory_only = with_loads;
+  int reversed = 0;
+  for (int n = 1; n <= 360; ++n) {
+    const double psi = n * dpsi;
+    const aero::SectionFlow flow{0.25 + 0.4 * std::sin(psi), 0.04, 0.15 - 0.1 * std::sin(psi)};
+    const double pitch_rate = -0.1 * std::cos(psi);
+    aero::MemoryStep step;
+    reversed +=
+        aero::unsteadySectionLoads(model, scaling, flow, pitch_rate, dpsi, with_loads, &step)
+            .reversed;
+    const aero::MemoryStep same = aero::advanceSectionMemory(
+        model, scaling, flow, aero::flowAngles(flow), pitch_rate, dpsi, memory_only);
+    ASSERT_EQ(memory_only.x, with_loads.x) << n;
+    ASSERT_EQ(memory_only.y, with_loads.y) << n;
+    ASSERT_EQ(memory_only.cn_alpha, with_loads.cn_alpha) << n;
+    ASSERT_EQ(memory_only.cn_q, with_loads.cn_q) << n;
+    ASSERT_EQ(memory_only.f, with_loads.f) << n;
+    ASSERT_EQ(same.decay, step.decay) << n;
+    ASSERT_EQ(same.gain, step.gain) << n;
+  }
+  EXPECT_GT(reversed, 20);
+  EXPECT_NE(with_loads.x, 0.0);  // ends in forward flow with memory
+}
+
 TEST(AeroInput, BadOptionsNameTheField) {
   aero::IndicialOptions options;
   options.separation_lag = -1.0;

@@ -94,6 +94,12 @@ MemoryStep IndicialModel::memoryStep(double mach, double ds) const {
 
 UnsteadyCoefficients IndicialModel::advance(IndicialState& state, const IndicialInput& next,
                                             double ds) const {
+  advanceState(state, next, ds);
+  return coefficients(state);
+}
+
+MemoryStep IndicialModel::advanceState(IndicialState& state, const IndicialInput& next,
+                                       double ds) const {
   const MemoryStep m = memoryStep(next.mach, ds);
   const double d_alpha34 = next.alphaThreeQuarter() - state.input.alphaThreeQuarter();
   const double d_alpha = next.alpha - state.input.alpha;
@@ -109,7 +115,7 @@ UnsteadyCoefficients IndicialModel::advance(IndicialState& state, const Indicial
 
   const double f_new = separationPoint(next.alphaThreeQuarter() - state.x - state.y, airfoil_);
   state.f = lag(state.f, f_old, f_new, ds, options_.separation_lag);
-  return coefficients(state);
+  return m;
 }
 
 IndicialDerivative IndicialModel::derivative(const IndicialState& state,

@@ -12,28 +12,41 @@ double semiChordsTravelled(double speed, double dpsi, double chord) {
   return 2.0 * speed * dpsi / chord;
 }
 
+namespace {
+
+bool isReversed(const SectionFlow& flow, const FlowAngles& angles) {
+  return angles.reversed || flow.u_t <= 0.0;
+}
+
+}  // namespace
+
+MemoryStep advanceSectionMemory(const IndicialModel& model, const SectionScaling& scaling,
+                                const SectionFlow& flow, const FlowAngles& angles,
+                                double pitch_rate, double dpsi, IndicialState& state) {
+  IndicialInput input;
+  input.mach = localMach(scaling.tip_mach, angles.speed);
+  input.pitch_rate = angles.speed > 0.0 ? pitch_rate * scaling.chord / (2.0 * angles.speed) : 0.0;
+  if (isReversed(flow, angles)) {
+    constexpr double kHalfPi = 0.5 * std::numbers::pi;
+    input.alpha = std::clamp(angles.alpha, -kHalfPi, kHalfPi);
+    state = model.steadyState(input);
+    return MemoryStep{};
+  }
+  input.alpha = angles.alpha;
+  return model.advanceState(state, input, semiChordsTravelled(angles.speed, dpsi, scaling.chord));
+}
+
 SectionLoads unsteadySectionLoads(const IndicialModel& model, const SectionScaling& scaling,
                                   const SectionFlow& flow, double pitch_rate, double dpsi,
                                   IndicialState& state, MemoryStep* step) {
   const FlowAngles angles = flowAngles(flow);
-  IndicialInput input;
-  input.mach = localMach(scaling.tip_mach, angles.speed);
-  input.pitch_rate = angles.speed > 0.0 ? pitch_rate * scaling.chord / (2.0 * angles.speed) : 0.0;
-  if (angles.reversed || flow.u_t <= 0.0) {
-    constexpr double kHalfPi = 0.5 * std::numbers::pi;
-    input.alpha = std::clamp(angles.alpha, -kHalfPi, kHalfPi);
-    state = model.steadyState(input);
-    if (step)
-      *step = MemoryStep{};
-    return resolveSectionLoads(
-        flow, angles, quasiSteadyCoefficients(angles, input.mach, model.airfoil()), scaling);
-  }
-  input.alpha = angles.alpha;
-  const double ds = semiChordsTravelled(angles.speed, dpsi, scaling.chord);
+  const MemoryStep m = advanceSectionMemory(model, scaling, flow, angles, pitch_rate, dpsi, state);
   if (step)
-    *step = model.memoryStep(input.mach, ds);
-  const UnsteadyCoefficients c = model.advance(state, input, ds);
-  return resolveSectionLoads(flow, angles, c.section, scaling);
+    *step = m;
+  const SectionCoefficients c =
+      isReversed(flow, angles) ? quasiSteadyCoefficients(angles, state.input.mach, model.airfoil())
+                               : model.coefficients(state).section;
+  return resolveSectionLoads(flow, angles, c, scaling);
 }
 
 }  // namespace rotorstudio::aero

@@ -121,8 +121,11 @@ void BladeAirloads::advanceMemory(std::size_t j, const StationMotion& m, double 
                                   const inflow::InflowModel& inflow, double dpsi,
                                   aero::IndicialState& memory, aero::MemoryStep* step) const {
   const aero::SectionFlow flow = sectionFlow(j, m, psi, op, mu, inflow);
-  aero::unsteadySectionLoads(*indicial_, scaling_, flow, op.pitchRate(psi) + m.sd(5), dpsi, memory,
-                             step);
+  const aero::MemoryStep s =
+      aero::advanceSectionMemory(*indicial_, scaling_, flow, aero::flowAngles(flow),
+                                 op.pitchRate(psi) + m.sd(5), dpsi, memory);
+  if (step)
+    *step = s;
 }
 
 StationLoad BladeAirloads::stationLoad(std::size_t j, const StationMotion& m, double psi,

@@ -101,6 +101,13 @@ void BladeResponseSystem::beginIteration(const std::vector<response::ModalPoint>
   memory_.assign(n, std::vector<aero::IndicialState>(stations));
   memory_steps_.assign(n, std::vector<MarchStep>(stations));
   std::vector<aero::IndicialState> state(stations);
+  // The first revolution only gives the second its starting state, so its advancing half takes
+  // one step per point. Its retreating half keeps the sub-steps: a root station's memory restarts
+  // from rest where it leaves reverse flow (sin psi < 0) and carries into the second revolution
+  // (a single step over the whole first revolution moved the 4/rev Mx by 0.5 %, this by 2e-5).
+  const auto substeps = [](int revolution, double psi) {
+    return revolution == 0 && psi < std::numbers::pi ? 1 : kMemorySubsteps;
+  };
   for (int revolution = 0; revolution < 2; ++revolution) {
     for (std::size_t k = 0; k < n; ++k) {
       const double psi = trajectory[k].psi;
@@ -115,7 +122,7 @@ void BladeResponseSystem::beginIteration(const std::vector<response::ModalPoint>
                                   state[j], &memory_steps_[k][j].step);
         } else {
           marchMemory(j, motion[before * stations + j], motion[k * stations + j], previous,
-                      psi - previous, state[j], memory_steps_[k][j]);
+                      psi - previous, substeps(revolution, psi), state[j], memory_steps_[k][j]);
         }
       }
       memory_psi_[k] = psi;
@@ -126,24 +133,25 @@ void BladeResponseSystem::beginIteration(const std::vector<response::ModalPoint>
 
 void BladeResponseSystem::marchMemory(std::size_t j, const StationMotion& from,
                                       const StationMotion& to, double psi_from, double dpsi,
-                                      aero::IndicialState& state, MarchStep& step) const {
-  // Over kMemorySubsteps equal sub-steps, x_i = d_i x_(i-1) + g_i (u_i - u_(i-1)): for inputs
+                                      int substeps, aero::IndicialState& state,
+                                      MarchStep& step) const {
+  // Over `substeps` equal sub-steps, x_i = d_i x_(i-1) + g_i (u_i - u_(i-1)): for inputs
   // u_i = t_i du the whole step is x = D x_0 + G du with D = prod d_i and G <- d_i G + g_i / S;
   // for u_i = b(t_i) du, x = D x_0 + B du with B <- d_i B + g_i (b(t_i) - b(t_(i-1))).
   aero::MemoryStep& total = step.step;
   total.decay.fill(1.0);
   total.gain.fill(0.0);
   step.bump.fill(0.0);
-  const double substeps = static_cast<double>(kMemorySubsteps);
+  const double count = static_cast<double>(substeps);
   const auto b = [](double t) { return t * (1.0 - t); };
-  for (int i = 1; i <= kMemorySubsteps; ++i) {
-    const double t = i / substeps, t_before = (i - 1) / substeps;
+  for (int i = 1; i <= substeps; ++i) {
+    const double t = i / count, t_before = (i - 1) / count;
     const StationMotion m{from.s + t * (to.s - from.s), from.sd + t * (to.sd - from.sd)};
     aero::MemoryStep sub;
-    airloads_.advanceMemory(j, m, psi_from + t * dpsi, op_, mu_, inflow_, dpsi / substeps, state,
+    airloads_.advanceMemory(j, m, psi_from + t * dpsi, op_, mu_, inflow_, dpsi / count, state,
                             &sub);
     for (std::size_t v = 0; v < 4; ++v) {
-      total.gain[v] = sub.decay[v] * total.gain[v] + sub.gain[v] / substeps;
+      total.gain[v] = sub.decay[v] * total.gain[v] + sub.gain[v] / count;
       step.bump[v] = sub.decay[v] * step.bump[v] + sub.gain[v] * (b(t) - b(t_before));
       total.decay[v] *= sub.decay[v];
     }
@@ -165,24 +173,29 @@ void BladeResponseSystem::memoryTangents(const std::vector<response::ModalPoint>
   if (memory_steps_.size() != count || count == 0)
     return;
   const Eigen::Index n = size();
-  // Per point and station: d(inputs)/dp and d(inputs)/dp' (3 x n), and the residual's
-  // sensitivity to the memory variables [X (= Y), cn_alpha, cn_q] (n x 3); empty where the
-  // station uses no memory.
+  const auto rows = static_cast<Eigen::Index>(3 * stations);
+  // Per point, stacked over the stations (rows 3 j .. 3 j + 2 for station j): the memory inputs'
+  // sensitivity to [p, p'] (3S x 2n), and the residual's sensitivity to the memory variables
+  // [X (= Y), cn_alpha, cn_q] (n x 3S); both zero where a station uses no memory.
   struct Local {
-    Eigen::MatrixXd inputs_dp, inputs_dpd, residual_dm;
+    Eigen::MatrixXd inputs, residual_dm;
+    std::vector<bool> memory;
   };
-  std::vector<Local> local(count * stations);
+  std::vector<Local> local(count);
   const double h = 1e-7, dm = 1e-6;
   for (std::size_t k = 0; k < count; ++k) {
     const response::ModalPoint& point = trajectory[k];
+    Local& l = local[k];
+    l.inputs.setZero(rows, 2 * n);
+    l.residual_dm.setZero(n, rows);
+    l.memory.assign(stations, false);
     for (std::size_t j = 0; j < stations; ++j) {
       const StationMotion m = stationMotion(j, point.p, point.pd);
       const auto base = airloads_.indicialInput(j, m, point.psi, op_, mu_, inflow_);
       if (!base)
         continue;
-      Local& l = local[k * stations + j];
-      l.inputs_dp.setZero(3, n);
-      l.inputs_dpd.setZero(3, n);
+      l.memory[j] = true;
+      const auto row = static_cast<Eigen::Index>(3 * j);
       const Eigen::Vector3d u0 = memoryInputs(*base);
       for (Eigen::Index i = 0; i < n; ++i) {
         const Eigen::Matrix<double, 6, 1> col = station_map_[j].col(i);
@@ -190,17 +203,16 @@ void BladeResponseSystem::memoryTangents(const std::vector<response::ModalPoint>
           const auto in = airloads_.indicialInput(j, moved, point.psi, op_, mu_, inflow_);
           return in ? Eigen::Vector3d((memoryInputs(*in) - u0) / step) : Eigen::Vector3d::Zero();
         };
-        l.inputs_dp.col(i) = shifted({m.s + h * col, m.sd}, h);
-        l.inputs_dpd.col(i) = shifted({m.s, m.sd + h * col}, h);
+        l.inputs.block<3, 1>(row, i) = shifted({m.s + h * col, m.sd}, h);
+        l.inputs.block<3, 1>(row, n + i) = shifted({m.s, m.sd + h * col}, h);
       }
       const aero::IndicialState& memory = memory_[k][j];
       const StationLoad g0 = airloads_.stationLoad(j, m, point.psi, op_, mu_, inflow_, &memory);
-      l.residual_dm.resize(n, 3);
       for (int v = 0; v < 3; ++v) {
         aero::IndicialState moved = memory;
         (v == 0 ? moved.x : v == 1 ? moved.cn_alpha : moved.cn_q) += dm;
         const StationLoad g = airloads_.stationLoad(j, m, point.psi, op_, mu_, inflow_, &moved);
-        l.residual_dm.col(v) =
+        l.residual_dm.col(row + v) =
             -airloads_.weights()[j] * (station_map_[j].transpose() * (g - g0)) / dm;
       }
     }
@@ -212,38 +224,37 @@ void BladeResponseSystem::memoryTangents(const std::vector<response::ModalPoint>
   // (MarchStep): the hat, H(k) = gain(k), H(k+1) = decay(k+1) H(k) - gain(k+1), then H *= decay,
   // acting with J_k; the bump of the step into k, bump(k), then decaying, acting with
   // J_(k-1) - J_k; and the bump of the step out of k, bump(k+1) at k + 1, then decaying, acting
-  // with J_(k+1) - J_k.
+  // with J_(k+1) - J_k. The block of target i is then R_i (W_hat J_k + W_into (J_(k-1) - J_k)
+  // + W_out (J_(k+1) - J_k)), R_i the target's residual sensitivity and the W diagonal, with
+  // the chains' weights of every station.
   using V = aero::MemoryStep::Variable;
   constexpr double kCutoff = 1e-3;
   struct Chains {
     std::array<double, 4> hat{}, into{}, out{};
   };
-  const auto chainWeights = [](const std::array<double, 4>& r) {
-    return Eigen::Vector3d(r[V::kX] + r[V::kY], r[V::kCnAlpha], r[V::kCnQ]);
+  // J_neighbour - J_k for the stations with memory at both points, else zero.
+  const auto difference = [&](const Local& neighbour, const Local& own, Eigen::MatrixXd& out) {
+    out.setZero(rows, 2 * n);
+    for (std::size_t j = 0; j < stations; ++j) {
+      if (own.memory[j] && neighbour.memory[j]) {
+        const auto row = static_cast<Eigen::Index>(3 * j);
+        out.middleRows<3>(row) = neighbour.inputs.middleRows<3>(row) - own.inputs.middleRows<3>(row);
+      }
+    }
   };
-  // J_neighbour - J_k, or zero where the neighbour has no memory input.
-  const auto difference = [](const Eigen::MatrixXd& neighbour, const Eigen::MatrixXd& own) {
-    return neighbour.size() == 0 ? Eigen::MatrixXd::Zero(own.rows(), own.cols()).eval()
-                                 : Eigen::MatrixXd(neighbour - own);
-  };
-  Eigen::MatrixXd dr_dp(n, n), dr_dpd(n, n);
+  Eigen::MatrixXd into_inputs, out_inputs, combined(rows, 2 * n), block(n, 2 * n);
+  Eigen::VectorXd hat(rows), into(rows), out(rows);
+  std::vector<Chains> chains(stations);
+  std::vector<std::array<double, 4>> scale(stations);
   for (std::size_t k = 0; k < count; ++k) {
-    const std::size_t before = (k + count - 1) % count, after = (k + 1) % count;
-    std::vector<Chains> chains(stations);
-    std::vector<std::array<double, 4>> scale(stations);
-    std::vector<Eigen::MatrixXd> into_dp(stations), into_dpd(stations), out_dp(stations),
-        out_dpd(stations);
+    const Local& source = local[k];
+    difference(local[(k + count - 1) % count], source, into_inputs);
+    difference(local[(k + 1) % count], source, out_inputs);
     bool any = false;
     for (std::size_t j = 0; j < stations; ++j) {
-      const Local& source = local[k * stations + j];
-      if (source.inputs_dp.size() == 0)
-        continue;
-      const Local& prior = local[before * stations + j];
-      const Local& next = local[after * stations + j];
-      into_dp[j] = difference(prior.inputs_dp, source.inputs_dp);
-      into_dpd[j] = difference(prior.inputs_dpd, source.inputs_dpd);
-      out_dp[j] = difference(next.inputs_dp, source.inputs_dp);
-      out_dpd[j] = difference(next.inputs_dpd, source.inputs_dpd);
+      chains[j] = Chains{};
+      if (!source.memory[j])
+        continue;  // no chain starts here: its weights stay zero
       chains[j].hat = memory_steps_[k][j].step.gain;
       chains[j].into = memory_steps_[k][j].bump;
       for (std::size_t v = 0; v < 4; ++v)
@@ -252,28 +263,25 @@ void BladeResponseSystem::memoryTangents(const std::vector<response::ModalPoint>
     }
     for (std::size_t step = 0; any && step < count; ++step) {
       const std::size_t i = (k + step) % count;
-      dr_dp.setZero();
-      dr_dpd.setZero();
       for (std::size_t j = 0; j < stations; ++j) {
-        const Local& source = local[k * stations + j];
-        const Local& target = local[i * stations + j];
-        if (source.inputs_dp.size() == 0 || target.residual_dm.size() == 0)
-          continue;
-        const Eigen::Vector3d hat = chainWeights(chains[j].hat),
-                              into = chainWeights(chains[j].into),
-                              out = chainWeights(chains[j].out);
-        dr_dp.noalias() +=
-            target.residual_dm * (hat.asDiagonal() * source.inputs_dp +
-                                  into.asDiagonal() * into_dp[j] + out.asDiagonal() * out_dp[j]);
-        dr_dpd.noalias() +=
-            target.residual_dm * (hat.asDiagonal() * source.inputs_dpd +
-                                  into.asDiagonal() * into_dpd[j] + out.asDiagonal() * out_dpd[j]);
+        const auto row = static_cast<Eigen::Index>(3 * j);
+        const Chains& c = chains[j];
+        hat.segment<3>(row) << c.hat[V::kX] + c.hat[V::kY], c.hat[V::kCnAlpha], c.hat[V::kCnQ];
+        into.segment<3>(row) << c.into[V::kX] + c.into[V::kY], c.into[V::kCnAlpha],
+            c.into[V::kCnQ];
+        out.segment<3>(row) << c.out[V::kX] + c.out[V::kY], c.out[V::kCnAlpha], c.out[V::kCnQ];
       }
-      add(i, k, dr_dp, dr_dpd);
+      combined.noalias() = hat.asDiagonal() * source.inputs;
+      combined.noalias() += into.asDiagonal() * into_inputs;
+      combined.noalias() += out.asDiagonal() * out_inputs;
+      block.noalias() = local[i].residual_dm * combined;
+      add(i, k, block.leftCols(n), block.rightCols(n));
       // The chains at the next point, and whether any is still significant.
       const std::size_t next = (i + 1) % count;
       any = false;
       for (std::size_t j = 0; j < stations; ++j) {
+        if (!source.memory[j])
+          continue;
         const MarchStep& s = memory_steps_[next][j];
         Chains& c = chains[j];
         for (std::size_t v = 0; v < 4; ++v) {

@@ -79,6 +79,9 @@ class IndicialModel {
   // Advances state from state.input to next over ds >= 0 semi-chords (input linear in between,
   // coefficients at next.mach) and returns the loads at next.
   UnsteadyCoefficients advance(IndicialState& state, const IndicialInput& next, double ds) const;
+  // The same step without the loads (a march that only needs the memory), returning its linear
+  // part (memoryStep(next.mach, ds)).
+  MemoryStep advanceState(IndicialState& state, const IndicialInput& next, double ds) const;
 
   // The gains of an advance() step of ds semi-chords ending at Mach `mach`.
   MemoryStep memoryStep(double mach, double ds) const;

@@ -22,6 +22,12 @@ double semiChordsTravelled(double speed, double dpsi, double chord);
 // d theta / d psi there, and returns the loads per unit span (section_loads.hpp). `step`, when
 // given, receives the step's gains (IndicialModel::memoryStep); in reverse flow, where the state
 // is reset, all its decays and gains are zero (the memory forgets the past there).
+// The memory update of unsteadySectionLoads alone (no loads), for the flow's angles `angles`
+// (flowAngles(flow)); returns the step's gains.
+MemoryStep advanceSectionMemory(const IndicialModel& model, const SectionScaling& scaling,
+                                const SectionFlow& flow, const FlowAngles& angles,
+                                double pitch_rate, double dpsi, IndicialState& state);
+
 SectionLoads unsteadySectionLoads(const IndicialModel& model, const SectionScaling& scaling,
                                   const SectionFlow& flow, double pitch_rate, double dpsi,
                                   IndicialState& state, MemoryStep* step = nullptr);

@@ -19,8 +19,9 @@
 // centrifugal force is about 1 %). Unsteady aerodynamics: beginIteration() marches every station's
 // indicial state around the revolution along the solver's trajectory, in kMemorySubsteps
 // sub-steps between its points (two revolutions from the steady state: the memory of the indicial
-// responses is a fraction of a radian, so the second is periodic) and keeps it at each trajectory
-// azimuth; residual() then uses the memory interpolated
+// responses is a fraction of a radian, so the second is periodic; the first, which only gives
+// the second its starting state, takes one step per point on the advancing side) and keeps it at
+// each trajectory azimuth; residual() then uses the memory interpolated
 // at its azimuth with the current angle of attack. At convergence the memory is that of the
 // periodic solution itself. A solver that never calls beginIteration (time marching) sees
 // quasi-steady airloads. Tangents: the structural and inertial parts are exact (Phi^T K T, Phi^T C
@@ -93,9 +94,10 @@ class BladeResponseSystem final : public response::ModalSystem {
   };
 
   // Advances station j's memory from motion `from` at psi_from over dpsi > 0 to motion `to`,
-  // in kMemorySubsteps sub-steps, and the whole step's linear part into `step`.
+  // in `substeps` sub-steps, and the whole step's linear part into `step`.
   void marchMemory(std::size_t j, const StationMotion& from, const StationMotion& to,
-                   double psi_from, double dpsi, aero::IndicialState& state, MarchStep& step) const;
+                   double psi_from, double dpsi, int substeps, aero::IndicialState& state,
+                   MarchStep& step) const;
   structure::BladeKinematics kinematics(double psi) const;
   StationMotion stationMotion(std::size_t j, const Eigen::VectorXd& p,
                               const Eigen::VectorXd& pd) const;

@@ -27,8 +27,9 @@ struct ModalResidual {
 
 // Receives one non-local tangent block of a system with memory: the derivatives of the residual
 // at trajectory point i with respect to p and p' at trajectory point k (n x n each).
-using MemoryTangentSink = std::function<void(
-    std::size_t i, std::size_t k, const Eigen::MatrixXd& dr_dp, const Eigen::MatrixXd& dr_dpd)>;
+using MemoryTangentSink =
+    std::function<void(std::size_t i, std::size_t k, const Eigen::Ref<const Eigen::MatrixXd>& dr_dp,
+                       const Eigen::Ref<const Eigen::MatrixXd>& dr_dpd)>;
 
 class ModalSystem {
  public:
