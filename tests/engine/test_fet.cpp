@@ -135,10 +135,9 @@ Errors errorsAgainst(const ClosedForm& exact, const response::PeriodicSolution& 
   Errors e;
   double peak = 0.0;
   for (Eigen::Index g = 0; g < solution.nodeCount(); ++g) {
-    const double psi = solution.nodeAzimuth(g);
-    const double error =
-        (solution.nodalValues().col(g) - exact.at(psi, 0)).lpNorm<Eigen::Infinity>();
-    peak = std::max(peak, exact.at(psi, 0).lpNorm<Eigen::Infinity>());
+    const Eigen::VectorXd expected = exact.at(solution.nodeAzimuth(g), 0);
+    const double error = (solution.nodalValues().col(g) - expected).lpNorm<Eigen::Infinity>();
+    peak = std::max(peak, expected.lpNorm<Eigen::Infinity>());
     e.nodes = std::max(e.nodes, error);
     if (g % solution.order() == 0)
       e.ends = std::max(e.ends, error);
