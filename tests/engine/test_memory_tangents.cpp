@@ -106,3 +106,46 @@ TEST(MemoryTangents, MatchDifferencesOfTheRemarchedMemory) {
     }
   }
 }
+
+namespace {
+
+// The blade system with its memory tangents withheld from the solver (ModalSystem's default).
+class WithoutMemoryTangents final : public response::ModalSystem {
+ public:
+  explicit WithoutMemoryTangents(aeroelastic::BladeResponseSystem& system) : system_(system) {}
+  Eigen::Index size() const override { return system_.size(); }
+  const Eigen::MatrixXd& mass() const override { return system_.mass(); }
+  const Eigen::MatrixXd& damping() const override { return system_.damping(); }
+  const Eigen::MatrixXd& stiffness() const override { return system_.stiffness(); }
+  response::ModalResidual residual(const response::ModalPoint& point,
+                                   bool tangents) const override {
+    return system_.residual(point, tangents);
+  }
+  void beginIteration(const std::vector<response::ModalPoint>& trajectory) override {
+    system_.beginIteration(trajectory);
+  }
+
+ private:
+  aeroelastic::BladeResponseSystem& system_;
+};
+
+}  // namespace
+
+// The FET solver puts the memory blocks where they belong in its Jacobian: full Newton with them
+// converges from rest in a few iterations, as with a consistent Jacobian, and in fewer than
+// without them (the memory then lags one iteration behind and Newton converges linearly).
+TEST(MemoryTangents, FetNewtonWithThemConvergesFast) {
+  const UnsteadyBlade setup;
+  response::FetOptions options;
+  options.elements = 16;
+  const response::FetSolver solver(options);
+  auto with = setup.system();
+  const auto consistent = solver.solve(with, nullptr);
+  auto plain = setup.system();
+  WithoutMemoryTangents without(plain);
+  const auto lagged = solver.solve(without, nullptr);
+  ASSERT_TRUE(consistent.report().converged) << consistent.report().summary();
+  EXPECT_LE(consistent.report().iterations, 6) << consistent.report().summary();
+  EXPECT_GT(lagged.report().iterations, consistent.report().iterations + 2)
+      << lagged.report().summary();
+}

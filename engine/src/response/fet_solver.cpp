@@ -171,24 +171,45 @@ void FetSolver::addMemoryTangents(const ModalSystem& system, const std::vector<M
   const Eigen::Index n = system.size();
   const auto per_element = static_cast<std::size_t>(offsets_.size());
   const int nodes = options_.order + 1;
-  system.memoryTangents(points, [&](std::size_t i, std::size_t k, const Eigen::MatrixXd& dr_dp,
-                                    const Eigen::MatrixXd& dr_dpd) {
-    if (i >= points.size() || k >= points.size())
-      throw std::logic_error("ModalSystem::memoryTangents: point index out of range");
-    requireSize(dr_dp, n, n, "memory tangent");
-    requireSize(dr_dpd, n, n, "memory tangent");
-    // Point i's test functions (row) against point k's trial functions (column).
-    const int ei = static_cast<int>(i / per_element), ek = static_cast<int>(k / per_element);
+  const auto elements = static_cast<std::size_t>(options_.elements);
+  // The block of point i against point k enters the Jacobian as
+  //   J(node a of e_i, node b of e_k) += w_i N_a(i) [N_b(k) dr_dp + N_b'(k) dr_dpd].
+  // The bracket is summed first over the sources k of each element e_k, into a strip per
+  // (i, e_k) holding its `nodes` column blocks; each strip then enters the Jacobian once per row
+  // node a.
+  std::vector<Eigen::MatrixXd> strips(points.size() * elements);
+  system.memoryTangents(
+      points, [&](std::size_t i, std::size_t k, const Eigen::Ref<const Eigen::MatrixXd>& dr_dp,
+                  const Eigen::Ref<const Eigen::MatrixXd>& dr_dpd) {
+        if (i >= points.size() || k >= points.size())
+          throw std::logic_error("ModalSystem::memoryTangents: point index out of range");
+        requireSize(dr_dp, n, n, "memory tangent");
+        requireSize(dr_dpd, n, n, "memory tangent");
+        const std::size_t ek = k / per_element;
+        const auto qk = static_cast<Eigen::Index>(k % per_element);
+        Eigen::MatrixXd& strip = strips[i * elements + ek];
+        if (strip.size() == 0)
+          strip.setZero(n, nodes * n);
+        for (int b = 0; b < nodes; ++b)
+          strip.middleCols(b * n, n).noalias() += n_(qk, b) * dr_dp + dn_(qk, b) * dr_dpd;
+      });
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const int ei = static_cast<int>(i / per_element);
     const auto qi = static_cast<Eigen::Index>(i % per_element);
-    const auto qk = static_cast<Eigen::Index>(k % per_element);
-    for (int b = 0; b < nodes; ++b) {
-      const Eigen::MatrixXd column = n_(qk, b) * dr_dp + dn_(qk, b) * dr_dpd;
-      const Eigen::Index col = mesh_.node(ek, b) * n;
+    for (std::size_t ek = 0; ek < elements; ++ek) {
+      const Eigen::MatrixXd& strip = strips[i * elements + ek];
+      if (strip.size() == 0)
+        continue;
       for (int a = 0; a < nodes; ++a) {
-        jacobian.block(mesh_.node(ei, a) * n, col, n, n) += (weights_(qi) * n_(qi, a)) * column;
+        const double scale = weights_(qi) * n_(qi, a);
+        const Eigen::Index row = mesh_.node(ei, a) * n;
+        for (int b = 0; b < nodes; ++b) {
+          jacobian.block(row, mesh_.node(static_cast<int>(ek), b) * n, n, n) +=
+              scale * strip.middleCols(b * n, n);
+        }
       }
     }
-  });
+  }
 }
 
 PeriodicSolution FetSolver::solve(ModalSystem& system, const PeriodicResponse* initial,
