@@ -37,19 +37,19 @@ void BladeAirloads::addGaussSegment(double from, double to, int points) {
   }
 }
 
-aero::SectionFlow BladeAirloads::sectionFlow(std::size_t j, const StationMotion& m, double psi,
-                                             const OperatingPoint& op, double mu,
+aero::SectionFlow BladeAirloads::sectionFlow(std::size_t j, const StationMotion& m,
+                                             const Azimuth& at, double mu,
                                              const inflow::InflowModel& inflow) const {
   const double x = stations_[j];
   const double cb = cos_precone_, sb = sin_precone_;
   const double u = m.s(0), v = m.s(1), w = m.s(2), vx = m.s(3), wx = m.s(4), phi = m.s(5);
-  const double lambda = inflow.lambda(x, psi);
-  const double cp = std::cos(psi), sp = std::sin(psi);
+  const double lambda = inflow.lambda(x, at.psi);
+  const double cp = at.cos_psi, sp = at.sin_psi;
   const double wx_air = mu * cp * cb - lambda * sb - m.sd(0) + v * cb;
   aero::SectionFlow flow;
   flow.u_t = mu * sp + m.sd(1) + (x + u) * cb - w * sb + vx * wx_air;
   flow.u_p = lambda * cb + mu * cp * sb + m.sd(2) + v * sb + wx * wx_air;
-  flow.theta = rotor_.twistAt(x) + op.pitch(psi) + phi;
+  flow.theta = rotor_.twistAt(x) + at.pitch + phi;
   return flow;
 }
 
@@ -80,22 +80,22 @@ std::optional<aero::IndicialInput> BladeAirloads::inputOf(const aero::SectionFlo
 }
 
 std::optional<aero::IndicialInput> BladeAirloads::indicialInput(
-    std::size_t j, const StationMotion& m, double psi, const OperatingPoint& op, double mu,
+    std::size_t j, const StationMotion& m, const Azimuth& at, double mu,
     const inflow::InflowModel& inflow) const {
-  const aero::SectionFlow flow = sectionFlow(j, m, psi, op, mu, inflow);
-  return inputOf(flow, aero::flowAngles(flow), op.pitchRate(psi) + m.sd(5));
+  const aero::SectionFlow flow = sectionFlow(j, m, at, mu, inflow);
+  return inputOf(flow, aero::flowAngles(flow), at.pitch_rate + m.sd(5));
 }
 
-aero::SectionLoads BladeAirloads::sectionLoads(std::size_t j, const StationMotion& m, double psi,
-                                               const OperatingPoint& op, double mu,
+aero::SectionLoads BladeAirloads::sectionLoads(std::size_t j, const StationMotion& m,
+                                               const Azimuth& at, double mu,
                                                const inflow::InflowModel& inflow,
                                                const aero::IndicialState* memory) const {
-  const aero::SectionFlow flow = sectionFlow(j, m, psi, op, mu, inflow);
+  const aero::SectionFlow flow = sectionFlow(j, m, at, mu, inflow);
   const aero::FlowAngles angles = aero::flowAngles(flow);
   const double mach = scaling_.tip_mach * angles.speed;
   aero::SectionCoefficients c = aero::quasiSteadyCoefficients(angles, mach, rotor_.airfoil);
   if (memory) {
-    if (const auto input = inputOf(flow, angles, op.pitchRate(psi) + m.sd(5))) {
+    if (const auto input = inputOf(flow, angles, at.pitch_rate + m.sd(5))) {
       aero::IndicialState state = *memory;
       state.input = *input;
       // The hand-over from the dynamic coefficients to the model's static ones (its steady state
@@ -112,27 +112,24 @@ aero::SectionLoads BladeAirloads::sectionLoads(std::size_t j, const StationMotio
       }
     }
   }
-  c.cl *= tipLoss(j, psi, inflow);
+  c.cl *= tipLoss(j, at.psi, inflow);
   return aero::resolveSectionLoads(flow, angles, c, scaling_);
 }
 
-void BladeAirloads::advanceMemory(std::size_t j, const StationMotion& m, double psi,
-                                  const OperatingPoint& op, double mu,
-                                  const inflow::InflowModel& inflow, double dpsi,
+void BladeAirloads::advanceMemory(std::size_t j, const StationMotion& m, const Azimuth& at,
+                                  double mu, const inflow::InflowModel& inflow, double dpsi,
                                   aero::IndicialState& memory, aero::MemoryStep* step) const {
-  const aero::SectionFlow flow = sectionFlow(j, m, psi, op, mu, inflow);
-  const aero::MemoryStep s =
-      aero::advanceSectionMemory(*indicial_, scaling_, flow, aero::flowAngles(flow),
-                                 op.pitchRate(psi) + m.sd(5), dpsi, memory);
+  const aero::SectionFlow flow = sectionFlow(j, m, at, mu, inflow);
+  const aero::MemoryStep s = aero::advanceSectionMemory(
+      *indicial_, scaling_, flow, aero::flowAngles(flow), at.pitch_rate + m.sd(5), dpsi, memory);
   if (step)
     *step = s;
 }
 
-StationLoad BladeAirloads::stationLoad(std::size_t j, const StationMotion& m, double psi,
-                                       const OperatingPoint& op, double mu,
-                                       const inflow::InflowModel& inflow,
+StationLoad BladeAirloads::stationLoad(std::size_t j, const StationMotion& m, const Azimuth& at,
+                                       double mu, const inflow::InflowModel& inflow,
                                        const aero::IndicialState* memory) const {
-  const aero::SectionLoads l = sectionLoads(j, m, psi, op, mu, inflow, memory);
+  const aero::SectionLoads l = sectionLoads(j, m, at, mu, inflow, memory);
   StationLoad g;
   g << -m.s(3) * l.in_plane - m.s(4) * l.out_of_plane, l.in_plane, l.out_of_plane, 0.0, 0.0,
       l.moment;

@@ -115,15 +115,15 @@ void BladeResponseSystem::beginIteration(const std::vector<response::ModalPoint>
           k == 0 ? trajectory[n - 1].psi - 2.0 * std::numbers::pi : trajectory[k - 1].psi;
       // The first step of the first revolution starts from rest (a step change).
       const bool from_rest = revolution == 0 && k == 0;
-      const std::size_t before = (k + n - 1) % n;
-      for (std::size_t j = 0; j < stations; ++j) {
-        if (from_rest) {
-          airloads_.advanceMemory(j, motion[k * stations + j], psi, op_, mu_, inflow_, 0.0,
-                                  state[j], &memory_steps_[k][j].step);
-        } else {
-          marchMemory(j, motion[before * stations + j], motion[k * stations + j], previous,
-                      psi - previous, substeps(revolution, psi), state[j], memory_steps_[k][j]);
+      if (from_rest) {
+        const Azimuth at(psi, op_);
+        for (std::size_t j = 0; j < stations; ++j) {
+          airloads_.advanceMemory(j, motion[k * stations + j], at, mu_, inflow_, 0.0, state[j],
+                                  &memory_steps_[k][j].step);
         }
+      } else {
+        marchMemory(&motion[((k + n - 1) % n) * stations], &motion[k * stations], previous,
+                    psi - previous, substeps(revolution, psi), state, memory_steps_[k]);
       }
       memory_psi_[k] = psi;
       memory_[k] = state;
@@ -131,29 +131,34 @@ void BladeResponseSystem::beginIteration(const std::vector<response::ModalPoint>
   }
 }
 
-void BladeResponseSystem::marchMemory(std::size_t j, const StationMotion& from,
-                                      const StationMotion& to, double psi_from, double dpsi,
-                                      int substeps, aero::IndicialState& state,
-                                      MarchStep& step) const {
+void BladeResponseSystem::marchMemory(const StationMotion* from, const StationMotion* to,
+                                      double psi_from, double dpsi, int substeps,
+                                      std::vector<aero::IndicialState>& state,
+                                      std::vector<MarchStep>& steps) const {
   // Over `substeps` equal sub-steps, x_i = d_i x_(i-1) + g_i (u_i - u_(i-1)): for inputs
   // u_i = t_i du the whole step is x = D x_0 + G du with D = prod d_i and G <- d_i G + g_i / S;
   // for u_i = b(t_i) du, x = D x_0 + B du with B <- d_i B + g_i (b(t_i) - b(t_(i-1))).
-  aero::MemoryStep& total = step.step;
-  total.decay.fill(1.0);
-  total.gain.fill(0.0);
-  step.bump.fill(0.0);
+  for (MarchStep& step : steps) {
+    step.step.decay.fill(1.0);
+    step.step.gain.fill(0.0);
+    step.bump.fill(0.0);
+  }
   const double count = static_cast<double>(substeps);
   const auto b = [](double t) { return t * (1.0 - t); };
   for (int i = 1; i <= substeps; ++i) {
     const double t = i / count, t_before = (i - 1) / count;
-    const StationMotion m{from.s + t * (to.s - from.s), from.sd + t * (to.sd - from.sd)};
-    aero::MemoryStep sub;
-    airloads_.advanceMemory(j, m, psi_from + t * dpsi, op_, mu_, inflow_, dpsi / count, state,
-                            &sub);
-    for (std::size_t v = 0; v < 4; ++v) {
-      total.gain[v] = sub.decay[v] * total.gain[v] + sub.gain[v] / count;
-      step.bump[v] = sub.decay[v] * step.bump[v] + sub.gain[v] * (b(t) - b(t_before));
-      total.decay[v] *= sub.decay[v];
+    const Azimuth at(psi_from + t * dpsi, op_);
+    for (std::size_t j = 0; j < steps.size(); ++j) {
+      const StationMotion m{from[j].s + t * (to[j].s - from[j].s),
+                            from[j].sd + t * (to[j].sd - from[j].sd)};
+      aero::MemoryStep sub;
+      airloads_.advanceMemory(j, m, at, mu_, inflow_, dpsi / count, state[j], &sub);
+      aero::MemoryStep& total = steps[j].step;
+      for (std::size_t v = 0; v < 4; ++v) {
+        total.gain[v] = sub.decay[v] * total.gain[v] + sub.gain[v] / count;
+        steps[j].bump[v] = sub.decay[v] * steps[j].bump[v] + sub.gain[v] * (b(t) - b(t_before));
+        total.decay[v] *= sub.decay[v];
+      }
     }
   }
 }
@@ -185,13 +190,14 @@ void BladeResponseSystem::memoryTangents(const std::vector<response::ModalPoint>
   const double h = 1e-7, dm = 1e-6;
   for (std::size_t k = 0; k < count; ++k) {
     const response::ModalPoint& point = trajectory[k];
+    const Azimuth at(point.psi, op_);
     Local& l = local[k];
     l.inputs.setZero(rows, 2 * n);
     l.residual_dm.setZero(n, rows);
     l.memory.assign(stations, false);
     for (std::size_t j = 0; j < stations; ++j) {
       const StationMotion m = stationMotion(j, point.p, point.pd);
-      const auto base = airloads_.indicialInput(j, m, point.psi, op_, mu_, inflow_);
+      const auto base = airloads_.indicialInput(j, m, at, mu_, inflow_);
       if (!base)
         continue;
       l.memory[j] = true;
@@ -200,18 +206,18 @@ void BladeResponseSystem::memoryTangents(const std::vector<response::ModalPoint>
       for (Eigen::Index i = 0; i < n; ++i) {
         const Eigen::Matrix<double, 6, 1> col = station_map_[j].col(i);
         const auto shifted = [&](const StationMotion& moved, double step) -> Eigen::Vector3d {
-          const auto in = airloads_.indicialInput(j, moved, point.psi, op_, mu_, inflow_);
+          const auto in = airloads_.indicialInput(j, moved, at, mu_, inflow_);
           return in ? Eigen::Vector3d((memoryInputs(*in) - u0) / step) : Eigen::Vector3d::Zero();
         };
         l.inputs.block<3, 1>(row, i) = shifted({m.s + h * col, m.sd}, h);
         l.inputs.block<3, 1>(row, n + i) = shifted({m.s, m.sd + h * col}, h);
       }
       const aero::IndicialState& memory = memory_[k][j];
-      const StationLoad g0 = airloads_.stationLoad(j, m, point.psi, op_, mu_, inflow_, &memory);
+      const StationLoad g0 = airloads_.stationLoad(j, m, at, mu_, inflow_, &memory);
       for (int v = 0; v < 3; ++v) {
         aero::IndicialState moved = memory;
         (v == 0 ? moved.x : v == 1 ? moved.cn_alpha : moved.cn_q) += dm;
-        const StationLoad g = airloads_.stationLoad(j, m, point.psi, op_, mu_, inflow_, &moved);
+        const StationLoad g = airloads_.stationLoad(j, m, at, mu_, inflow_, &moved);
         l.residual_dm.col(row + v) =
             -airloads_.weights()[j] * (station_map_[j].transpose() * (g - g0)) / dm;
       }
@@ -238,7 +244,8 @@ void BladeResponseSystem::memoryTangents(const std::vector<response::ModalPoint>
     for (std::size_t j = 0; j < stations; ++j) {
       if (own.memory[j] && neighbour.memory[j]) {
         const auto row = static_cast<Eigen::Index>(3 * j);
-        out.middleRows<3>(row) = neighbour.inputs.middleRows<3>(row) - own.inputs.middleRows<3>(row);
+        out.middleRows<3>(row) =
+            neighbour.inputs.middleRows<3>(row) - own.inputs.middleRows<3>(row);
       }
     }
   };
@@ -267,8 +274,7 @@ void BladeResponseSystem::memoryTangents(const std::vector<response::ModalPoint>
         const auto row = static_cast<Eigen::Index>(3 * j);
         const Chains& c = chains[j];
         hat.segment<3>(row) << c.hat[V::kX] + c.hat[V::kY], c.hat[V::kCnAlpha], c.hat[V::kCnQ];
-        into.segment<3>(row) << c.into[V::kX] + c.into[V::kY], c.into[V::kCnAlpha],
-            c.into[V::kCnQ];
+        into.segment<3>(row) << c.into[V::kX] + c.into[V::kY], c.into[V::kCnAlpha], c.into[V::kCnQ];
         out.segment<3>(row) << c.out[V::kX] + c.out[V::kY], c.out[V::kCnAlpha], c.out[V::kCnQ];
       }
       combined.noalias() = hat.asDiagonal() * source.inputs;
@@ -329,8 +335,9 @@ Eigen::VectorXd BladeResponseSystem::modalAirload(const Eigen::VectorXd& p,
                                                   const Eigen::VectorXd& pd, double psi) const {
   Eigen::VectorXd f = Eigen::VectorXd::Zero(size());
   const auto memory = memoryAt(psi);
+  const Azimuth at(psi, op_);
   for (std::size_t j = 0; j < station_map_.size(); ++j) {
-    const StationLoad g = airloads_.stationLoad(j, stationMotion(j, p, pd), psi, op_, mu_, inflow_,
+    const StationLoad g = airloads_.stationLoad(j, stationMotion(j, p, pd), at, mu_, inflow_,
                                                 memory.empty() ? nullptr : &memory[j]);
     f.noalias() += airloads_.weights()[j] * (station_map_[j].transpose() * g);
   }
@@ -384,9 +391,10 @@ std::vector<aero::SectionLoads> BladeResponseSystem::airloadsAt(
     const response::ModalPoint& point) const {
   std::vector<aero::SectionLoads> out;
   const auto memory = memoryAt(point.psi);
+  const Azimuth at(point.psi, op_);
   for (std::size_t j = 0; j < station_map_.size(); ++j) {
-    out.push_back(airloads_.sectionLoads(j, stationMotion(j, point.p, point.pd), point.psi, op_,
-                                         mu_, inflow_, memory.empty() ? nullptr : &memory[j]));
+    out.push_back(airloads_.sectionLoads(j, stationMotion(j, point.p, point.pd), at, mu_, inflow_,
+                                         memory.empty() ? nullptr : &memory[j]));
   }
   return out;
 }
@@ -397,10 +405,11 @@ loads::LoadVector BladeResponseSystem::rootLoads(const response::ModalPoint& poi
   Eigen::Vector3d force(inertial[0], inertial[1], inertial[2]);
   Eigen::Vector3d moment(inertial[3], inertial[4], inertial[5]);
   const auto memory = memoryAt(point.psi);
+  const Azimuth at(point.psi, op_);
   for (std::size_t j = 0; j < station_map_.size(); ++j) {
     const StationMotion m = stationMotion(j, point.p, point.pd);
-    const StationLoad g = airloads_.stationLoad(j, m, point.psi, op_, mu_, inflow_,
-                                                memory.empty() ? nullptr : &memory[j]);
+    const StationLoad g =
+        airloads_.stationLoad(j, m, at, mu_, inflow_, memory.empty() ? nullptr : &memory[j]);
     const double w = airloads_.weights()[j];
     const Eigen::Vector3d f = g.head<3>();
     const Eigen::Vector3d r(airloads_.stations()[j] + m.s(0), m.s(1), m.s(2));

@@ -61,31 +61,30 @@ class BladeAirloads {
   const std::vector<double>& weights() const { return weights_; }
   const aero::SectionScaling& scaling() const { return scaling_; }
 
-  // The section loads at station j for the motion, azimuth, controls, advance ratio and inflow;
+  // The section loads at station j for the motion, azimuth (with the controls' pitch there),
+  // advance ratio and inflow;
   // `memory` is the station's unsteady state (unsteady aerodynamics), or null for quasi-steady.
-  aero::SectionLoads sectionLoads(std::size_t j, const StationMotion& m, double psi,
-                                  const OperatingPoint& op, double mu,
-                                  const inflow::InflowModel& inflow,
+  aero::SectionLoads sectionLoads(std::size_t j, const StationMotion& m, const Azimuth& at,
+                                  double mu, const inflow::InflowModel& inflow,
                                   const aero::IndicialState* memory = nullptr) const;
   // The same as a generalised load vector at the station (see StationLoad).
-  StationLoad stationLoad(std::size_t j, const StationMotion& m, double psi,
-                          const OperatingPoint& op, double mu, const inflow::InflowModel& inflow,
+  StationLoad stationLoad(std::size_t j, const StationMotion& m, const Azimuth& at, double mu,
+                          const inflow::InflowModel& inflow,
                           const aero::IndicialState* memory = nullptr) const;
-  // Advances a station's unsteady state over dpsi to the motion at psi (recursive indicial
+  // Advances a station's unsteady state over dpsi to the motion at the azimuth (recursive indicial
   // update; reset to the steady state in reverse flow), and the step's gains into `step` when
   // given (aero::unsteadySectionLoads). Requires unsteady aerodynamics.
-  void advanceMemory(std::size_t j, const StationMotion& m, double psi, const OperatingPoint& op,
-                     double mu, const inflow::InflowModel& inflow, double dpsi,
-                     aero::IndicialState& memory, aero::MemoryStep* step = nullptr) const;
+  void advanceMemory(std::size_t j, const StationMotion& m, const Azimuth& at, double mu,
+                     const inflow::InflowModel& inflow, double dpsi, aero::IndicialState& memory,
+                     aero::MemoryStep* step = nullptr) const;
   bool unsteady() const { return indicial_.has_value(); }
   // The input sectionLoads gives the indicial model with a memory at station j, or nullopt where
   // no memory is used (quasi-steady aerodynamics, reverse flow).
   std::optional<aero::IndicialInput> indicialInput(std::size_t j, const StationMotion& m,
-                                                   double psi, const OperatingPoint& op, double mu,
+                                                   const Azimuth& at, double mu,
                                                    const inflow::InflowModel& inflow) const;
   // The section flow (U_T, U_P, pitch) at station j.
-  aero::SectionFlow sectionFlow(std::size_t j, const StationMotion& m, double psi,
-                                const OperatingPoint& op, double mu,
+  aero::SectionFlow sectionFlow(std::size_t j, const StationMotion& m, const Azimuth& at, double mu,
                                 const inflow::InflowModel& inflow) const;
 
  private:

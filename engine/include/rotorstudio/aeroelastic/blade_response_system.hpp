@@ -93,11 +93,12 @@ class BladeResponseSystem final : public response::ModalSystem {
     std::array<double, 4> bump{};
   };
 
-  // Advances station j's memory from motion `from` at psi_from over dpsi > 0 to motion `to`,
-  // in `substeps` sub-steps, and the whole step's linear part into `step`.
-  void marchMemory(std::size_t j, const StationMotion& from, const StationMotion& to,
-                   double psi_from, double dpsi, int substeps, aero::IndicialState& state,
-                   MarchStep& step) const;
+  // Advances every station's memory (state[j] of station j) from motions from[j] at psi_from
+  // over dpsi > 0 to motions to[j], in `substeps` sub-steps, and each station's whole step's
+  // linear part into steps[j].
+  void marchMemory(const StationMotion* from, const StationMotion* to, double psi_from, double dpsi,
+                   int substeps, std::vector<aero::IndicialState>& state,
+                   std::vector<MarchStep>& steps) const;
   structure::BladeKinematics kinematics(double psi) const;
   StationMotion stationMotion(std::size_t j, const Eigen::VectorXd& p,
                               const Eigen::VectorXd& pd) const;

@@ -20,4 +20,17 @@ struct OperatingPoint {
   double pitchAccel(double psi) const { return -theta1c * std::cos(psi) - theta1s * std::sin(psi); }
 };
 
+// What every blade station shares at one azimuth: its sine and cosine and the collective and
+// cyclic pitch there with its rate (pretwist and elastic twist excluded), computed once for all
+// the stations instead of once per station.
+struct Azimuth {
+  Azimuth(double azimuth, const OperatingPoint& op)
+      : psi(azimuth),
+        cos_psi(std::cos(azimuth)),
+        sin_psi(std::sin(azimuth)),
+        pitch(op.theta0 + op.theta1c * cos_psi + op.theta1s * sin_psi),
+        pitch_rate(-op.theta1c * sin_psi + op.theta1s * cos_psi) {}
+  double psi, cos_psi, sin_psi, pitch, pitch_rate;
+};
+
 }  // namespace rotorstudio::aeroelastic
