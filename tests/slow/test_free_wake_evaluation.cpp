@@ -67,6 +67,24 @@ TEST(FreeWakeEvaluation, CaseTwoOptimumConvergesWithTheWake) {
   EXPECT_LE(e.wake.couplings, 8);
 }
 
+// Two corners of the paper's design space where the plain trim-wake coupling ends in a cycle (a
+// close vortex passage at x = 0.53, psi = 90 deg jumps between two states, docs/free_wake.md):
+// the second attempt, from the same trim with the circulation under-relaxed, converges, and to
+// the coupling's tolerance of the unrelaxed step.
+TEST(FreeWakeEvaluation, CyclingCornersConvergeWithTheRelaxedCoupling) {
+  for (const model::DesignVector& design : {model::DesignVector{0.00756, 0.03484, 0.007995, 1.2},
+                                            model::DesignVector{0.01404, 0.03484, 0.004305, 0.8}}) {
+    auto rotor = model::applyDesign(test::baselineRotor(), design, "test");
+    rotor.analysis.inflow = model::InflowKind::FreeWake;
+    const aeroelastic::Evaluation e = aeroelastic::evaluateRotor(rotor);
+    ASSERT_TRUE(e.converged) << e.failure;
+    EXPECT_GT(e.wake.couplings, 10);  // the plain attempt's 10, then the relaxed ones
+    EXPECT_LT(e.wake.inflow_change, 2e-3);
+    for (const double r : e.trim.residual)
+      EXPECT_LT(std::abs(r), 1e-8);
+  }
+}
+
 TEST(FreeWakeEvaluation, TwoThreadsGiveTheSameEvaluation) {
   auto rotor = test::baselineRotor();
   rotor.analysis.inflow = model::InflowKind::FreeWake;

@@ -7,6 +7,7 @@
 #include <memory>
 #include <numbers>
 #include <optional>
+#include <stdexcept>
 
 #include "initial_trim.hpp"
 #include "rotorstudio/aeroelastic/blade_airloads.hpp"
@@ -35,9 +36,11 @@ constexpr int kTipFlapSamples = 36;              // for the wind-tunnel trim's f
 constexpr int kMemorySamplesPerOutput = 4;       // unsteady memory marching for the outputs
 constexpr int kSteadySamples = 9;                // per blade, for the trim's steady hub loads
 constexpr int kAccelerationPasses = 3;           // equilibrium recovery of p'' for the loads
-constexpr int kMaxWakeCouplings = 10;            // free wake: wake solves per evaluation at most
+constexpr int kMaxWakeCouplings = 10;            // free wake: plain couplings at most
 constexpr double kWakeInflowTolerance = 2e-3;    // change of lambda_i between couplings / peak
 constexpr double kCouplingTrimTolerance = 1e-5;  // trims inside the wake coupling (/ weight)
+constexpr double kCouplingRelaxation = 0.4;      // free wake: the second attempt's relaxation
+constexpr int kMaxRelaxedCouplings = 20;         // and its wake solves at most
 
 OperatingPoint toOperatingPoint(const TrimVector& x) {
   return {x(0), x(1), x(2), x(3), x(4)};
@@ -137,7 +140,19 @@ class Evaluator {
     // the coupling's inflow tolerance. The last trim is then tightened.
     trim(x, current, jacobian, out, wake_ ? kCouplingTrimTolerance : options_.trim_tolerance);
     if (out.converged && wake_) {
-      coupleWake(x, current, jacobian, out);
+      // Plain fixed-point couplings first; if they end in a cycle instead of converging (a
+      // close vortex passage that jumps between two states, docs/free_wake.md), once more from
+      // the same trim with the circulation under-relaxed.
+      const TrimVector trimmed = x;
+      const Solve untrimmed_wake = current;
+      const Eigen::MatrixXd start_jacobian = jacobian;
+      if (coupleWake(x, current, jacobian, out, 1.0, kMaxWakeCouplings) == CouplingEnd::Cycled) {
+        x = trimmed;
+        current = untrimmed_wake;
+        jacobian = start_jacobian;
+        restartWake(x);
+        coupleWake(x, current, jacobian, out, kCouplingRelaxation, kMaxRelaxedCouplings);
+      }
       if (out.converged)
         trim(x, current, jacobian, out, options_.trim_tolerance);
     }
@@ -196,44 +211,75 @@ class Evaluator {
     }
   }
 
+  enum class CouplingEnd { Converged, Failed, Cycled };
+
   // The trim-wake coupling (model.md section 6): the wake is solved for the bound circulation of
   // the trimmed response, the trim is redone with that inflow frozen, and so on until the
   // induced inflow changes by less than kWakeInflowTolerance of its peak between couplings.
-  void coupleWake(TrimVector& x, Solve& current, Eigen::MatrixXd& jacobian, Evaluation& out) {
+  // From the third coupling on, the wake is solved for the circulation relaxed by `relaxation`,
+  // G + relaxation (G_trimmed - G), G the one of the previous coupling (the same for the lifting
+  // line's height); the change between couplings is then measured as the unrelaxed step's,
+  // the measured change over `relaxation`. Cycled: no convergence in `couplings`.
+  CouplingEnd coupleWake(TrimVector& x, Solve& current, Eigen::MatrixXd& jacobian, Evaluation& out,
+                         double relaxation, int couplings) {
     std::optional<Eigen::MatrixXd> previous;
-    for (int coupling = 1; coupling <= kMaxWakeCouplings; ++coupling) {
+    for (int coupling = 1; coupling <= couplings; ++coupling) {
       inflow::CirculationGrid circulation = circulationOf(x, *current.solution);
+      const double step = coupling >= 3 && circulation_ ? relaxation : 1.0;
+      if (step < 1.0)
+        relax(circulation, *circulation_, step);
       try {
         wake_->update(inflowState(x, &circulation));
         circulation_ = std::move(circulation);
       } catch (const inflow::InflowNotConverged& e) {
         out.converged = false;
         failure_ = std::string("free wake: ") + e.what();
-        return;
+        return CouplingEnd::Failed;
       }
-      out.wake.couplings = coupling;
+      ++out.wake.couplings;
       const Eigen::MatrixXd& induced = wake_->wake().induced_lambda;
       if (previous) {
         const double peak = std::max(induced.cwiseAbs().maxCoeff(), 1e-12);
-        out.wake.inflow_change = (induced - *previous).cwiseAbs().maxCoeff() / peak;
+        out.wake.inflow_change = (induced - *previous).cwiseAbs().maxCoeff() / peak / step;
       }
       previous = induced;
       // Re-trim with the new inflow (warm: the response and the Jacobian carry over).
       current = solve(x, &*current.solution);
       if (!current.solution) {
         out.converged = false;
-        return;
+        return CouplingEnd::Failed;
       }
       trim(x, current, jacobian, out, kCouplingTrimTolerance);
       if (!out.converged)
-        return;
+        return CouplingEnd::Failed;
       if (coupling > 1 && out.wake.inflow_change < kWakeInflowTolerance)
-        return;
+        return CouplingEnd::Converged;
     }
     out.converged = false;
     failure_ = "the free wake and the trim did not converge together in " +
-               std::to_string(kMaxWakeCouplings) + " couplings (inflow change " +
+               std::to_string(kMaxWakeCouplings) + " plain and " +
+               std::to_string(kMaxRelaxedCouplings) + " relaxed couplings (inflow change " +
                std::to_string(out.wake.inflow_change) + ")";
+    return CouplingEnd::Cycled;
+  }
+
+  // A new free wake, as before the first coupling (its geometry solved from scratch again).
+  void restartWake(const TrimVector& x) {
+    inflow_ = makeInflow(rotor_, options_.pool);
+    wake_ = dynamic_cast<inflow::FreeWakeInflow*>(inflow_.get());
+    circulation_.reset();
+    updateInflow(x);
+  }
+
+  // grid <- previous + factor (grid - previous), for the circulation and the lifting line's
+  // height (the same grid shape: the wake's azimuth grid and the airload stations).
+  static void relax(inflow::CirculationGrid& grid, const inflow::CirculationGrid& previous,
+                    double factor) {
+    if (previous.gamma.rows() != grid.gamma.rows() || previous.gamma.cols() != grid.gamma.cols())
+      throw std::logic_error("free wake coupling: the circulation grid changed shape");
+    grid.gamma = previous.gamma + factor * (grid.gamma - previous.gamma);
+    if (previous.height.size() == grid.height.size())
+      grid.height = previous.height + factor * (grid.height - previous.height);
   }
 
   // The Drees form lambda_i = lambda_0 (1 + kx x cos psi + ky x sin psi) fitted by least
