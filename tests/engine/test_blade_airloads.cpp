@@ -106,18 +106,20 @@ TEST(BladeAirloads, DynamicCoefficientsHandOverToStaticOnesAtLargeAngles) {
   const aeroelastic::StationMotion still{};
   const aero::IndicialModel model(rotor.airfoil, aero::IndicialOptions::beddoes());
   // The airfoil angle at zero collective fixes the collective for a wanted angle.
+  const aeroelastic::StationInflow air =
+      airloads.stationInflow({0.0, aeroelastic::OperatingPoint{}}, inflow);
   const double alpha_at_zero =
-      airloads.sectionLoads(j, still, {0.0, aeroelastic::OperatingPoint{}}, 0.0, inflow).alpha;
+      airloads.sectionLoads(j, still, {0.0, aeroelastic::OperatingPoint{}}, 0.0, air).alpha;
   for (const double alpha_deg : {10.0, 40.0, 60.0}) {
     aeroelastic::OperatingPoint op;
     op.theta0 = alpha_deg * kDeg - alpha_at_zero;
-    const auto input = airloads.indicialInput(j, still, {0.0, op}, 0.0, inflow);
+    const auto input = airloads.indicialInput(j, still, {0.0, op}, 0.0, air);
     ASSERT_TRUE(input.has_value());
     const aero::IndicialState steady = model.steadyState(*input);
     aero::IndicialState memory = steady;
     memory.x = -0.1;  // a lift deficiency and impulsive loads, so that the two differ
     memory.cn_alpha = 0.3;
-    const auto loads = airloads.sectionLoads(j, still, {0.0, op}, 0.0, inflow, &memory);
+    const auto loads = airloads.sectionLoads(j, still, {0.0, op}, 0.0, air, &memory);
     ASSERT_NEAR(loads.alpha, alpha_deg * kDeg, 1e-12);
     const aero::SectionCoefficients dynamic = model.coefficients(memory).section;
     const aero::SectionCoefficients static_ = model.coefficients(steady).section;

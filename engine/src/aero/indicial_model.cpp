@@ -14,17 +14,22 @@ namespace {
 // Floor on the Mach number in the impulsive time constants T = 2 M K (semi-chords).
 constexpr double kImpulseMachFloor = 1e-3;
 
-// (1 - exp(-z)) / z for z >= 0, 1 at z = 0: the weight of a ramp input over one step.
-double rampWeight(double z) {
-  return z > 0.0 ? -std::expm1(-z) / z : 1.0;
+// A first-order lag over a step of z time constants (z >= 0), from one expm1: the decay
+// exp(-z) = 1 + expm1(-z) and the weight of a ramp input (1 - exp(-z)) / z (1 at z = 0).
+struct LagStep {
+  double decay, ramp;
+};
+
+LagStep lagStep(double z) {
+  const double e = std::expm1(-z);
+  return {1.0 + e, z > 0.0 ? -e / z : 1.0};
 }
 
 // Exact update of y' = (u - y) / t over ds for u linear from u0 to u1 (Leishman 2006 ch. 8
 // recursive form, ramp-invariant variant).
 double lag(double y, double u0, double u1, double ds, double t) {
-  const double z = ds / t;
-  const double e = std::exp(-z);
-  return e * y + (1.0 - e) * u0 + (u1 - u0) * (1.0 - rampWeight(z));
+  const LagStep l = lagStep(ds / t);
+  return l.decay * y + (1.0 - l.decay) * u0 + (u1 - u0) * (1.0 - l.ramp);
 }
 
 }  // namespace
@@ -84,10 +89,9 @@ MemoryStep IndicialModel::memoryStep(double mach, double ds) const {
   const std::array<double, 4> step = {options_.a1, options_.a2, 4.0 / t.impulse_mach,
                                       2.0 / t.impulse_mach};
   for (std::size_t v = 0; v < 4; ++v) {
-    // One expm1 for both: decay = 1 + expm1(-z), ramp weight -expm1(-z) / z (1 at z = 0).
-    const double z = rate[v] * ds, e = std::expm1(-z);
-    m.decay[v] = 1.0 + e;
-    m.gain[v] = step[v] * (z > 0.0 ? -e / z : 1.0);
+    const LagStep l = lagStep(rate[v] * ds);
+    m.decay[v] = l.decay;
+    m.gain[v] = step[v] * l.ramp;
   }
   return m;
 }

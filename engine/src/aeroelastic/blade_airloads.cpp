@@ -39,11 +39,11 @@ void BladeAirloads::addGaussSegment(double from, double to, int points) {
 
 aero::SectionFlow BladeAirloads::sectionFlow(std::size_t j, const StationMotion& m,
                                              const Azimuth& at, double mu,
-                                             const inflow::InflowModel& inflow) const {
+                                             const StationInflow& inflow) const {
   const double x = stations_[j];
   const double cb = cos_precone_, sb = sin_precone_;
   const double u = m.s(0), v = m.s(1), w = m.s(2), vx = m.s(3), wx = m.s(4), phi = m.s(5);
-  const double lambda = inflow.lambda(x, at.psi);
+  const double lambda = inflow.lambda[j];
   const double cp = at.cos_psi, sp = at.sin_psi;
   const double wx_air = mu * cp * cb - lambda * sb - m.sd(0) + v * cb;
   aero::SectionFlow flow;
@@ -53,13 +53,19 @@ aero::SectionFlow BladeAirloads::sectionFlow(std::size_t j, const StationMotion&
   return flow;
 }
 
-double BladeAirloads::tipLoss(std::size_t j, double psi, const inflow::InflowModel& inflow) const {
-  // Prandtl's factor is for inflow models without a tip vortex (model.md section 5).
-  if (!rotor_.analysis.tip_loss || inflow.resolvesTipVortex())
-    return 1.0;
-  // Prandtl's factor with the local tip inflow angle of the inflow model (hover form).
-  const double tip_angle = std::max(std::abs(inflow.lambda(1.0, psi)), 1e-3);
-  return aero::prandtlTipLoss(stations_[j], rotor_.blades, tip_angle);
+StationInflow BladeAirloads::stationInflow(const Azimuth& at,
+                                           const inflow::InflowModel& inflow) const {
+  StationInflow out;
+  inflow.lambdas(at.psi, stations_, out.lambda);
+  out.tip_loss.assign(stations_.size(), 1.0);
+  // Prandtl's factor is for inflow models without a tip vortex (model.md section 5), with the
+  // local tip inflow angle of the inflow model (hover form).
+  if (rotor_.analysis.tip_loss && !inflow.resolvesTipVortex()) {
+    const double tip_angle = std::max(std::abs(inflow.lambda(1.0, at.psi)), 1e-3);
+    for (std::size_t j = 0; j < stations_.size(); ++j)
+      out.tip_loss[j] = aero::prandtlTipLoss(stations_[j], rotor_.blades, tip_angle);
+  }
+  return out;
 }
 
 double BladeAirloads::indicialWeight(const aero::FlowAngles& angles) const {
@@ -79,16 +85,17 @@ std::optional<aero::IndicialInput> BladeAirloads::inputOf(const aero::SectionFlo
   return input;
 }
 
-std::optional<aero::IndicialInput> BladeAirloads::indicialInput(
-    std::size_t j, const StationMotion& m, const Azimuth& at, double mu,
-    const inflow::InflowModel& inflow) const {
+std::optional<aero::IndicialInput> BladeAirloads::indicialInput(std::size_t j,
+                                                                const StationMotion& m,
+                                                                const Azimuth& at, double mu,
+                                                                const StationInflow& inflow) const {
   const aero::SectionFlow flow = sectionFlow(j, m, at, mu, inflow);
   return inputOf(flow, aero::flowAngles(flow), at.pitch_rate + m.sd(5));
 }
 
 aero::SectionLoads BladeAirloads::sectionLoads(std::size_t j, const StationMotion& m,
                                                const Azimuth& at, double mu,
-                                               const inflow::InflowModel& inflow,
+                                               const StationInflow& inflow,
                                                const aero::IndicialState* memory) const {
   const aero::SectionFlow flow = sectionFlow(j, m, at, mu, inflow);
   const aero::FlowAngles angles = aero::flowAngles(flow);
@@ -112,12 +119,12 @@ aero::SectionLoads BladeAirloads::sectionLoads(std::size_t j, const StationMotio
       }
     }
   }
-  c.cl *= tipLoss(j, at.psi, inflow);
+  c.cl *= inflow.tip_loss[j];
   return aero::resolveSectionLoads(flow, angles, c, scaling_);
 }
 
 void BladeAirloads::advanceMemory(std::size_t j, const StationMotion& m, const Azimuth& at,
-                                  double mu, const inflow::InflowModel& inflow, double dpsi,
+                                  double mu, const StationInflow& inflow, double dpsi,
                                   aero::IndicialState& memory, aero::MemoryStep* step) const {
   const aero::SectionFlow flow = sectionFlow(j, m, at, mu, inflow);
   const aero::MemoryStep s = aero::advanceSectionMemory(
@@ -127,7 +134,7 @@ void BladeAirloads::advanceMemory(std::size_t j, const StationMotion& m, const A
 }
 
 StationLoad BladeAirloads::stationLoad(std::size_t j, const StationMotion& m, const Azimuth& at,
-                                       double mu, const inflow::InflowModel& inflow,
+                                       double mu, const StationInflow& inflow,
                                        const aero::IndicialState* memory) const {
   const aero::SectionLoads l = sectionLoads(j, m, at, mu, inflow, memory);
   StationLoad g;

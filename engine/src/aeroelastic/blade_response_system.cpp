@@ -117,8 +117,9 @@ void BladeResponseSystem::beginIteration(const std::vector<response::ModalPoint>
       const bool from_rest = revolution == 0 && k == 0;
       if (from_rest) {
         const Azimuth at(psi, op_);
+        const StationInflow air = airloads_.stationInflow(at, inflow_);
         for (std::size_t j = 0; j < stations; ++j) {
-          airloads_.advanceMemory(j, motion[k * stations + j], at, mu_, inflow_, 0.0, state[j],
+          airloads_.advanceMemory(j, motion[k * stations + j], at, mu_, air, 0.0, state[j],
                                   &memory_steps_[k][j].step);
         }
       } else {
@@ -148,11 +149,12 @@ void BladeResponseSystem::marchMemory(const StationMotion* from, const StationMo
   for (int i = 1; i <= substeps; ++i) {
     const double t = i / count, t_before = (i - 1) / count;
     const Azimuth at(psi_from + t * dpsi, op_);
+    const StationInflow air = airloads_.stationInflow(at, inflow_);
     for (std::size_t j = 0; j < steps.size(); ++j) {
       const StationMotion m{from[j].s + t * (to[j].s - from[j].s),
                             from[j].sd + t * (to[j].sd - from[j].sd)};
       aero::MemoryStep sub;
-      airloads_.advanceMemory(j, m, at, mu_, inflow_, dpsi / count, state[j], &sub);
+      airloads_.advanceMemory(j, m, at, mu_, air, dpsi / count, state[j], &sub);
       aero::MemoryStep& total = steps[j].step;
       for (std::size_t v = 0; v < 4; ++v) {
         total.gain[v] = sub.decay[v] * total.gain[v] + sub.gain[v] / count;
@@ -191,13 +193,14 @@ void BladeResponseSystem::memoryTangents(const std::vector<response::ModalPoint>
   for (std::size_t k = 0; k < count; ++k) {
     const response::ModalPoint& point = trajectory[k];
     const Azimuth at(point.psi, op_);
+    const StationInflow air = airloads_.stationInflow(at, inflow_);
     Local& l = local[k];
     l.inputs.setZero(rows, 2 * n);
     l.residual_dm.setZero(n, rows);
     l.memory.assign(stations, false);
     for (std::size_t j = 0; j < stations; ++j) {
       const StationMotion m = stationMotion(j, point.p, point.pd);
-      const auto base = airloads_.indicialInput(j, m, at, mu_, inflow_);
+      const auto base = airloads_.indicialInput(j, m, at, mu_, air);
       if (!base)
         continue;
       l.memory[j] = true;
@@ -206,18 +209,18 @@ void BladeResponseSystem::memoryTangents(const std::vector<response::ModalPoint>
       for (Eigen::Index i = 0; i < n; ++i) {
         const Eigen::Matrix<double, 6, 1> col = station_map_[j].col(i);
         const auto shifted = [&](const StationMotion& moved, double step) -> Eigen::Vector3d {
-          const auto in = airloads_.indicialInput(j, moved, at, mu_, inflow_);
+          const auto in = airloads_.indicialInput(j, moved, at, mu_, air);
           return in ? Eigen::Vector3d((memoryInputs(*in) - u0) / step) : Eigen::Vector3d::Zero();
         };
         l.inputs.block<3, 1>(row, i) = shifted({m.s + h * col, m.sd}, h);
         l.inputs.block<3, 1>(row, n + i) = shifted({m.s, m.sd + h * col}, h);
       }
       const aero::IndicialState& memory = memory_[k][j];
-      const StationLoad g0 = airloads_.stationLoad(j, m, at, mu_, inflow_, &memory);
+      const StationLoad g0 = airloads_.stationLoad(j, m, at, mu_, air, &memory);
       for (int v = 0; v < 3; ++v) {
         aero::IndicialState moved = memory;
         (v == 0 ? moved.x : v == 1 ? moved.cn_alpha : moved.cn_q) += dm;
-        const StationLoad g = airloads_.stationLoad(j, m, at, mu_, inflow_, &moved);
+        const StationLoad g = airloads_.stationLoad(j, m, at, mu_, air, &moved);
         l.residual_dm.col(row + v) =
             -airloads_.weights()[j] * (station_map_[j].transpose() * (g - g0)) / dm;
       }
@@ -331,14 +334,18 @@ std::vector<aero::IndicialState> BladeResponseSystem::memoryAt(double psi) const
   return out;
 }
 
-Eigen::VectorXd BladeResponseSystem::modalAirload(const Eigen::VectorXd& p,
-                                                  const Eigen::VectorXd& pd, double psi) const {
-  Eigen::VectorXd f = Eigen::VectorXd::Zero(size());
-  const auto memory = memoryAt(psi);
+BladeResponseSystem::AzimuthAir BladeResponseSystem::airAt(double psi) const {
   const Azimuth at(psi, op_);
+  return {at, airloads_.stationInflow(at, inflow_), memoryAt(psi)};
+}
+
+Eigen::VectorXd BladeResponseSystem::modalAirload(const Eigen::VectorXd& p,
+                                                  const Eigen::VectorXd& pd,
+                                                  const AzimuthAir& air) const {
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(size());
   for (std::size_t j = 0; j < station_map_.size(); ++j) {
-    const StationLoad g = airloads_.stationLoad(j, stationMotion(j, p, pd), at, mu_, inflow_,
-                                                memory.empty() ? nullptr : &memory[j]);
+    const StationLoad g =
+        airloads_.stationLoad(j, stationMotion(j, p, pd), air.at, mu_, air.inflow, air.memory(j));
     f.noalias() += airloads_.weights()[j] * (station_map_[j].transpose() * g);
   }
   return f;
@@ -352,7 +359,8 @@ response::ModalResidual BladeResponseSystem::residual(const response::ModalPoint
   const BladeState s = bladeState(point);
   const structure::StructuralForces f =
       blade_.evaluate(s.q, s.qd, s.qdd, kinematics(point.psi), tangents);
-  const Eigen::VectorXd aero = modalAirload(point.p, point.pd, point.psi);
+  const AzimuthAir air = airAt(point.psi);
+  const Eigen::VectorXd aero = modalAirload(point.p, point.pd, air);
   response::ModalResidual r;
   r.r = phi_.transpose() * f.force - aero + structural_damping_.cwiseProduct(point.pd);
   if (!tangents)
@@ -379,10 +387,10 @@ response::ModalResidual BladeResponseSystem::residual(const response::ModalPoint
     Eigen::VectorXd p = point.p, pd = point.pd;
     const double hp = h * std::max(1.0, std::abs(p(i)));
     p(i) += hp;
-    r.dr_dp.col(i) -= (modalAirload(p, point.pd, point.psi) - aero) / hp;
+    r.dr_dp.col(i) -= (modalAirload(p, point.pd, air) - aero) / hp;
     const double hd = h * std::max(1.0, std::abs(pd(i)));
     pd(i) += hd;
-    r.dr_dpd.col(i) -= (modalAirload(point.p, pd, point.psi) - aero) / hd;
+    r.dr_dpd.col(i) -= (modalAirload(point.p, pd, air) - aero) / hd;
   }
   return r;
 }
@@ -390,11 +398,10 @@ response::ModalResidual BladeResponseSystem::residual(const response::ModalPoint
 std::vector<aero::SectionLoads> BladeResponseSystem::airloadsAt(
     const response::ModalPoint& point) const {
   std::vector<aero::SectionLoads> out;
-  const auto memory = memoryAt(point.psi);
-  const Azimuth at(point.psi, op_);
+  const AzimuthAir air = airAt(point.psi);
   for (std::size_t j = 0; j < station_map_.size(); ++j) {
-    out.push_back(airloads_.sectionLoads(j, stationMotion(j, point.p, point.pd), at, mu_, inflow_,
-                                         memory.empty() ? nullptr : &memory[j]));
+    out.push_back(airloads_.sectionLoads(j, stationMotion(j, point.p, point.pd), air.at, mu_,
+                                         air.inflow, air.memory(j)));
   }
   return out;
 }
@@ -404,12 +411,10 @@ loads::LoadVector BladeResponseSystem::rootLoads(const response::ModalPoint& poi
   const loads::LoadVector inertial = blade_.inertialLoads(s.q, s.qd, s.qdd, kinematics(point.psi));
   Eigen::Vector3d force(inertial[0], inertial[1], inertial[2]);
   Eigen::Vector3d moment(inertial[3], inertial[4], inertial[5]);
-  const auto memory = memoryAt(point.psi);
-  const Azimuth at(point.psi, op_);
+  const AzimuthAir air = airAt(point.psi);
   for (std::size_t j = 0; j < station_map_.size(); ++j) {
     const StationMotion m = stationMotion(j, point.p, point.pd);
-    const StationLoad g =
-        airloads_.stationLoad(j, m, at, mu_, inflow_, memory.empty() ? nullptr : &memory[j]);
+    const StationLoad g = airloads_.stationLoad(j, m, air.at, mu_, air.inflow, air.memory(j));
     const double w = airloads_.weights()[j];
     const Eigen::Vector3d f = g.head<3>();
     const Eigen::Vector3d r(airloads_.stations()[j] + m.s(0), m.s(1), m.s(2));

@@ -38,4 +38,14 @@ double DreesInflow::lambda(double x, double psi) const {
   return momentum_.lambda - momentum_.induced_lambda + inducedLambda(x, psi);
 }
 
+void DreesInflow::lambdas(double psi, const std::vector<double>& x,
+                          std::vector<double>& out) const {
+  const double c = std::cos(psi), s = std::sin(psi);
+  const double through = momentum_.lambda - momentum_.induced_lambda;
+  const DreesCoefficients& k = coefficients_;
+  out.resize(x.size());
+  for (std::size_t j = 0; j < x.size(); ++j)
+    out[j] = through + momentum_.induced_lambda * (1.0 + k.kx * x[j] * c + k.ky * x[j] * s);
+}
+
 }  // namespace rotorstudio::inflow

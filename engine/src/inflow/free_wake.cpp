@@ -584,15 +584,22 @@ AzimuthWeights azimuthWeights(const std::vector<double>& psi, double value) {
   const std::size_t n = psi.size();
   if (n < 2)
     return w;
-  double u = std::fmod(value - psi.front(), kTwoPi);
-  if (u < 0.0)
-    u += kTwoPi;
-  if (u >= kTwoPi)
-    u = 0.0;
+  double u = value - psi.front();
+  if (!(u >= 0.0 && u < kTwoPi)) {
+    u = std::fmod(u, kTwoPi);
+    if (u < 0.0)
+      u += kTwoPi;
+    if (u >= kTwoPi)
+      u = 0.0;
+  }
   const double key = psi.front() + u;
-  const auto upper = std::upper_bound(psi.begin(), psi.end(), key);
-  const std::size_t k =
-      upper == psi.begin() ? 0 : static_cast<std::size_t>(upper - psi.begin()) - 1;
+  // k: the last grid azimuth <= key (0 if none). Guessed as for a uniform grid, then moved to
+  // the right place, so that any grid works and a uniform one needs no search.
+  std::size_t k = std::min(n - 1, static_cast<std::size_t>(u * static_cast<double>(n) / kTwoPi));
+  while (k > 0 && psi[k] > key)
+    --k;
+  while (k + 1 < n && psi[k + 1] <= key)
+    ++k;
   const double next = k + 1 < n ? psi[k + 1] : psi.front() + kTwoPi;
   const double t = std::clamp((key - psi[k]) / (next - psi[k]), 0.0, 1.0);
   w.k0 = k;

@@ -62,6 +62,10 @@ void FreeWakeInflow::updateFrozenGeometry(const InflowState& state) {
 double FreeWakeInflow::inducedLambda(double x, double psi) const {
   if (!uses_wake_)
     return momentum_.induced_lambda;
+  return interpolate(x, azimuthWeights(psi_, psi));
+}
+
+double FreeWakeInflow::interpolate(double x, const AzimuthWeights& w) const {
   // Linear in x, clamped at the end stations.
   std::size_t j0 = 0, j1 = 0;
   double t = 0.0;
@@ -75,7 +79,6 @@ double FreeWakeInflow::inducedLambda(double x, double psi) const {
       t = (x - x_[j0]) / (x_[j1] - x_[j0]);
     }
   }
-  const AzimuthWeights w = azimuthWeights(psi_, psi);
   const auto at = [&](std::size_t j, std::size_t k) {
     return induced_(static_cast<Eigen::Index>(j), static_cast<Eigen::Index>(k));
   };
@@ -88,6 +91,18 @@ double FreeWakeInflow::lambda(double x, double psi) const {
   if (!uses_wake_)
     return momentum_.lambda;
   return through_flow_ + inducedLambda(x, psi);
+}
+
+void FreeWakeInflow::lambdas(double psi, const std::vector<double>& x,
+                             std::vector<double>& out) const {
+  if (!uses_wake_) {
+    out.assign(x.size(), momentum_.lambda);
+    return;
+  }
+  const AzimuthWeights w = azimuthWeights(psi_, psi);
+  out.resize(x.size());
+  for (std::size_t j = 0; j < x.size(); ++j)
+    out[j] = through_flow_ + interpolate(x[j], w);
 }
 
 }  // namespace rotorstudio::inflow

@@ -53,6 +53,14 @@ struct StationMotion {
 // multiplied by the station's point map (generalised forces of [u, v, w, v', w', phi]).
 using StationLoad = Eigen::Matrix<double, 6, 1>;
 
+// What the inflow model gives every station at one azimuth: the inflow ratio lambda and the
+// lift factor of Prandtl's tip loss (1 where it does not apply), per station of BladeAirloads.
+// Computed once per azimuth (BladeAirloads::stationInflow) for all stations and all the perturbed
+// motions of a tangent, instead of once per station and call.
+struct StationInflow {
+  std::vector<double> lambda, tip_loss;
+};
+
 class BladeAirloads {
  public:
   explicit BladeAirloads(const model::RotorSpec& rotor);
@@ -61,31 +69,33 @@ class BladeAirloads {
   const std::vector<double>& weights() const { return weights_; }
   const aero::SectionScaling& scaling() const { return scaling_; }
 
+  // The inflow and tip loss at every station at this azimuth.
+  StationInflow stationInflow(const Azimuth& at, const inflow::InflowModel& inflow) const;
   // The section loads at station j for the motion, azimuth (with the controls' pitch there),
-  // advance ratio and inflow;
+  // advance ratio and the inflow at the azimuth (stationInflow);
   // `memory` is the station's unsteady state (unsteady aerodynamics), or null for quasi-steady.
   aero::SectionLoads sectionLoads(std::size_t j, const StationMotion& m, const Azimuth& at,
-                                  double mu, const inflow::InflowModel& inflow,
+                                  double mu, const StationInflow& inflow,
                                   const aero::IndicialState* memory = nullptr) const;
   // The same as a generalised load vector at the station (see StationLoad).
   StationLoad stationLoad(std::size_t j, const StationMotion& m, const Azimuth& at, double mu,
-                          const inflow::InflowModel& inflow,
+                          const StationInflow& inflow,
                           const aero::IndicialState* memory = nullptr) const;
   // Advances a station's unsteady state over dpsi to the motion at the azimuth (recursive indicial
   // update; reset to the steady state in reverse flow), and the step's gains into `step` when
   // given (aero::unsteadySectionLoads). Requires unsteady aerodynamics.
   void advanceMemory(std::size_t j, const StationMotion& m, const Azimuth& at, double mu,
-                     const inflow::InflowModel& inflow, double dpsi, aero::IndicialState& memory,
+                     const StationInflow& inflow, double dpsi, aero::IndicialState& memory,
                      aero::MemoryStep* step = nullptr) const;
   bool unsteady() const { return indicial_.has_value(); }
   // The input sectionLoads gives the indicial model with a memory at station j, or nullopt where
   // no memory is used (quasi-steady aerodynamics, reverse flow).
   std::optional<aero::IndicialInput> indicialInput(std::size_t j, const StationMotion& m,
                                                    const Azimuth& at, double mu,
-                                                   const inflow::InflowModel& inflow) const;
+                                                   const StationInflow& inflow) const;
   // The section flow (U_T, U_P, pitch) at station j.
   aero::SectionFlow sectionFlow(std::size_t j, const StationMotion& m, const Azimuth& at, double mu,
-                                const inflow::InflowModel& inflow) const;
+                                const StationInflow& inflow) const;
 
  private:
   // Appends the Gauss-Legendre rule of `points` points on [from, to] to the stations.
@@ -97,9 +107,6 @@ class BladeAirloads {
   std::optional<aero::IndicialInput> inputOf(const aero::SectionFlow& flow,
                                              const aero::FlowAngles& angles,
                                              double pitch_rate) const;
-  // Lift-coefficient factor of Prandtl's tip loss at station j (1 without tip loss, and with an
-  // inflow model that resolves the tip vortex, InflowModel::resolvesTipVortex).
-  double tipLoss(std::size_t j, double psi, const inflow::InflowModel& inflow) const;
 
   model::RotorSpec rotor_;
   aero::SectionScaling scaling_;

@@ -102,9 +102,20 @@ class BladeResponseSystem final : public response::ModalSystem {
   structure::BladeKinematics kinematics(double psi) const;
   StationMotion stationMotion(std::size_t j, const Eigen::VectorXd& p,
                               const Eigen::VectorXd& pd) const;
-  // Phi^T F_aero at modal state (p, p') and psi, and the blade-frame force and moment resultant.
+  // What the airloads at one azimuth share for any motion: the azimuth, the inflow at the
+  // stations and every station's unsteady memory there (empty when there is none).
+  struct AzimuthAir {
+    Azimuth at;
+    StationInflow inflow;
+    std::vector<aero::IndicialState> memories;
+    const aero::IndicialState* memory(std::size_t j) const {
+      return memories.empty() ? nullptr : &memories[j];
+    }
+  };
+  AzimuthAir airAt(double psi) const;
+  // Phi^T F_aero at modal state (p, p') at the azimuth of `air`.
   Eigen::VectorXd modalAirload(const Eigen::VectorXd& p, const Eigen::VectorXd& pd,
-                               double psi) const;
+                               const AzimuthAir& air) const;
   // The unsteady memory of every station at psi (linear in psi between trajectory points,
   // periodic), or empty when there is none.
   std::vector<aero::IndicialState> memoryAt(double psi) const;

@@ -36,6 +36,7 @@ class DreesInflow : public InflowModel {
   void update(const InflowState& state) override;
   double lambda(double x, double psi) const override;
   double inducedLambda(double x, double psi) const override;
+  void lambdas(double psi, const std::vector<double>& x, std::vector<double>& out) const override;
 
   double lambda0() const { return momentum_.induced_lambda; }
   const DreesCoefficients& coefficients() const { return coefficients_; }

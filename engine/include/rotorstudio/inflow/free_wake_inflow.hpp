@@ -40,6 +40,7 @@ class FreeWakeInflow : public InflowModel {
   void updateFrozenGeometry(const InflowState& state);
   double lambda(double x, double psi) const override;
   double inducedLambda(double x, double psi) const override;
+  void lambdas(double psi, const std::vector<double>& x, std::vector<double>& out) const override;
   // Whether the wake resolves the blade's own tip vortex next to the blade (it does not when
   // NearWake::Cut leaves the near wake to the blade-element model).
   bool resolvesTipVortex() const override { return wake_.config().near_wake != NearWake::Cut; }
@@ -53,6 +54,10 @@ class FreeWakeInflow : public InflowModel {
   void resetWake() { solution_ = FreeWakeSolution{}; }
 
  private:
+  // The induced inflow at x on the grid azimuth interpolation w (linear in x, clamped at the end
+  // stations).
+  double interpolate(double x, const AzimuthWeights& w) const;
+
   FreeWake wake_;
   MomentumOptions momentum_options_;
   MomentumSolution momentum_;

@@ -9,6 +9,8 @@
 // update an implementation returns 0 everywhere. Implementations hold plain values only, so a
 // copy is an independent model; update() throws InputError for a bad state and
 // InflowNotConverged (momentum_inflow.hpp) when its iteration fails.
+#include <vector>
+
 #include "rotorstudio/inflow/inflow_state.hpp"
 
 namespace rotorstudio::inflow {
@@ -22,6 +24,9 @@ class InflowModel {
   virtual double lambda(double x, double psi) const = 0;
   // Induced part lambda_i(x, psi).
   virtual double inducedLambda(double x, double psi) const = 0;
+  // out[j] = lambda(x[j], psi) for all j, the same values; a model overrides it where the
+  // azimuth's share of the work (its sine and cosine, its interpolation weights) can be done once.
+  virtual void lambdas(double psi, const std::vector<double>& x, std::vector<double>& out) const;
   // Whether the model resolves the tip vortex itself (a wake model): a tip-loss factor on the
   // airloads would then count it twice.
   virtual bool resolvesTipVortex() const { return false; }
