@@ -456,6 +456,23 @@ TEST(FreeWake, WarmStartReusesTheGeometry) {
   EXPECT_LT(step.iterations, cold.iterations);
 }
 
+TEST(FreeWake, ALooserToleranceStopsEarlierOnTheSamePath) {
+  const Forward f = forwardFlight();
+  const inflow::FreeWake wake(inflow::FreeWakeConfig{});
+  const inflow::FreeWakeSolution tight = wake.solve(f.state);
+  const double loose_rms = 10.0 * wake.config().settings.tolerance;
+  const inflow::FreeWakeSolution loose = wake.solve(f.state, nullptr, loose_rms);
+  ASSERT_TRUE(tight.converged);
+  ASSERT_TRUE(loose.converged);
+  EXPECT_LT(loose.rms_change, loose_rms);
+  EXPECT_GE(tight.rms_history.front(), loose_rms);  // else the check below says nothing
+  ASSERT_LT(loose.iterations, tight.iterations);
+  // The same iterates up to where the loose solve stopped.
+  for (int i = 0; i < loose.iterations; ++i)
+    EXPECT_EQ(loose.rms_history[static_cast<std::size_t>(i)],
+              tight.rms_history[static_cast<std::size_t>(i)]);
+}
+
 TEST(FreeWake, FrozenGeometryReevaluatesTheInflowLinearly) {
   const Forward f = forwardFlight();
   const inflow::FreeWake wake(inflow::FreeWakeConfig{});
@@ -546,6 +563,8 @@ TEST(FreeWake, RejectsBadInput) {
   wrong.free_nodes = 2;
   wrong.markers.assign(6, Eigen::Vector3d::Zero());
   EXPECT_THROW((void)wake.solve(f.state, &wrong), InputError);
+  EXPECT_THROW((void)wake.solve(f.state, nullptr, 0.0), InputError);
+  EXPECT_THROW((void)wake.solve(f.state, nullptr, std::nan("")), InputError);
 }
 
 TEST(FreeWakeInflow, FallsBackToMomentumThenInterpolatesTheWake) {

@@ -41,6 +41,9 @@ constexpr double kWakeInflowTolerance = 2e-3;    // change of lambda_i between c
 constexpr double kCouplingTrimTolerance = 1e-5;  // trims inside the wake coupling (/ weight)
 constexpr double kCouplingRelaxation = 0.4;      // free wake: the second attempt's relaxation
 constexpr int kMaxRelaxedCouplings = 20;         // and its wake solves at most
+// The first coupling's wake is solved for the circulation of the uniform-inflow trim, a first
+// guess: converged only to this multiple of the rotor file's tolerance (docs/free_wake.md).
+constexpr double kFirstCouplingLooseness = 10.0;
 
 OperatingPoint toOperatingPoint(const TrimVector& x) {
   return {x(0), x(1), x(2), x(3), x(4)};
@@ -229,7 +232,12 @@ class Evaluator {
       if (step < 1.0)
         relax(circulation, *circulation_, step);
       try {
-        wake_->update(inflowState(x, &circulation));
+        if (coupling == 1) {
+          wake_->updateRoughly(inflowState(x, &circulation),
+                               kFirstCouplingLooseness * rotor_.analysis.free_wake.tolerance);
+        } else {
+          wake_->update(inflowState(x, &circulation));
+        }
         circulation_ = std::move(circulation);
       } catch (const inflow::InflowNotConverged& e) {
         out.converged = false;

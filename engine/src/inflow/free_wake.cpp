@@ -689,8 +689,8 @@ FreeWake::FreeWake(const FreeWakeConfig& config, numerics::ThreadPool* pool)
            toInt(static_cast<std::size_t>(std::lround(config_.far_wake_turns * azimuths_)));
 }
 
-FreeWakeSolution FreeWake::solve(const InflowState& state,
-                                 const TipVortexGeometry* warm_start) const {
+FreeWakeSolution FreeWake::solve(const InflowState& state, const TipVortexGeometry* warm_start,
+                                 std::optional<double> tolerance) const {
   const std::string source = "free wake";
   state.validate(source);
   if (!state.circulation)
@@ -736,6 +736,9 @@ FreeWakeSolution FreeWake::solve(const InflowState& state,
 
   const model::FreeWakeSettings& settings = config_.settings;
   const double omega = settings.relaxation;
+  const double converged_rms = tolerance.value_or(settings.tolerance);
+  if (!(converged_rms > 0.0))
+    throw InputError(source, "tolerance", "must be positive");
   std::vector<Eigen::Vector3d> v_old, v_pred, r_pred, r_new;
   markerVelocities(s, r, v_old);
   for (int iteration = 1; iteration <= settings.max_iterations; ++iteration) {
@@ -764,7 +767,7 @@ FreeWakeSolution FreeWake::solve(const InflowState& state,
                         std::to_string(config_.divergence_rms) + " R");
     }
     r.swap(r_new);
-    if (change < settings.tolerance) {
+    if (change < converged_rms) {
       solution.converged = true;
       break;
     }

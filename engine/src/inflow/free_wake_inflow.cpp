@@ -17,6 +17,14 @@ FreeWakeInflow::FreeWakeInflow(const FreeWakeConfig& config, numerics::ThreadPoo
 }
 
 void FreeWakeInflow::update(const InflowState& state) {
+  updateTo(state, std::nullopt);
+}
+
+void FreeWakeInflow::updateRoughly(const InflowState& state, double tolerance) {
+  updateTo(state, tolerance);
+}
+
+void FreeWakeInflow::updateTo(const InflowState& state, std::optional<double> tolerance) {
   state.validate();
   const MomentumSolution momentum = solveMomentumInflowOrThrow(state, momentum_options_);
   if (!state.circulation) {
@@ -25,14 +33,14 @@ void FreeWakeInflow::update(const InflowState& state) {
     return;
   }
   FreeWakeSolution solution =
-      wake_.solve(state, solution_.geometry.empty() ? nullptr : &solution_.geometry);
+      wake_.solve(state, solution_.geometry.empty() ? nullptr : &solution_.geometry, tolerance);
   if (!solution.converged) {
     std::ostringstream message;
     message.precision(6);
     message << "free wake did not converge in " << solution.iterations << " iterations (RMS change "
-            << solution.rms_change << " R, tolerance " << wake_.config().settings.tolerance
-            << " R; CT = " << state.ct << ", mu = " << state.mu
-            << ", shaft tilt = " << state.shaft_tilt << " rad)";
+            << solution.rms_change << " R, tolerance "
+            << tolerance.value_or(wake_.config().settings.tolerance) << " R; CT = " << state.ct
+            << ", mu = " << state.mu << ", shaft tilt = " << state.shaft_tilt << " rad)";
     throw InflowNotConverged(message.str());
   }
   momentum_ = momentum;

@@ -70,6 +70,7 @@
 #include <iosfwd>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -211,8 +212,10 @@ class FreeWake {
   // N_psi divisible by state.blades are checked: InputError). warm_start, if given and not empty,
   // is the first iterate (a geometry of an earlier solve: InputError if its grid differs);
   // otherwise the prescribed rigid wake (tip path convected with V_inf and lambda_0) starts it.
-  FreeWakeSolution solve(const InflowState& state,
-                         const TipVortexGeometry* warm_start = nullptr) const;
+  // The geometry converges at an RMS change below `tolerance` (R), the settings' tolerance if
+  // not given.
+  FreeWakeSolution solve(const InflowState& state, const TipVortexGeometry* warm_start = nullptr,
+                         std::optional<double> tolerance = std::nullopt) const;
 
   const FreeWakeConfig& config() const { return config_; }
   int azimuthSteps() const { return azimuths_; }
