@@ -1,6 +1,7 @@
 #include "rotorstudio/aeroelastic/blade_airloads.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "response/gauss_quadrature.hpp"
 #include "rotorstudio/aero/quasi_steady.hpp"
@@ -53,10 +54,12 @@ aero::SectionFlow BladeAirloads::sectionFlow(std::size_t j, const StationMotion&
   return flow;
 }
 
-StationInflow BladeAirloads::stationInflow(const Azimuth& at,
-                                           const inflow::InflowModel& inflow) const {
+StationInflow BladeAirloads::stationInflow(const Azimuth& at, const inflow::InflowModel& inflow,
+                                           InflowUse use) const {
   StationInflow out;
   inflow.lambdas(at.psi, stations_, out.lambda);
+  if (use == InflowUse::Memory)
+    return out;
   out.tip_loss.assign(stations_.size(), 1.0);
   // Prandtl's factor is for inflow models without a tip vortex (model.md section 5), with the
   // local tip inflow angle of the inflow model (hover form).
@@ -119,6 +122,8 @@ aero::SectionLoads BladeAirloads::sectionLoads(std::size_t j, const StationMotio
       }
     }
   }
+  if (inflow.tip_loss.size() != stations_.size())
+    throw std::logic_error("BladeAirloads::sectionLoads: a StationInflow without tip loss");
   c.cl *= inflow.tip_loss[j];
   return aero::resolveSectionLoads(flow, angles, c, scaling_);
 }

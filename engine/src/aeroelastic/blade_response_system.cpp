@@ -117,7 +117,7 @@ void BladeResponseSystem::beginIteration(const std::vector<response::ModalPoint>
       const bool from_rest = revolution == 0 && k == 0;
       if (from_rest) {
         const Azimuth at(psi, op_);
-        const StationInflow air = airloads_.stationInflow(at, inflow_);
+        const StationInflow air = airloads_.stationInflow(at, inflow_, InflowUse::Memory);
         for (std::size_t j = 0; j < stations; ++j) {
           airloads_.advanceMemory(j, motion[k * stations + j], at, mu_, air, 0.0, state[j],
                                   &memory_steps_[k][j].step);
@@ -149,7 +149,7 @@ void BladeResponseSystem::marchMemory(const StationMotion* from, const StationMo
   for (int i = 1; i <= substeps; ++i) {
     const double t = i / count, t_before = (i - 1) / count;
     const Azimuth at(psi_from + t * dpsi, op_);
-    const StationInflow air = airloads_.stationInflow(at, inflow_);
+    const StationInflow air = airloads_.stationInflow(at, inflow_, InflowUse::Memory);
     for (std::size_t j = 0; j < steps.size(); ++j) {
       const StationMotion m{from[j].s + t * (to[j].s - from[j].s),
                             from[j].sd + t * (to[j].sd - from[j].sd)};

@@ -233,8 +233,8 @@ class Evaluator {
         relax(circulation, *circulation_, step);
       try {
         if (coupling == 1) {
-          wake_->updateRoughly(inflowState(x, &circulation),
-                               kFirstCouplingLooseness * rotor_.analysis.free_wake.tolerance);
+          wake_->update(inflowState(x, &circulation),
+                        kFirstCouplingLooseness * rotor_.analysis.free_wake.tolerance);
         } else {
           wake_->update(inflowState(x, &circulation));
         }

@@ -17,14 +17,10 @@ FreeWakeInflow::FreeWakeInflow(const FreeWakeConfig& config, numerics::ThreadPoo
 }
 
 void FreeWakeInflow::update(const InflowState& state) {
-  updateTo(state, std::nullopt);
+  update(state, wake_.config().settings.tolerance);
 }
 
-void FreeWakeInflow::updateRoughly(const InflowState& state, double tolerance) {
-  updateTo(state, tolerance);
-}
-
-void FreeWakeInflow::updateTo(const InflowState& state, std::optional<double> tolerance) {
+void FreeWakeInflow::update(const InflowState& state, double tolerance) {
   state.validate();
   const MomentumSolution momentum = solveMomentumInflowOrThrow(state, momentum_options_);
   if (!state.circulation) {
@@ -38,8 +34,7 @@ void FreeWakeInflow::updateTo(const InflowState& state, std::optional<double> to
     std::ostringstream message;
     message.precision(6);
     message << "free wake did not converge in " << solution.iterations << " iterations (RMS change "
-            << solution.rms_change << " R, tolerance "
-            << tolerance.value_or(wake_.config().settings.tolerance) << " R; CT = " << state.ct
+            << solution.rms_change << " R, tolerance " << tolerance << " R; CT = " << state.ct
             << ", mu = " << state.mu << ", shaft tilt = " << state.shaft_tilt << " rad)";
     throw InflowNotConverged(message.str());
   }

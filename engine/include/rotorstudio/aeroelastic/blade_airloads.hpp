@@ -61,6 +61,10 @@ struct StationInflow {
   std::vector<double> lambda, tip_loss;
 };
 
+// What a StationInflow is for: the section loads need the tip loss; the indicial memory's march
+// and inputs see the flow only, and leave tip_loss empty (it costs an exp and an acos per station).
+enum class InflowUse { Loads, Memory };
+
 class BladeAirloads {
  public:
   explicit BladeAirloads(const model::RotorSpec& rotor);
@@ -69,8 +73,9 @@ class BladeAirloads {
   const std::vector<double>& weights() const { return weights_; }
   const aero::SectionScaling& scaling() const { return scaling_; }
 
-  // The inflow and tip loss at every station at this azimuth.
-  StationInflow stationInflow(const Azimuth& at, const inflow::InflowModel& inflow) const;
+  // The inflow at every station at this azimuth, and the tip loss for InflowUse::Loads.
+  StationInflow stationInflow(const Azimuth& at, const inflow::InflowModel& inflow,
+                              InflowUse use = InflowUse::Loads) const;
   // The section loads at station j for the motion, azimuth (with the controls' pitch there),
   // advance ratio and the inflow at the azimuth (stationInflow);
   // `memory` is the station's unsteady state (unsteady aerodynamics), or null for quasi-steady.

@@ -36,8 +36,8 @@ class FreeWakeInflow : public InflowModel {
 
   void update(const InflowState& state) override;
   // update() with the geometry converged to an RMS change of `tolerance` (R) instead of the
-  // rotor file's tolerance: for a circulation that is itself a first guess.
-  void updateRoughly(const InflowState& state, double tolerance);
+  // configuration's: a looser one for a circulation that is itself a first guess.
+  void update(const InflowState& state, double tolerance);
   // As update() with the geometry frozen: needs state.circulation on the grid of the last wake
   // solve (InputError otherwise, or if there is no wake solution yet).
   void updateFrozenGeometry(const InflowState& state);
@@ -57,7 +57,6 @@ class FreeWakeInflow : public InflowModel {
   void resetWake() { solution_ = FreeWakeSolution{}; }
 
  private:
-  void updateTo(const InflowState& state, std::optional<double> tolerance);
   // The induced inflow at x on the grid azimuth interpolation w (linear in x, clamped at the end
   // stations).
   double interpolate(double x, const AzimuthWeights& w) const;
