@@ -437,4 +437,29 @@ TEST(Fet, IterationCapIsReported) {
   EXPECT_NE(solution.report().reason.find("no convergence"), std::string::npos);
 }
 
+// A looser solve (both tolerances times the looseness) stops earlier on the same iteration path,
+// within its looser tolerance of the tight solution; a looseness below 1 or not finite is refused.
+TEST(Fet, ALooserSolveStopsEarlierWithinItsTolerance) {
+  response::FetOptions options;
+  options.tolerance = 1e-10;
+  options.residual_tolerance = 1e-10;
+  options.jacobian_interval = 1000;  // modified Newton: linear convergence, one step per decade
+  options.slow_convergence_ratio = 1e6;
+  const response::FetSolver solver(options);
+  Duffing tight_system(3, 0.2), loose_system(3, 0.2);
+  const auto tight = solver.solve(tight_system);
+  const auto loose = solver.solve(loose_system, nullptr, nullptr, 1e4);
+  ASSERT_TRUE(tight.report().converged) << tight.report().summary();
+  ASSERT_TRUE(loose.report().converged) << loose.report().summary();
+  EXPECT_LT(loose.report().iterations, tight.report().iterations);
+  EXPECT_LT(loose.report().change, 1e-6);
+  EXPECT_GT(relativeDifference(loose, tight), 0.0);
+  EXPECT_LT(relativeDifference(loose, tight), 1e-6);
+  Duffing system(3, 0.2);
+  for (const double bad : {0.5, 0.0, -1.0, std::numeric_limits<double>::quiet_NaN(),
+                           std::numeric_limits<double>::infinity()}) {
+    EXPECT_THROW(solver.solve(system, nullptr, nullptr, bad), std::invalid_argument) << bad;
+  }
+}
+
 }  // namespace

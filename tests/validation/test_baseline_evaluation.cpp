@@ -9,6 +9,7 @@
 #include "rotorstudio/aeroelastic/rotor_evaluation.hpp"
 #include "rotorstudio/loads/harmonics.hpp"
 #include "rotorstudio/model/design_vector.hpp"
+#include "rotorstudio/response/fet_options.hpp"
 #include "support/test_rotors.hpp"
 
 using namespace rotorstudio;
@@ -91,6 +92,20 @@ TEST(BaselineEvaluation, WarmStartFromANearbyDesignGivesTheSameResult) {
                 1e-4 * cold.vibratory.normalized[c])
         << loads::kLoadNames[c];
   }
+}
+
+// The trim is an inexact Newton iteration: a trim step's response is converged only to a
+// fraction of the trim residual before the step (docs/performance.md). The response behind an
+// accepted trim is still converged to the full FET tolerance.
+TEST(BaselineEvaluation, TheAcceptedTrimRestsOnAFullyConvergedResponse) {
+  const response::FetOptions fet;
+  const auto e = aeroelastic::evaluateRotor(test::baselineRotor());
+  ASSERT_TRUE(e.converged) << e.failure;
+  EXPECT_TRUE(e.response.converged);
+  EXPECT_LT(e.response.change, fet.tolerance);
+  EXPECT_LT(e.response.residual, fet.residual_tolerance);
+  for (const double r : e.trim.residual)
+    EXPECT_LT(std::abs(r), 1e-8);
 }
 
 // Issue 5: refining the time mesh, the modes or the aerodynamic stations changes the 4/rev hub

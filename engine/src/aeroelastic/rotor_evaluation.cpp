@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -44,6 +45,16 @@ constexpr int kMaxRelaxedCouplings = 20;         // and its wake solves at most
 // The first coupling's wake is solved for the circulation of the uniform-inflow trim, a first
 // guess: converged only to this multiple of the rotor file's tolerance (docs/free_wake.md).
 constexpr double kFirstCouplingLooseness = 10.0;
+// Inexact Newton on the trim (docs/performance.md): the response of a trim step is converged to
+// kTrimForcing times the trim residual before the step (normalised loads move by about the
+// response's relative error), between the FET tolerance and kLoosestTrimSolve. A step that
+// lands within the trim tolerance from a response looser than that tolerance is re-solved at
+// the full FET tolerance before it is accepted.
+constexpr double kTrimForcing = 1e-3;
+constexpr double kLoosestTrimSolve = 1e-5;
+// The trim Jacobian's finite-difference columns (steps of 1e-4): their responses to 1e-6,
+// 1 % of the step, which leaves the columns accurate to about 1e-4.
+constexpr double kJacobianColumnTolerance = 1e-6;
 
 OperatingPoint toOperatingPoint(const TrimVector& x) {
   return {x(0), x(1), x(2), x(3), x(4)};
@@ -192,9 +203,11 @@ class Evaluator {
       const double largest = dx.head<5>().cwiseAbs().maxCoeff();
       if (largest > kMaxAngleStep)
         dx *= kMaxAngleStep / largest;
+      const double looseness =
+          loosenessFor(kTrimForcing * current.residual.cwiseAbs().maxCoeff(), kLoosestTrimSolve);
       Solve next;
       for (int halving = 0; halving < 5; ++halving, dx *= 0.5) {
-        next = solve(x + dx, &*current.solution);
+        next = solve(x + dx, &*current.solution, looseness);
         if (next.solution)
           break;
       }
@@ -207,6 +220,12 @@ class Evaluator {
       x += dx;
       current = std::move(next);
       out.converged = current.residual.cwiseAbs().maxCoeff() < tolerance;
+      if (out.converged && looseness * fet_warm_.options().tolerance > tolerance) {
+        current = solve(x, &*current.solution);
+        if (!current.solution)
+          return;
+        out.converged = current.residual.cwiseAbs().maxCoeff() < tolerance;
+      }
     }
     if (!out.converged) {
       failure_ = "the trim did not converge in " + std::to_string(options_.max_trim_iterations) +
@@ -414,7 +433,17 @@ class Evaluator {
     return e;
   }
 
-  Solve solve(const TrimVector& x, const response::PeriodicResponse* warm) {
+  // The factor on the FET tolerances that converges a response to `wanted` (relative change),
+  // at most to `loosest` and never tighter than the FET options ask.
+  double loosenessFor(double wanted, double loosest) const {
+    const double tight = fet_warm_.options().tolerance;
+    return std::clamp(wanted, tight, std::max(tight, loosest)) / tight;
+  }
+
+  // The periodic response at trim state x, warm-started from `warm` when given (else from rest,
+  // leaving its last Jacobian in the cache for the warm solves that follow), with the FET
+  // tolerances times `looseness`.
+  Solve solve(const TrimVector& x, const response::PeriodicResponse* warm, double looseness = 1.0) {
     ++solves_;
     updateInflow(x);
     BladeResponseSystem system(blade_, basis_, airloads_, *inflow_, toOperatingPoint(x),
@@ -423,8 +452,11 @@ class Evaluator {
     // A warm start is close to the solution: modified Newton (the Jacobian is rebuilt only when
     // convergence slows) saves most of the tangent evaluations; a cold start rebuilds it every
     // kColdJacobianInterval iterations.
+    if (!warm)
+      jacobian_cache_.valid = false;
     response::PeriodicSolution solution =
-        warm ? fet_warm_.solve(system, warm, &jacobian_cache_) : fet_.solve(system, nullptr);
+        warm ? fet_warm_.solve(system, warm, &jacobian_cache_, looseness)
+             : fet_.solve(system, nullptr, &jacobian_cache_, looseness);
     report_ = solution.report();
     if (!report_.converged) {
       failure_ = "periodic response: " + report_.reason;
@@ -491,7 +523,7 @@ class Evaluator {
       TrimVector xp = x;
       xp(c) += steps[c];
       if (c < 4) {
-        const Solve s = solve(xp, &*base.solution);
+        const Solve s = solve(xp, &*base.solution, loosenessFor(kJacobianColumnTolerance, 1.0));
         if (!s.solution)
           return false;
         j.col(c) = (s.residual - base.residual) / steps[c];

@@ -3,6 +3,7 @@
 #include <Eigen/LU>
 
 #include <algorithm>
+#include <cmath>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -213,7 +214,11 @@ void FetSolver::addMemoryTangents(const ModalSystem& system, const std::vector<M
 }
 
 PeriodicSolution FetSolver::solve(ModalSystem& system, const PeriodicResponse* initial,
-                                  FetJacobianCache* cache) const {
+                                  FetJacobianCache* cache, double looseness) const {
+  if (!(std::isfinite(looseness) && looseness >= 1.0))
+    throw std::invalid_argument("FetSolver::solve: the looseness must be finite and at least 1");
+  const double tolerance = looseness * options_.tolerance;
+  const double residual_tolerance = looseness * options_.residual_tolerance;
   const Eigen::Index n = system.size();
   Eigen::MatrixXd nodal = Eigen::MatrixXd::Zero(n, mesh_.nodeCount());
   if (initial != nullptr) {
@@ -267,7 +272,7 @@ PeriodicSolution FetSolver::solve(ModalSystem& system, const PeriodicResponse* i
       break;
     }
     report.change = maxNorm(correction) / std::max(maxNorm(nodal), options_.change_floor);
-    if (report.change < options_.tolerance && report.residual < options_.residual_tolerance) {
+    if (report.change < tolerance && report.residual < residual_tolerance) {
       report.converged = true;
       break;
     }

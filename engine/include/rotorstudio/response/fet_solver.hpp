@@ -62,9 +62,11 @@ class FetSolver {
   // PeriodicResponse, for example the previous trim iteration's solution, whatever its mesh);
   // without one the iteration starts from p = 0, so its first correction is the solution of the
   // system linearised about p = 0. Throws std::invalid_argument if initial->size() differs from
-  // system.size().
+  // system.size(). `looseness` multiplies both convergence tolerances of the options for this
+  // solve (a solve whose result only needs to be as accurate as an outer iteration's current
+  // step); throws std::invalid_argument unless it is finite and at least 1.
   PeriodicSolution solve(ModalSystem& system, const PeriodicResponse* initial = nullptr,
-                         FetJacobianCache* cache = nullptr) const;
+                         FetJacobianCache* cache = nullptr, double looseness = 1.0) const;
 
   const FetOptions& options() const { return options_; }
 
