@@ -280,9 +280,11 @@ std::vector<S> BladeModel::axialForceOf(const std::vector<S>& q, const S& pitch,
       const S angle = pitch + point.twist + sp[5];
       // Tension N = EA eps; the curvature enters only through the tension offset.
       const auto& k = point.stiffness;
+      const bool offsets = k.tension_offset != 0.0 || point.inertia.m_eg != 0.0;
+      const auto [s, c] = offsets ? detail::sinCos(angle) : std::array<S, 2>{};
       S eps = g[0] + 0.5 * (g[1] * g[1] + g[2] * g[2]);
       if (k.tension_offset != 0.0) {
-        eps = eps - k.tension_offset * (g[3] * detail::cos(angle) + g[4] * detail::sin(angle));
+        eps = eps - k.tension_offset * (g[3] * c + g[4] * s);
       }
       const S tension = k.EA * eps;
       // Radial inertial force at rest: m (Omega x (Omega x r0))_x, plus the offset centre of mass.
@@ -292,7 +294,7 @@ std::vector<S> BladeModel::axialForceOf(const std::vector<S>& q, const S& pitch,
       S inertial = point.inertia.m * centripetal({point.x + sp[0], sp[1], sp[2]});
       if (point.inertia.m_eg != 0.0) {
         inertial = inertial +
-                   point.inertia.m_eg * centripetal(detail::sectionTriad(sp[3], sp[4], angle).eta);
+                   point.inertia.m_eg * centripetal(detail::sectionVectors(sp[3], sp[4], c, s).eta);
       }
       for (Eigen::Index i = 0; i < 15; ++i) {
         fe[static_cast<std::size_t>(i)] =

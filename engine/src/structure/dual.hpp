@@ -160,16 +160,27 @@ template <typename S>
 Jet<S> operator-(double s, const Jet<S>& a) {
   return {s - a.v, -a.d1, -a.d2};
 }
+// {sin x, cos x}, so that scalar code can ask for both like jet code.
+inline std::array<double, 2> sinCos(double x) {
+  return {std::sin(x), std::cos(x)};
+}
+
 // sin(f)' = cos f f', sin(f)'' = -sin f f'^2 + cos f f''; cos(f)'' = -cos f f'^2 - sin f f''.
+// Both from one sine and cosine of the value: {sin f, cos f}.
+template <typename S>
+std::array<Jet<S>, 2> sinCos(const Jet<S>& a) {
+  const S s = sin(a.v), c = cos(a.v);
+  const S rate_sq = a.d1 * a.d1;
+  return {Jet<S>{s, c * a.d1, c * a.d2 - s * rate_sq},
+          Jet<S>{c, -(s * a.d1), -(s * a.d2) - c * rate_sq}};
+}
 template <typename S>
 Jet<S> sin(const Jet<S>& a) {
-  const S s = sin(a.v), c = cos(a.v);
-  return {s, c * a.d1, c * a.d2 - s * (a.d1 * a.d1)};
+  return sinCos(a)[0];
 }
 template <typename S>
 Jet<S> cos(const Jet<S>& a) {
-  const S s = sin(a.v), c = cos(a.v);
-  return {c, -(s * a.d1), -(s * a.d2) - c * (a.d1 * a.d1)};
+  return sinCos(a)[1];
 }
 
 }  // namespace rotorstudio::structure::detail

@@ -92,30 +92,22 @@ Vec3<S> acceleration(const Vec3<Jet<S>>& p, const std::array<double, 3>& omega) 
           p[2].d2 + 2.0 * cor[2] + cen[2]};
 }
 
-// Section unit vectors (see the header comment) and their derivatives with respect to the
-// slopes v', w' and the angle theta + phi; templated so jets and duals pass through.
+// The section's unit vectors e_eta, e_zeta (see the header comment) for the slopes v', w' and
+// the cosine and sine of theta + phi; templated so values, jets and duals pass through.
 template <typename T>
-struct SectionTriad {
-  Vec3<T> eta, zeta, deta_dv, deta_dw, dzeta_dv, dzeta_dw;  // d/dangle: eta -> zeta, zeta -> -eta
+struct SectionVectors {
+  Vec3<T> eta, zeta;
 };
 
 template <typename T>
-SectionTriad<T> sectionTriad(const T& v1, const T& w1, const T& angle) {
-  const T c = cos(angle), s = sin(angle);
+SectionVectors<T> sectionVectors(const T& v1, const T& w1, const T& c, const T& s) {
   const T cv = 1.0 - 0.5 * (v1 * v1), cw = 1.0 - 0.5 * (w1 * w1), vw = v1 * w1;
-  SectionTriad<T> t;
-  t.eta = {-(v1 * c) - w1 * s, c * cv - vw * s, s * cw};
-  t.zeta = {v1 * s - w1 * c, -(s * cv) - vw * c, c * cw};
-  t.deta_dv = {-c, -(c * v1) - w1 * s, T{}};
-  t.deta_dw = {-s, -(v1 * s), -(s * w1)};
-  t.dzeta_dv = {s, s * v1 - w1 * c, T{}};
-  t.dzeta_dw = {-c, -(v1 * c), -(c * w1)};
-  return t;
+  return {{-(v1 * c) - w1 * s, c * cv - vw * s, s * cw},
+          {v1 * s - w1 * c, -(s * cv) - vw * c, c * cw}};
 }
 
-// The generalised inertial forces f_k of the point variables s = [u, v, w, v', w', phi], given
-// each as a jet (value, rate, acceleration); `theta` is the pitch jet without phi.
-// Virtual displacements of a triad's section vectors for [v', w', phi] (values only).
+// The section vectors' values and their virtual displacements for [v', w', phi]: the
+// derivatives with respect to the slopes, and d/dangle (eta -> zeta, zeta -> -eta).
 template <typename S>
 struct TriadVariations {
   Vec3<S> eta, zeta;
@@ -123,24 +115,25 @@ struct TriadVariations {
 };
 
 template <typename S>
-TriadVariations<S> variations(const SectionTriad<Jet<S>>& t) {
-  const auto value = [](const Vec3<Jet<S>>& p) { return Vec3<S>{p[0].v, p[1].v, p[2].v}; };
+TriadVariations<S> variations(const S& v1, const S& w1, const S& c, const S& s,
+                              const SectionVectors<S>& e) {
   TriadVariations<S> out;
-  out.eta = value(t.eta);
-  out.zeta = value(t.zeta);
-  const Vec3<S> minus_eta{-out.eta[0], -out.eta[1], -out.eta[2]};
-  out.d_eta = {value(t.deta_dv), value(t.deta_dw), out.zeta};
-  out.d_zeta = {value(t.dzeta_dv), value(t.dzeta_dw), minus_eta};
+  out.eta = e.eta;
+  out.zeta = e.zeta;
+  const Vec3<S> minus_eta{-e.eta[0], -e.eta[1], -e.eta[2]};
+  out.d_eta = {Vec3<S>{-c, -(c * v1) - w1 * s, S{}}, Vec3<S>{-s, -(v1 * s), -(s * w1)}, e.zeta};
+  out.d_zeta = {Vec3<S>{s, s * v1 - w1 * c, S{}}, Vec3<S>{-c, -(v1 * c), -(c * w1)}, minus_eta};
   return out;
 }
 
 // The section's moving frame and the accelerations of its points, shared by the virtual-work
-// forces and the force-summation loads: r0 and the two triads (the k_m^2 one without slopes
-// unless rotary inertia is on), with a0, a_eta and the gyration triad's accelerations.
+// forces and the force-summation loads: r0, the two triads' values and virtual displacements
+// (the k_m^2 one without slopes unless rotary inertia is on), with a0, a_eta and the gyration
+// triad's accelerations. Only e_eta and the gyration vectors are needed as jets.
 template <typename S>
 struct SectionMotion {
   Vec3<Jet<S>> r0;
-  SectionTriad<Jet<S>> triad, gyration;
+  TriadVariations<S> triad, gyration;
   Vec3<S> a0, a_eta, g_eta, g_zeta;
 };
 
@@ -148,14 +141,24 @@ template <typename S>
 SectionMotion<S> sectionMotion(const std::array<Jet<S>, 6>& s, const Jet<double>& theta, double x,
                                const std::array<double, 3>& omega, bool rotary_inertia) {
   const Jet<S> angle{s[5].v + theta.v, s[5].d1 + theta.d1, s[5].d2 + theta.d2};
+  const auto [sine, cosine] = sinCos(angle);
+  const auto value = [](const Vec3<Jet<S>>& p) { return Vec3<S>{p[0].v, p[1].v, p[2].v}; };
   SectionMotion<S> m;
   m.r0 = {s[0] + x, s[1], s[2]};
-  m.triad = sectionTriad(s[3], s[4], angle);
-  m.gyration = rotary_inertia ? m.triad : sectionTriad(Jet<S>{}, Jet<S>{}, angle);
   m.a0 = acceleration(m.r0, omega);
-  m.a_eta = acceleration(m.triad.eta, omega);
-  m.g_eta = acceleration(m.gyration.eta, omega);
-  m.g_zeta = acceleration(m.gyration.zeta, omega);
+  const SectionVectors<Jet<S>> e = sectionVectors(s[3], s[4], cosine, sine);
+  m.triad = variations(s[3].v, s[4].v, cosine.v, sine.v, {value(e.eta), value(e.zeta)});
+  m.a_eta = acceleration(e.eta, omega);
+  if (rotary_inertia) {
+    m.gyration = m.triad;
+    m.g_eta = m.a_eta;
+    m.g_zeta = acceleration(e.zeta, omega);
+  } else {
+    const SectionVectors<Jet<S>> g{{Jet<S>{}, cosine, sine}, {Jet<S>{}, -sine, cosine}};
+    m.gyration = variations(S{}, S{}, cosine.v, sine.v, {value(g.eta), value(g.zeta)});
+    m.g_eta = acceleration(g.eta, omega);
+    m.g_zeta = acceleration(g.zeta, omega);
+  }
   return m;
 }
 
@@ -164,8 +167,8 @@ std::array<S, 6> inertialForce(const std::array<Jet<S>, 6>& s, const Jet<double>
                                const SectionInertia& in, const std::array<double, 3>& omega,
                                bool rotary_inertia) {
   const SectionMotion<S> m = sectionMotion(s, theta, x, omega, rotary_inertia);
-  const TriadVariations<S> dt = variations(m.triad);
-  const TriadVariations<S> dg = variations(m.gyration);
+  const TriadVariations<S>& dt = m.triad;
+  const TriadVariations<S>& dg = m.gyration;
   // Without rotary inertia the k_m^2 triad does not move with the slopes.
   const std::size_t first_gyration = rotary_inertia ? 0 : 2;
 
@@ -197,11 +200,9 @@ inline SectionAcceleration sectionAcceleration(const std::array<Jet<double>, 6>&
                                                const std::array<double, 3>& omega,
                                                bool rotary_inertia) {
   const SectionMotion<double> m = sectionMotion(s, theta, x, omega, rotary_inertia);
-  const auto value = [](const Vec3<Jet<double>>& p) {
-    return Vec3<double>{p[0].v, p[1].v, p[2].v};
-  };
-  const Vec3<double> eta = value(m.triad.eta), ge = value(m.gyration.eta),
-                     gz = value(m.gyration.zeta);
+  const Vec3<double>& eta = m.triad.eta;
+  const Vec3<double>& ge = m.gyration.eta;
+  const Vec3<double>& gz = m.gyration.zeta;
   const Vec3<double>& a0 = m.a0;
   const Vec3<double>& g_eta = m.g_eta;
   const Vec3<double>& g_zeta = m.g_zeta;
@@ -209,7 +210,7 @@ inline SectionAcceleration sectionAcceleration(const std::array<Jet<double>, 6>&
   for (std::size_t k = 0; k < 3; ++k) {
     out.force[k] = in.m * a0[k] + in.m_eg * m.a_eta[k];
   }
-  out.point = value(m.r0);
+  out.point = {m.r0[0].v, m.r0[1].v, m.r0[2].v};
   // Moment about the elastic axis: e_g e_eta x m a_0, plus the gyration terms
   // int rho (eta e_eta + zeta e_zeta) x a over the section.
   const Vec3<double> offset = cross3(eta, a0);
