@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <functional>
+#include <memory>
 
 #include "rotorstudio/aeroelastic/rotor_evaluation.hpp"
 #include "rotorstudio/loads/harmonics.hpp"
@@ -90,6 +91,38 @@ TEST(BaselineEvaluation, WarmStartFromANearbyDesignGivesTheSameResult) {
   for (std::size_t c = 0; c < 6; ++c) {
     EXPECT_NEAR(warm.vibratory.normalized[c], cold.vibratory.normalized[c],
                 1e-4 * cold.vibratory.normalized[c])
+        << loads::kLoadNames[c];
+  }
+}
+
+// The warm start carries the response's sensitivity to the trim state, which predicts the start
+// of each trim step's response solve. The prediction changes where Newton starts, not where it
+// ends: a nearby design warm-started with and without it reaches the same trimmed state.
+TEST(BaselineEvaluation, TheResponsePredictionChangesTheStartNotTheResult) {
+  auto rotor = test::baselineRotor();
+  const auto base = aeroelastic::evaluateRotor(rotor);
+  ASSERT_TRUE(base.converged && base.warm_start) << base.failure;
+  const Eigen::MatrixXd& sensitivity = base.warm_start->response_sensitivity;
+  ASSERT_EQ(sensitivity.rows(), base.warm_start->response->nodalValues().size());
+  ASSERT_EQ(sensitivity.cols(), 6);
+  EXPECT_TRUE(sensitivity.allFinite());
+  EXPECT_GT(sensitivity.leftCols(4).norm(), 0.0);  // the controls and the shaft tilt move it
+
+  auto x = model::baselineDesign(rotor);
+  x.GJ *= 1.1;
+  const auto nearby = model::applyDesign(rotor, x, "test");
+  aeroelastic::EvaluationOptions predicted, unpredicted;
+  predicted.warm_start = base.warm_start;
+  auto without = std::make_shared<aeroelastic::EvaluationWarmStart>(*base.warm_start);
+  without->response_sensitivity.resize(0, 0);
+  unpredicted.warm_start = without;
+  const auto a = aeroelastic::evaluateRotor(nearby, predicted);
+  const auto b = aeroelastic::evaluateRotor(nearby, unpredicted);
+  ASSERT_TRUE(a.converged && b.converged) << a.failure << b.failure;
+  EXPECT_NEAR(a.trim.controls.theta0, b.trim.controls.theta0, 1e-7);
+  for (std::size_t c = 0; c < 6; ++c) {
+    EXPECT_NEAR(a.vibratory.normalized[c], b.vibratory.normalized[c],
+                1e-5 * b.vibratory.normalized[c])
         << loads::kLoadNames[c];
   }
 }

@@ -146,6 +146,7 @@ class Evaluator {
     Eigen::MatrixXd jacobian;
     if (use_warm) {
       jacobian = warm->jacobian;
+      sensitivity_ = warm->response_sensitivity;
     } else if (!buildJacobian(x, current, jacobian)) {
       return fail(out, failure_);
     }
@@ -176,6 +177,7 @@ class Evaluator {
       next->trim = x;
       next->jacobian = jacobian;
       next->response = *current.solution;
+      next->response_sensitivity = sensitivity_;
       out.warm_start = std::move(next);
     }
     return out;
@@ -207,7 +209,8 @@ class Evaluator {
           loosenessFor(kTrimForcing * current.residual.cwiseAbs().maxCoeff(), kLoosestTrimSolve);
       Solve next;
       for (int halving = 0; halving < 5; ++halving, dx *= 0.5) {
-        next = solve(x + dx, &*current.solution, looseness);
+        const auto predicted = predictedResponse(*current.solution, dx);
+        next = solve(x + dx, predicted ? &*predicted : &*current.solution, looseness);
         if (next.solution)
           break;
       }
@@ -217,6 +220,7 @@ class Evaluator {
       const Eigen::VectorXd dr = next.residual - current.residual;
       const Eigen::VectorXd step = dx.head(unknowns());
       jacobian += (dr - jacobian * step) * step.transpose() / step.squaredNorm();
+      updateSensitivity(*current.solution, *next.solution, step);
       x += dx;
       current = std::move(next);
       out.converged = current.residual.cwiseAbs().maxCoeff() < tolerance;
@@ -519,6 +523,8 @@ class Evaluator {
   bool buildJacobian(const TrimVector& x, const Solve& base, Eigen::MatrixXd& j) {
     const double steps[6] = {1e-4, 1e-4, 1e-4, 1e-4, 1e-4, 1e-4 * trim_.weight()};
     j.resize(unknowns(), unknowns());
+    const Eigen::Index nodal_size = base.solution->nodalValues().size();
+    sensitivity_ = Eigen::MatrixXd::Zero(nodal_size, unknowns());
     for (Eigen::Index c = 0; c < unknowns(); ++c) {
       TrimVector xp = x;
       xp(c) += steps[c];
@@ -527,11 +533,36 @@ class Evaluator {
         if (!s.solution)
           return false;
         j.col(c) = (s.residual - base.residual) / steps[c];
+        sensitivity_.col(c) = (nodalVector(*s.solution) - nodalVector(*base.solution)) / steps[c];
       } else {
         j.col(c) = (trimResidual(base, xp) - base.residual) / steps[c];
       }
     }
     return true;
+  }
+
+  static Eigen::Map<const Eigen::VectorXd> nodalVector(const response::PeriodicSolution& s) {
+    return {s.nodalValues().data(), s.nodalValues().size()};
+  }
+
+  // The response at the trim state moved by dx, predicted from `from` by the response
+  // sensitivity (none while there is no sensitivity).
+  std::optional<response::PeriodicSolution> predictedResponse(
+      const response::PeriodicSolution& from, const TrimVector& dx) const {
+    if (sensitivity_.cols() != unknowns() || sensitivity_.rows() != from.nodalValues().size())
+      return std::nullopt;
+    Eigen::MatrixXd nodal = from.nodalValues();
+    Eigen::Map<Eigen::VectorXd>(nodal.data(), nodal.size()) += sensitivity_ * dx.head(unknowns());
+    return response::PeriodicSolution(from.elements(), from.order(), std::move(nodal));
+  }
+
+  // Broyden's update of the response sensitivity by the step from `from` to `to`.
+  void updateSensitivity(const response::PeriodicSolution& from,
+                         const response::PeriodicSolution& to, const Eigen::VectorXd& step) {
+    if (sensitivity_.cols() != step.size() || sensitivity_.rows() != from.nodalValues().size())
+      return;
+    const Eigen::VectorXd dp = nodalVector(to) - nodalVector(from);
+    sensitivity_ += (dp - sensitivity_ * step) * step.transpose() / step.squaredNorm();
   }
 
   Evaluation& fail(Evaluation& out, const std::string& why) {
@@ -631,6 +662,7 @@ class Evaluator {
   trim::PropulsiveTrim trim_;
   response::FetSolver fet_, fet_warm_;
   response::FetJacobianCache jacobian_cache_;  // shared by the warm-started solves
+  Eigen::MatrixXd sensitivity_;                // d(FET nodal values)/d(trim state), by columns
   EvaluationOptions options_;
   response::SolverReport report_;
   std::string failure_;

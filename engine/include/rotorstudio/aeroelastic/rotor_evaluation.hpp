@@ -29,13 +29,16 @@
 namespace rotorstudio::aeroelastic {
 
 // What a converged evaluation leaves for the next one of a nearby design with the same model
-// (an optimizer's next candidate): the trim state, the trim Jacobian and the periodic response.
-// An evaluation given one starts from that trim with that Jacobian (no finite-difference
-// Jacobian) and warm-starts its first response solve.
+// (an optimizer's next candidate): the trim state, the trim Jacobian, the periodic response and
+// its sensitivity to the trim state. An evaluation given one starts from that trim with that
+// Jacobian (no finite-difference Jacobian), warm-starts its first response solve and predicts
+// the response of each trim step by the sensitivity.
 struct EvaluationWarmStart {
   Eigen::Matrix<double, 6, 1> trim;  // theta0, theta1c, theta1s, alpha_s, phi_s, T_tr
   Eigen::MatrixXd jacobian;          // of the active trim equations
   std::optional<response::PeriodicSolution> response;
+  // d(FET nodal values, column-major)/d(active trim unknowns); empty when unknown.
+  Eigen::MatrixXd response_sensitivity;
 };
 
 struct EvaluationOptions {
