@@ -96,7 +96,7 @@ std::unique_ptr<inflow::InflowModel> makeInflow(const model::RotorSpec& rotor,
 struct Solve {
   std::optional<response::PeriodicSolution> solution;
   loads::LoadVector steady{};
-  loads::Harmonic tip_flap_1p;  // first harmonic of the tip flap displacement
+  loads::Harmonic tip_flap_1p;  // first harmonic of the tip flap displacement (wind tunnel)
   Eigen::VectorXd residual;     // the active trim equations
 };
 
@@ -467,7 +467,8 @@ class Evaluator {
       return s;
     }
     s.steady = steadyHubLoads(system, solution);
-    s.tip_flap_1p = tipFlapHarmonic(system, solution);
+    if (!propulsive())
+      s.tip_flap_1p = tipFlapHarmonic(system, solution);
     s.residual = trimResidual(s, x);
     s.solution = std::move(solution);
     return s;
