@@ -70,6 +70,22 @@ TEST(BaselineEvaluation, UnsteadyAerodynamicsTrimsAndStaysNearQuasiSteady) {
   }
 }
 
+namespace {
+
+// Two evaluations of one design reach the same trim: the collective within theta0_tolerance
+// (rad) and each normalised 4/rev load within load_tolerance of b's, relatively.
+void expectSameTrim(const aeroelastic::Evaluation& a, const aeroelastic::Evaluation& b,
+                    double theta0_tolerance, double load_tolerance) {
+  EXPECT_NEAR(a.trim.controls.theta0, b.trim.controls.theta0, theta0_tolerance);
+  for (std::size_t c = 0; c < 6; ++c) {
+    EXPECT_NEAR(a.vibratory.normalized[c], b.vibratory.normalized[c],
+                load_tolerance * b.vibratory.normalized[c])
+        << loads::kLoadNames[c];
+  }
+}
+
+}  // namespace
+
 // A nearby design warm-started from the baseline's evaluation (trim state, trim Jacobian,
 // response) reaches the same trimmed state as from scratch, with fewer response solves.
 TEST(BaselineEvaluation, WarmStartFromANearbyDesignGivesTheSameResult) {
@@ -87,12 +103,7 @@ TEST(BaselineEvaluation, WarmStartFromANearbyDesignGivesTheSameResult) {
   const auto warm = aeroelastic::evaluateRotor(nearby, options);
   ASSERT_TRUE(cold.converged && warm.converged) << cold.failure << warm.failure;
   EXPECT_LT(warm.response_solves, cold.response_solves);
-  EXPECT_NEAR(warm.trim.controls.theta0, cold.trim.controls.theta0, 1e-6);
-  for (std::size_t c = 0; c < 6; ++c) {
-    EXPECT_NEAR(warm.vibratory.normalized[c], cold.vibratory.normalized[c],
-                1e-4 * cold.vibratory.normalized[c])
-        << loads::kLoadNames[c];
-  }
+  expectSameTrim(warm, cold, 1e-6, 1e-4);
 }
 
 // The warm start carries the response's sensitivity to the trim state, which predicts the start
@@ -119,12 +130,7 @@ TEST(BaselineEvaluation, TheResponsePredictionChangesTheStartNotTheResult) {
   const auto a = aeroelastic::evaluateRotor(nearby, predicted);
   const auto b = aeroelastic::evaluateRotor(nearby, unpredicted);
   ASSERT_TRUE(a.converged && b.converged) << a.failure << b.failure;
-  EXPECT_NEAR(a.trim.controls.theta0, b.trim.controls.theta0, 1e-7);
-  for (std::size_t c = 0; c < 6; ++c) {
-    EXPECT_NEAR(a.vibratory.normalized[c], b.vibratory.normalized[c],
-                1e-5 * b.vibratory.normalized[c])
-        << loads::kLoadNames[c];
-  }
+  expectSameTrim(a, b, 1e-7, 1e-5);
 }
 
 // The trim is an inexact Newton iteration: a trim step's response is converged only to a
