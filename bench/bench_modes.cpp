@@ -53,4 +53,21 @@ void BM_AxialForce(benchmark::State& state) {
 }
 BENCHMARK(BM_AxialForce)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
+// The same rates from the reduced axial force on the static state plus 9 modes (what the
+// evaluation uses since engine 0.3.3).
+void BM_ReducedAxialForce(benchmark::State& state) {
+  const auto rotor = baseline(10);
+  const rotorstudio::structure::BladeModel blade(rotor);
+  const auto basis = rotorstudio::structure::computeModes(blade, 9);
+  Eigen::MatrixXd phi(blade.dofCount(), static_cast<Eigen::Index>(basis.modes.size()));
+  for (std::size_t k = 0; k < basis.modes.size(); ++k)
+    phi.col(static_cast<Eigen::Index>(k)) = basis.modes[k].shape;
+  const auto reduced = blade.reducedAxialForce(basis.static_state, phi);
+  const Eigen::VectorXd p = Eigen::VectorXd::Constant(phi.cols(), 0.01), pd = p, pdd = p;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(reduced.rates(p, pd, pdd, {}));
+  }
+}
+BENCHMARK(BM_ReducedAxialForce)->Unit(benchmark::kMicrosecond);
+
 }  // namespace

@@ -242,3 +242,42 @@ TEST(BladeModel, AxialForceRatesMatchDifferencesAlongTheTrajectory) {
   EXPECT_LT(relativeError(jets.second_rate, second), 1e-5);
   EXPECT_GT(jets.second_rate.norm(), 1e-3 * jets.rate.norm());  // not a comparison of zeros
 }
+
+// The reduced axial force (precomputed quadratic in the basis coordinates, the offset terms at
+// their Gauss points) equals the Gauss-point loop of axialForceRates on q0 + B p, with the
+// tension and centre-of-mass offsets of coupledRotor, a moving pitch and a rotor speed off 1.
+TEST(BladeModel, ReducedAxialForceMatchesTheFullOne) {
+  for (const bool offsets : {true, false}) {
+    auto rotor = coupledRotor();
+    if (!offsets) {
+      for (auto& s : rotor.sections)
+        s.cg_offset = s.tension_offset = 0.0;
+    }
+    const BladeModel blade(rotor);
+    const Eigen::Index n = blade.dofCount(), m = 5;
+    Eigen::MatrixXd basis(n, m);
+    for (Eigen::Index k = 0; k < m; ++k)
+      basis.col(k) = pattern(n, 0.03, 0.4 + static_cast<double>(k));
+    const Eigen::VectorXd q0 = pattern(n, 0.01, 2.3);
+    const structure::ReducedAxialForce reduced = blade.reducedAxialForce(q0, basis);
+    Eigen::VectorXd p(m), pd(m), pdd(m);
+    p << 0.3, -0.2, 0.5, 0.1, -0.4;
+    pd << -0.1, 0.4, 0.2, -0.3, 0.6;
+    pdd << 0.5, 0.1, -0.6, 0.2, 0.3;
+    BladeKinematics kin;
+    kin.omega_ratio = 1.07;
+    kin.pitch = 0.2;
+    kin.pitch_rate = 0.05;
+    kin.pitch_accel = -0.2;
+    const structure::AxialForceRates full =
+        blade.axialForceRates(q0 + basis * p, basis * pd, basis * pdd, kin);
+    const structure::AxialForceRates fast = reduced.rates(p, pd, pdd, kin);
+    EXPECT_LT(relativeError(fast.value, full.value), 1e-12) << offsets;
+    EXPECT_LT(relativeError(fast.rate, full.rate), 1e-12) << offsets;
+    EXPECT_LT(relativeError(fast.second_rate, full.second_rate), 1e-12) << offsets;
+    EXPECT_GT(full.second_rate.norm(), 1e-3 * full.value.norm());  // not a comparison of zeros
+  }
+  const BladeModel blade(coupledRotor());
+  EXPECT_THROW(blade.reducedAxialForce(Eigen::VectorXd::Zero(3), Eigen::MatrixXd::Zero(3, 2)),
+               std::invalid_argument);
+}

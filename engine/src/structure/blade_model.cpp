@@ -47,6 +47,31 @@ DofKind nodeDofKind(int local) {
   }
 }
 
+// The tension-offset and centre-of-mass-offset parts of the axial equations' integrand at a
+// Gauss point (section_physics.hpp): the tension -EA e_A k_eta, k_eta = v'' c + w'' s, and the
+// radial force m e_g (Omega x (Omega x e_eta))_x, for c, s of the section angle theta + phi.
+template <typename S>
+struct AxialOffsetTerms {
+  S tension, inertial;
+};
+
+template <typename S>
+AxialOffsetTerms<S> axialOffsetTerms(const S& v2, const S& w2, const S& v1, const S& w1,
+                                     const S& angle, double ea_offset, double m_eg,
+                                     const std::array<double, 3>& omega) {
+  AxialOffsetTerms<S> out{S(0.0), S(0.0)};
+  if (ea_offset == 0.0 && m_eg == 0.0)
+    return out;
+  const auto [s, c] = detail::sinCos(angle);
+  if (ea_offset != 0.0)
+    out.tension = -ea_offset * (v2 * c + w2 * s);
+  if (m_eg != 0.0) {
+    const detail::Vec3<S> eta = detail::sectionVectors(v1, w1, c, s).eta;
+    out.inertial = m_eg * detail::cross(omega, detail::cross(omega, eta))[0];
+  }
+  return out;
+}
+
 struct PointTangent {
   Eigen::Matrix<double, 6, 6> ds, dsd, dsdd;
 };
@@ -278,24 +303,15 @@ std::vector<S> BladeModel::axialForceOf(const std::vector<S>& q, const S& pitch,
       for (Eigen::Index i = 0; i < 6; ++i)
         sp[static_cast<std::size_t>(i)] = row(point.maps.point, i);
       const S angle = pitch + point.twist + sp[5];
-      // Tension N = EA eps; the curvature enters only through the tension offset.
+      // Tension N = EA eps; the curvature enters only through the tension offset. Radial
+      // inertial force at rest: m (Omega x (Omega x r0))_x, plus the offset centre of mass.
       const auto& k = point.stiffness;
-      const bool offsets = k.tension_offset != 0.0 || point.inertia.m_eg != 0.0;
-      const auto [s, c] = offsets ? detail::sinCos(angle) : std::array<S, 2>{};
-      S eps = g[0] + 0.5 * (g[1] * g[1] + g[2] * g[2]);
-      if (k.tension_offset != 0.0) {
-        eps = eps - k.tension_offset * (g[3] * c + g[4] * s);
-      }
-      const S tension = k.EA * eps;
-      // Radial inertial force at rest: m (Omega x (Omega x r0))_x, plus the offset centre of mass.
-      const auto centripetal = [&omega](const detail::Vec3<S>& r) {
-        return detail::cross(omega, detail::cross(omega, r))[0];
-      };
-      S inertial = point.inertia.m * centripetal({point.x + sp[0], sp[1], sp[2]});
-      if (point.inertia.m_eg != 0.0) {
-        inertial = inertial +
-                   point.inertia.m_eg * centripetal(detail::sectionVectors(sp[3], sp[4], c, s).eta);
-      }
+      const AxialOffsetTerms<S> offset = axialOffsetTerms(
+          g[3], g[4], sp[3], sp[4], angle, k.EA * k.tension_offset, point.inertia.m_eg, omega);
+      const S tension = k.EA * (g[0] + 0.5 * (g[1] * g[1] + g[2] * g[2])) + offset.tension;
+      const detail::Vec3<S> r0{point.x + sp[0], sp[1], sp[2]};
+      const S inertial =
+          point.inertia.m * detail::cross(omega, detail::cross(omega, r0))[0] + offset.inertial;
       for (Eigen::Index i = 0; i < 15; ++i) {
         fe[static_cast<std::size_t>(i)] =
             fe[static_cast<std::size_t>(i)] +
@@ -336,6 +352,131 @@ AxialForceRates BladeModel::axialForceRates(const Eigen::VectorXd& q, const Eige
     out.value(i) = f[static_cast<std::size_t>(i)].v;
     out.rate(i) = f[static_cast<std::size_t>(i)].d1;
     out.second_rate(i) = f[static_cast<std::size_t>(i)].d2;
+  }
+  return out;
+}
+
+ReducedAxialForce BladeModel::reducedAxialForce(const Eigen::VectorXd& q0,
+                                                const Eigen::MatrixXd& basis) const {
+  if (q0.size() != dofCount() || basis.rows() != dofCount())
+    throw std::invalid_argument("BladeModel::reducedAxialForce: state or basis of the wrong size");
+  std::vector<int> axial_index(static_cast<std::size_t>(dofCount()), -1);
+  int axial_count = 0;
+  for (Eigen::Index i = 0; i < dofCount(); ++i) {
+    if (dofKind(i) == DofKind::Axial)
+      axial_index[static_cast<std::size_t>(i)] = axial_count++;
+  }
+  const Eigen::Index m = basis.cols(), na = axial_count;
+  ReducedAxialForce r;
+  r.blade_ = this;
+  r.constant_ = r.constant_inertial_ = Eigen::VectorXd::Zero(na);
+  r.linear_ = r.linear_inertial_ = Eigen::MatrixXd::Zero(na, m);
+  r.quadratic_ = Eigen::MatrixXd::Zero(na * m, m);
+  // The radial centrifugal force m (Omega x (Omega x r0))_x = m (Ox Oz w - Oz^2 (x + u)) at
+  // omega_ratio 1 (it scales with omega_ratio^2).
+  const Eigen::Vector3d omega = omegaVector(BladeKinematics{});
+  const double oxz = omega(0) * omega(2), ozz = omega(2) * omega(2);
+  for (int el = 0; el < elements_; ++el) {
+    const auto dofs = elementDofs(el);
+    const detail::ElementVector qe = gather(q0, el);
+    Eigen::Matrix<double, 15, Eigen::Dynamic> be = Eigen::MatrixXd::Zero(15, m);
+    std::array<int, 4> axial{};
+    for (std::size_t i = 0; i < dofs.size(); ++i) {
+      const int f = free_index_[static_cast<std::size_t>(dofs[i])];
+      if (f >= 0)
+        be.row(static_cast<Eigen::Index>(i)) = basis.row(f);
+      if (i < axial.size())
+        axial[i] = f >= 0 ? axial_index[static_cast<std::size_t>(f)] : -1;
+    }
+    for (std::size_t gp = 0; gp < kGaussXi.size(); ++gp) {
+      const detail::GaussPoint& point =
+          quadrature_->points[static_cast<std::size_t>(el) * kGaussXi.size() + gp];
+      const auto& maps = point.maps;
+      const Eigen::Matrix<double, 7, 1> g = maps.strain * qe;
+      const Eigen::Matrix<double, 6, 1> sp = maps.point * qe;
+      const Eigen::Matrix<double, 7, Eigen::Dynamic> gr = maps.strain * be;
+      const Eigen::Matrix<double, 6, Eigen::Dynamic> spr = maps.point * be;
+      const double ea = point.stiffness.EA, mass = point.inertia.m;
+      const Eigen::RowVectorXd tension_row = ea * (gr.row(0) + g(1) * gr.row(1) + g(2) * gr.row(2));
+      const Eigen::MatrixXd tension_quadratic =
+          ea * (gr.row(1).transpose() * gr.row(1) + gr.row(2).transpose() * gr.row(2));
+      const double tension = ea * (g(0) + 0.5 * (g(1) * g(1) + g(2) * g(2)));
+      const double inertial = mass * (oxz * sp(2) - ozz * (point.x + sp(0)));
+      const Eigen::RowVectorXd inertial_row = mass * (oxz * spr.row(2) - ozz * spr.row(0));
+      for (std::size_t i = 0; i < axial.size(); ++i) {
+        if (axial[i] < 0)
+          continue;
+        const auto a = static_cast<Eigen::Index>(axial[i]);
+        const double sw = point.weight * maps.strain(0, static_cast<Eigen::Index>(i));
+        const double pw = point.weight * maps.point(0, static_cast<Eigen::Index>(i));
+        r.constant_(a) += sw * tension + pw * inertial;
+        r.linear_.row(a) += sw * tension_row + pw * inertial_row;
+        r.quadratic_.middleRows(a * m, m) += sw * tension_quadratic;
+        r.constant_inertial_(a) += pw * inertial;
+        r.linear_inertial_.row(a) += pw * inertial_row;
+      }
+      const double ea_offset = ea * point.stiffness.tension_offset;
+      if (ea_offset == 0.0 && point.inertia.m_eg == 0.0)
+        continue;
+      ReducedAxialForce::OffsetPoint o;
+      o.axial = axial;
+      for (std::size_t i = 0; i < axial.size(); ++i) {
+        o.strain[i] = point.weight * maps.strain(0, static_cast<Eigen::Index>(i));
+        o.point[i] = point.weight * maps.point(0, static_cast<Eigen::Index>(i));
+      }
+      o.ea_offset = ea_offset;
+      o.m_eg = point.inertia.m_eg;
+      o.twist = point.twist;
+      o.constant << g(3), g(4), sp(3), sp(4), sp(5);
+      o.rows.resize(5, m);
+      o.rows << gr.row(3), gr.row(4), spr.row(3), spr.row(4), spr.row(5);
+      r.offsets_.push_back(std::move(o));
+    }
+  }
+  return r;
+}
+
+AxialForceRates ReducedAxialForce::rates(const Eigen::VectorXd& p, const Eigen::VectorXd& pd,
+                                         const Eigen::VectorXd& pdd,
+                                         const BladeKinematics& kin) const {
+  AxialForceRates out;
+  out.value = constant_ + linear_ * p;
+  out.rate = linear_ * pd;
+  out.second_rate = linear_ * pdd;
+  const double extra = kin.omega_ratio * kin.omega_ratio - 1.0;
+  if (extra != 0.0) {
+    out.value.noalias() += extra * (constant_inertial_ + linear_inertial_ * p);
+    out.rate.noalias() += extra * (linear_inertial_ * pd);
+    out.second_rate.noalias() += extra * (linear_inertial_ * pdd);
+  }
+  // d/dpsi (p^T Q p / 2) = p^T Q p', d2/dpsi2 = p'^T Q p' + p^T Q p''; column a of qp is Q_a p.
+  const Eigen::Index m = p.size(), na = constant_.size();
+  const Eigen::VectorXd stacked_p = quadratic_ * p, stacked_pd = quadratic_ * pd;
+  const Eigen::Map<const Eigen::MatrixXd> qp(stacked_p.data(), m, na),
+      qpd(stacked_pd.data(), m, na);
+  out.value.noalias() += 0.5 * (qp.transpose() * p);
+  out.rate.noalias() += qp.transpose() * pd;
+  out.second_rate.noalias() += qpd.transpose() * pd + qp.transpose() * pdd;
+  if (offsets_.empty())
+    return out;
+  const Eigen::Vector3d w = blade_->omegaVector(kin);
+  const std::array<double, 3> omega = {w(0), w(1), w(2)};
+  for (const OffsetPoint& o : offsets_) {
+    const Eigen::Matrix<double, 5, 1> v = o.constant + o.rows * p, d1 = o.rows * pd,
+                                      d2 = o.rows * pdd;
+    const auto jet = [&](Eigen::Index k) { return Jet<double>{v(k), d1(k), d2(k)}; };
+    const Jet<double> angle{kin.pitch + o.twist + v(4), kin.pitch_rate + d1(4),
+                            kin.pitch_accel + d2(4)};
+    const AxialOffsetTerms<Jet<double>> t =
+        axialOffsetTerms(jet(0), jet(1), jet(2), jet(3), angle, o.ea_offset, o.m_eg, omega);
+    for (std::size_t i = 0; i < o.axial.size(); ++i) {
+      if (o.axial[i] < 0)
+        continue;
+      const auto a = static_cast<Eigen::Index>(o.axial[i]);
+      out.value(a) += o.strain[i] * t.tension.v + o.point[i] * t.inertial.v;
+      out.rate(a) += o.strain[i] * t.tension.d1 + o.point[i] * t.inertial.d1;
+      out.second_rate(a) += o.strain[i] * t.tension.d2 + o.point[i] * t.inertial.d2;
+    }
   }
   return out;
 }

@@ -14,7 +14,8 @@
 // artificially (EA w'^2). The axial DOFs are therefore condensed quasi-statically: for each
 // state, q = q_s + Phi p + E a(p) with a such that the axial equations S_u(q, 0, 0) = 0 hold
 // (exact in one solve, S_u being linear in u), and their rates from the same equations
-// differentiated along the trajectory (BladeModel::axialForceRates; dq/dp = T = Phi + E a'). Axial
+// differentiated along the trajectory (structure::ReducedAxialForce, BladeModel::axialForceRates
+// on q_s + Phi p precomputed in p; dq/dp = T = Phi + E a'). Axial
 // inertia of the correction and the Coriolis force on it are neglected (their ratio to the
 // centrifugal force is about 1 %). Unsteady aerodynamics: beginIteration() marches every station's
 // indicial state around the revolution along the solver's trajectory, in kMemorySubsteps
@@ -137,6 +138,7 @@ class BladeResponseSystem final : public response::ModalSystem {
   std::vector<Eigen::Matrix<double, 6, Eigen::Dynamic>> station_map_;
   std::vector<Eigen::Index> axial_;                       // the axial free DOFs
   Eigen::PartialPivLU<Eigen::MatrixXd> axial_stiffness_;  // K_uu, constant
+  structure::ReducedAxialForce axial_force_;              // S_u on q_s + Phi p
 };
 
 }  // namespace rotorstudio::aeroelastic

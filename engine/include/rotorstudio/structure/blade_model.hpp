@@ -11,6 +11,7 @@
 // skew-symmetric at the undeformed state) and K = dS/dq (elastic plus centrifugal).
 #include <Eigen/Core>
 
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -44,6 +45,42 @@ struct SectionDisplacement {
 // kinematics): the value and its first and second derivatives with respect to psi.
 struct AxialForceRates {
   Eigen::VectorXd value, rate, second_rate;
+};
+
+class BladeModel;
+
+// The axial components of S(q, 0, 0) on the affine family q = q0 + B p (q0 a fixed state, B a
+// fixed basis of free-DOF vectors, for example the modes) as a function of p, and their rates
+// along a trajectory p(psi): what BladeModel::axialForceRates gives at (q0 + B p, B p', B p''),
+// to round-off, without the Gauss-point loop. The membrane tension EA (u' + (v'^2 + w'^2)/2) and
+// the radial centrifugal force are quadratic in p and precomputed (per axial DOF a constant, a
+// row and a symmetric matrix); the tension-offset and centre-of-mass-offset terms, trigonometric
+// in the section angle, are evaluated at the Gauss points that have them.
+// Built by BladeModel::reducedAxialForce; valid while that model exists.
+class ReducedAxialForce {
+ public:
+  AxialForceRates rates(const Eigen::VectorXd& p, const Eigen::VectorXd& pd,
+                        const Eigen::VectorXd& pdd, const BladeKinematics& kin) const;
+
+ private:
+  friend class BladeModel;
+  // A Gauss point with a tension offset or an offset centre of mass.
+  struct OffsetPoint {
+    std::array<int, 4> axial;      // its element's axial DOFs in the axial numbering, or -1
+    std::array<double, 4> strain;  // weight x d(u')/d(axial DOF)
+    std::array<double, 4> point;   // weight x d(u)/d(axial DOF)
+    double ea_offset, m_eg, twist;
+    // [v'', w'', v', w', phi] = constant + rows p.
+    Eigen::Matrix<double, 5, 1> constant;
+    Eigen::Matrix<double, 5, Eigen::Dynamic> rows;
+  };
+  const BladeModel* blade_ = nullptr;
+  // value = constant + linear p + p^T Q_a p / 2 at omega_ratio 1; the centrifugal parts
+  // (inertial) scale with omega_ratio^2. quadratic_ stacks the symmetric Q_a of the axial DOFs
+  // a = 0, 1, ... (rows a m .. a m + m - 1, m the basis size).
+  Eigen::VectorXd constant_, constant_inertial_;
+  Eigen::MatrixXd linear_, linear_inertial_, quadratic_;
+  std::vector<OffsetPoint> offsets_;
 };
 
 struct StructuralForces {
@@ -80,6 +117,11 @@ class BladeModel {
   AxialForceRates axialForceRates(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                   const Eigen::VectorXd& qdd, const BladeKinematics& kin) const;
 
+  // axialForceRates on q = q0 + B p (ReducedAxialForce). Throws std::invalid_argument unless q0
+  // and B have dofCount() rows.
+  ReducedAxialForce reducedAxialForce(const Eigen::VectorXd& q0,
+                                      const Eigen::MatrixXd& basis) const;
+
   // The static equilibrium S(q0, 0, 0) = 0 under rotation alone (axial stretch, and the
   // precone deflection); Newton-Raphson to a relative change of 1e-12. Throws std::runtime_error
   // when it does not converge.
@@ -110,6 +152,8 @@ class BladeModel {
   template <typename S>
   std::vector<S> axialForceOf(const std::vector<S>& q, const S& pitch,
                               const BladeKinematics& kin) const;
+
+  friend class ReducedAxialForce;
 
   model::RotorSpec rotor_;
   int elements_;
