@@ -162,6 +162,8 @@ SectionMotion<S> sectionMotion(const std::array<Jet<S>, 6>& s, const Jet<double>
   return m;
 }
 
+// The generalised inertial forces f_k of the point variables s = [u, v, w, v', w', phi], given
+// each as a jet (value, rate, acceleration); `theta` is the pitch jet without phi.
 template <typename S>
 std::array<S, 6> inertialForce(const std::array<Jet<S>, 6>& s, const Jet<double>& theta, double x,
                                const SectionInertia& in, const std::array<double, 3>& omega,
