@@ -56,6 +56,12 @@ constexpr double kLoosestTrimSolve = 1e-5;
 // 1 % of the step, which leaves the columns accurate to about 1e-4.
 constexpr double kJacobianColumnTolerance = 1e-6;
 
+// Broyden's rank-one update of the linear map `a` (change ~ a step) by an observed step and the
+// change it caused: a += (change - a step) step^T / |step|^2.
+void broydenUpdate(Eigen::MatrixXd& a, const Eigen::VectorXd& change, const Eigen::VectorXd& step) {
+  a += (change - a * step) * step.transpose() / step.squaredNorm();
+}
+
 OperatingPoint toOperatingPoint(const TrimVector& x) {
   return {x(0), x(1), x(2), x(3), x(4)};
 }
@@ -216,11 +222,12 @@ class Evaluator {
       }
       if (!next.solution)
         return;
-      // Broyden's rank-one update of the Jacobian.
-      const Eigen::VectorXd dr = next.residual - current.residual;
       const Eigen::VectorXd step = dx.head(unknowns());
-      jacobian += (dr - jacobian * step) * step.transpose() / step.squaredNorm();
-      updateSensitivity(*current.solution, *next.solution, step);
+      broydenUpdate(jacobian, next.residual - current.residual, step);
+      if (hasSensitivityFor(*current.solution)) {
+        broydenUpdate(sensitivity_, nodalVector(*next.solution) - nodalVector(*current.solution),
+                      step);
+      }
       x += dx;
       current = std::move(next);
       out.converged = current.residual.cwiseAbs().maxCoeff() < tolerance;
@@ -546,24 +553,20 @@ class Evaluator {
     return {s.nodalValues().data(), s.nodalValues().size()};
   }
 
+  // Whether the response sensitivity applies to responses like `s` (the same mesh and modes).
+  bool hasSensitivityFor(const response::PeriodicSolution& s) const {
+    return sensitivity_.cols() == unknowns() && sensitivity_.rows() == s.nodalValues().size();
+  }
+
   // The response at the trim state moved by dx, predicted from `from` by the response
   // sensitivity (none while there is no sensitivity).
   std::optional<response::PeriodicSolution> predictedResponse(
       const response::PeriodicSolution& from, const TrimVector& dx) const {
-    if (sensitivity_.cols() != unknowns() || sensitivity_.rows() != from.nodalValues().size())
+    if (!hasSensitivityFor(from))
       return std::nullopt;
     Eigen::MatrixXd nodal = from.nodalValues();
     Eigen::Map<Eigen::VectorXd>(nodal.data(), nodal.size()) += sensitivity_ * dx.head(unknowns());
     return response::PeriodicSolution(from.elements(), from.order(), std::move(nodal));
-  }
-
-  // Broyden's update of the response sensitivity by the step from `from` to `to`.
-  void updateSensitivity(const response::PeriodicSolution& from,
-                         const response::PeriodicSolution& to, const Eigen::VectorXd& step) {
-    if (sensitivity_.cols() != step.size() || sensitivity_.rows() != from.nodalValues().size())
-      return;
-    const Eigen::VectorXd dp = nodalVector(to) - nodalVector(from);
-    sensitivity_ += (dp - sensitivity_ * step) * step.transpose() / step.squaredNorm();
   }
 
   Evaluation& fail(Evaluation& out, const std::string& why) {
