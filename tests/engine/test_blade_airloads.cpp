@@ -103,7 +103,9 @@ TEST(BladeAirloads, DynamicCoefficientsHandOverToStaticOnesAtLargeAngles) {
   state.ct = 0.005;
   inflow.update(state);
   const std::size_t j = 12;
-  const aeroelastic::StationMotion still{};
+  // Eigen leaves a matrix uninitialised, so the motion is zeroed explicitly.
+  const aeroelastic::StationMotion still{Eigen::Matrix<double, 6, 1>::Zero(),
+                                         Eigen::Matrix<double, 6, 1>::Zero()};
   const aero::IndicialModel model(rotor.airfoil, aero::IndicialOptions::beddoes());
   // The airfoil angle at zero collective fixes the collective for a wanted angle.
   const aeroelastic::StationInflow air =
