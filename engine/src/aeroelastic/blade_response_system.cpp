@@ -48,6 +48,7 @@ BladeResponseSystem::BladeResponseSystem(const structure::BladeModel& blade,
     }
   }
   axial_stiffness_.compute(kuu);
+  axial_force_ = blade.reducedAxialForce(q_static_, phi_);
   for (const double x : airloads.stations()) {
     const auto map = blade.pointMap(x);
     station_static_.push_back(map * q_static_);
@@ -69,7 +70,7 @@ BladeState BladeResponseSystem::bladeState(const response::ModalPoint& point) co
   // and u'' = -K_uu^-1 d2S_u/dpsi2 (g does not depend on u).
   BladeState s{point.psi, q_static_ + phi_ * point.p, phi_ * point.pd, phi_ * point.pdd};
   const structure::AxialForceRates f =
-      blade_.axialForceRates(s.q, s.qd, s.qdd, kinematics(point.psi));
+      axial_force_.rates(point.p, point.pd, point.pdd, kinematics(point.psi));
   const Eigen::VectorXd du = axial_stiffness_.solve(-f.value);
   const Eigen::VectorXd dud = axial_stiffness_.solve(-f.rate);
   const Eigen::VectorXd dudd = axial_stiffness_.solve(-f.second_rate);
