@@ -57,6 +57,7 @@ class TestSystem : public response::ModalSystem {
   void beginIteration(const std::vector<response::ModalPoint>& trajectory) override {
     ++iterations_begun;
     trajectory_size = trajectory.size();
+    first_point = trajectory.front();
     ascending = true;
     for (std::size_t i = 1; i < trajectory.size(); ++i)
       ascending = ascending && trajectory[i].psi > trajectory[i - 1].psi;
@@ -65,6 +66,7 @@ class TestSystem : public response::ModalSystem {
   mutable int evaluations = 0;
   int iterations_begun = 0;
   std::size_t trajectory_size = 0;
+  response::ModalPoint first_point;  // of the last trajectory
   bool ascending = false;
 
  protected:
@@ -460,6 +462,48 @@ TEST(Fet, ALooserSolveStopsEarlierWithinItsTolerance) {
                            std::numeric_limits<double>::infinity()}) {
     EXPECT_THROW(solver.solve(system, nullptr, nullptr, bad), std::invalid_argument) << bad;
   }
+}
+
+// Stopping on the estimated error (FetOptions::estimated_stop): with modified Newton (linear
+// convergence) the solve ends one residual assembly earlier, on the iterate the measured stop
+// returns one iteration later, and the system last saw that iterate's trajectory. The cache keeps
+// the Jacobian's rate for the next solve, whose first correction may then end it.
+TEST(Fet, EstimatedStopSavesTheLastAssembly) {
+  response::FetOptions options;
+  options.tolerance = 1e-10;
+  options.residual_tolerance = 1e-10;
+  options.jacobian_interval = 1000;
+  options.slow_convergence_ratio = 1e6;
+  Duffing measured_system(3, 0.2);
+  const auto measured = response::FetSolver(options).solve(measured_system);
+  options.estimated_stop = true;
+  const response::FetSolver solver(options);
+  Duffing estimated_system(3, 0.2);
+  response::FetJacobianCache cache;
+  const auto estimated = solver.solve(estimated_system, nullptr, &cache);
+  ASSERT_TRUE(measured.report().converged) << measured.report().summary();
+  ASSERT_TRUE(estimated.report().converged) << estimated.report().summary();
+  ASSERT_GE(measured.report().iterations, 4);
+  EXPECT_EQ(estimated.report().iterations, measured.report().iterations);
+  EXPECT_LT(estimated.report().change, options.tolerance);
+  EXPECT_LT(relativeDifference(estimated, measured), 1e-12);
+  const int points = options.elements * options.quadraturePoints();
+  EXPECT_EQ(measured_system.evaluations, points * (measured.report().iterations + 1));
+  EXPECT_EQ(estimated_system.evaluations, points * estimated.report().iterations);
+  EXPECT_EQ(estimated_system.iterations_begun, measured_system.iterations_begun);
+  const Eigen::VectorXd returned = estimated.at(estimated_system.first_point.psi).p;
+  EXPECT_LT((estimated_system.first_point.p - returned).lpNorm<Eigen::Infinity>(), 1e-14);
+  EXPECT_GT(cache.rate, 0.0);
+  EXPECT_LT(cache.rate, 0.5);
+
+  // From the converged solution of a slightly different system, the cached Jacobian's rate lets
+  // the first correction end the solve.
+  Duffing again(3, 0.2 + 1e-8);
+  const auto warm = solver.solve(again, &estimated, &cache);
+  ASSERT_TRUE(warm.report().converged) << warm.report().summary();
+  EXPECT_EQ(warm.report().iterations, 1);
+  EXPECT_EQ(again.evaluations, points);
+  EXPECT_LT(relativeDifference(warm, measured), 1e-9);
 }
 
 }  // namespace

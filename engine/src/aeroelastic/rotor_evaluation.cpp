@@ -52,9 +52,10 @@ constexpr double kFirstCouplingLooseness = 10.0;
 // the full FET tolerance before it is accepted.
 constexpr double kTrimForcing = 1e-3;
 constexpr double kLoosestTrimSolve = 1e-5;
-// The trim Jacobian's finite-difference columns (steps of 1e-4): their responses to 1e-6,
-// 1 % of the step, which leaves the columns accurate to about 1e-4.
-constexpr double kJacobianColumnTolerance = 1e-6;
+// The trim Jacobian's finite-difference columns (steps of 1e-4): their responses to an estimated
+// 3e-6 (FetOptions::estimated_stop; the last correction then applied is below 1e-6), a few
+// hundredths of the response's change over the step, which leaves the columns accurate to 1e-3.
+constexpr double kJacobianColumnTolerance = 3e-6;
 
 // Broyden's rank-one update of the linear map `a` (change ~ a step) by an observed step and the
 // change it caused: a += (change - a step) step^T / |step|^2.
@@ -379,6 +380,7 @@ class Evaluator {
     o.jacobian_interval =
         std::max(o.jacobian_interval, warm ? kWarmJacobianInterval : kColdJacobianInterval);
     o.tangent_stride = std::max(o.tangent_stride, kTangentStride);
+    o.estimated_stop = true;  // saves most solves their last residual assembly
     o.elements = rotor.analysis.time_elements;
     o.order = rotor.analysis.time_order;
     return o;

@@ -21,6 +21,10 @@ struct FetSolver::WeakForm {
 
 namespace {
 
+// An estimated stop (FetOptions::estimated_stop) needs the iteration to contract at least this
+// fast: slower, the rate of two corrections is too uncertain a guide to the error.
+constexpr double kLargestEstimatedRate = 0.5;
+
 const FetOptions& validated(const FetOptions& options) {
   options.validate();
   return options;
@@ -232,10 +236,15 @@ PeriodicSolution FetSolver::solve(ModalSystem& system, const PeriodicResponse* i
   const Eigen::Index unknowns = n * mesh_.nodeCount();
   const bool cached = cache != nullptr && cache->valid && cache->lu.rows() == unknowns;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;
-  if (cached)
+  // The contraction rate with the current Jacobian: measured from the second correction on;
+  // for the first, the rate the cached Jacobian last had (FetJacobianCache::rate).
+  double jacobian_rate = 1.0;
+  if (cached) {
     lu = cache->lu;
+    jacobian_rate = cache->rate;
+  }
   int last_build = 0;
-  double previous_change = 0.0, earlier_change = 0.0;
+  double previous_change = 0.0, earlier_change = 0.0, previous_correction = 0.0;
   for (int k = 0;; ++k) {
     const bool rebuild =
         (k == 0 && !cached) || k - last_build >= options_.jacobian_interval ||
@@ -261,9 +270,11 @@ PeriodicSolution FetSolver::solve(ModalSystem& system, const PeriodicResponse* i
     if (rebuild) {
       lu.compute(w.jacobian);
       last_build = k;
+      jacobian_rate = 1.0;
       if (cache != nullptr) {
         cache->lu = lu;
         cache->valid = true;
+        cache->rate = 1.0;
       }
     }
     const Eigen::VectorXd correction = lu.solve(-w.residual);
@@ -271,19 +282,43 @@ PeriodicSolution FetSolver::solve(ModalSystem& system, const PeriodicResponse* i
       report.reason = "singular Jacobian" + at_iteration;
       break;
     }
-    report.change = maxNorm(correction) / std::max(maxNorm(nodal), options_.change_floor);
+    const double correction_size = maxNorm(correction);
+    report.change = correction_size / std::max(maxNorm(nodal), options_.change_floor);
     if (report.change < tolerance && report.residual < residual_tolerance) {
       report.converged = true;
       break;
     }
-    if (k == options_.max_iterations) {
+    // The contraction rate (FetOptions::estimated_stop): of the last two corrections, in
+    // absolute size (the change of the first one from rest is relative to the floor only); at
+    // the first correction with a cached Jacobian, that Jacobian's last rate to the power 0.8,
+    // a little slower (Hairer & Wanner, section IV.8, the first simplified Newton iteration).
+    if (k > last_build && previous_correction > 0.0) {
+      jacobian_rate = correction_size / previous_correction;
+      if (cache != nullptr)
+        cache->rate = jacobian_rate;
+    }
+    const double rate = k == 0 ? std::pow(jacobian_rate, 0.8) : jacobian_rate;
+    const bool estimated = options_.estimated_stop && rate < kLargestEstimatedRate &&
+                           rate / (1.0 - rate) * report.change < tolerance &&
+                           rate * report.residual < residual_tolerance;
+    if (k == options_.max_iterations && !estimated) {
       report.reason = "no convergence in " + std::to_string(k) + " Newton iterations";
       break;
     }
     nodal += Eigen::Map<const Eigen::MatrixXd>(correction.data(), n, mesh_.nodeCount());
     report.iterations = k + 1;
+    if (estimated) {
+      // The system sees the returned solution's trajectory last (a system with memory keeps the
+      // memory of the trajectory it was last given, ModalSystem::beginIteration).
+      system.beginIteration(trajectory(nodal));
+      report.converged = true;
+      report.change *= rate / (1.0 - rate);
+      report.residual *= rate;
+      break;
+    }
     earlier_change = previous_change;
     previous_change = report.change;
+    previous_correction = correction_size;
   }
   return PeriodicSolution(options_.elements, options_.order, std::move(nodal), std::move(report));
 }

@@ -18,6 +18,15 @@ struct FetOptions {
   double change_floor = 1e-10;
   double residual_tolerance = 1e-6;
   int max_iterations = 50;  // Newton corrections
+  // Stopping on the estimated error (Hairer & Wanner, Solving ODEs II, 2nd ed., section IV.8,
+  // eq. 8.10): a (modified) Newton iteration contracting at theta = change_k / change_(k-1)
+  // leaves an error of about theta / (1 - theta) change_k after its correction k, and a residual
+  // of about theta times residual_k. With estimated_stop, when both estimates are below the
+  // tolerances (and theta < 1/2), correction k is applied and the solve ends without
+  // evaluating the residual once more; the report then holds the two estimates. Off: the
+  // solve ends only on a measured change and residual (the iterate kept without its last
+  // correction).
+  bool estimated_stop = false;
 
   // Modified Newton: the Jacobian is rebuilt and refactored at the first iteration, at least
   // every jacobian_interval iterations, and whenever a correction was larger than

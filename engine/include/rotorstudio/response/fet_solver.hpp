@@ -28,7 +28,9 @@
 //   residual = max|R| / max(max|R_lin|, max|R_f|)                    < residual_tolerance,
 // where R_lin is the weak form of the linear terms (-N' M p' + N (C p' + K p)) and R_f that of f
 // (R = R_lin - R_f; residual is 0 when both are 0). Iterations counts the corrections applied:
-// a linear system converges in 1.
+// a linear system converges in 1. With FetOptions::estimated_stop the iteration may also end on
+// the estimated error of the corrected iterate (the correction then applied). Either way the
+// system's last beginIteration is of the returned solution's trajectory.
 //
 // Failure is reported, not thrown: converged = false with a reason (iteration cap, residual()
 // throwing std::runtime_error other than InputError, a non-finite residual, a singular Jacobian);
@@ -51,6 +53,9 @@ namespace rotorstudio::response {
 struct FetJacobianCache {
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;
   bool valid = false;
+  // The contraction rate of the Newton iteration last measured with lu (1: none yet), a guide to
+  // the first correction's error in the next solve (FetOptions::estimated_stop).
+  double rate = 1.0;
 };
 
 class FetSolver {
