@@ -29,14 +29,17 @@ namespace {
 // The trim state theta0, theta1c, theta1s, alpha_s, phi_s, T_tr. Propulsive trim solves for all
 // six; wind-tunnel trim for the first three at the rotor file's shaft tilt.
 using TrimVector = Eigen::Matrix<double, 6, 1>;
-constexpr double kMaxAngleStep = 0.035;          // rad (2 deg) per trim iteration
-constexpr int kWarmJacobianInterval = 20;        // FET Jacobian reuse from a warm start
-constexpr int kColdJacobianInterval = 3;         // and from rest (slow convergence rebuilds)
-constexpr int kTangentStride = 4;                // FET tangents at every 4th point (about 13 deg)
-constexpr int kTipFlapSamples = 36;              // for the wind-tunnel trim's flapping
-constexpr int kMemorySamplesPerOutput = 4;       // unsteady memory marching for the outputs
-constexpr int kSteadySamples = 9;                // per blade, for the trim's steady hub loads
-constexpr int kAccelerationPasses = 3;           // equilibrium recovery of p'' for the loads
+constexpr double kMaxAngleStep = 0.035;     // rad (2 deg) per trim iteration
+constexpr int kWarmJacobianInterval = 20;   // FET Jacobian reuse from a warm start
+constexpr int kColdJacobianInterval = 3;    // and from rest (slow convergence rebuilds)
+constexpr int kTangentStride = 4;           // FET tangents at every 4th point (about 13 deg)
+constexpr int kTipFlapSamples = 36;         // for the wind-tunnel trim's flapping
+constexpr int kMemorySamplesPerOutput = 4;  // unsteady memory marching for the outputs
+constexpr int kSteadySamples = 9;           // per blade, for the trim's steady hub loads
+constexpr int kAccelerationPasses = 3;      // equilibrium recovery of p'' for the loads
+// and for the trim's steady hub loads: each pass cuts the error of p'' about 1000 times, and the
+// trimmed baseline with 2 instead of 3 moves by 1e-9 deg, its 4/rev loads by 2.5e-10 relative.
+constexpr int kSteadyAccelerationPasses = 2;
 constexpr int kMaxWakeCouplings = 10;            // free wake: plain couplings at most
 constexpr double kWakeInflowTolerance = 2e-3;    // change of lambda_i between couplings / peak
 constexpr double kCouplingTrimTolerance = 1e-5;  // trims inside the wake coupling (/ weight)
@@ -488,20 +491,20 @@ class Evaluator {
   // rotating loads. So p'' is recovered from the modal equations at the point: a few passes of
   // p'' <- p'' - M^-1 r(p, p', p''), the nonlinear p'' dependence being weak.
   static response::ModalPoint withEquilibriumAcceleration(const BladeResponseSystem& system,
-                                                          response::ModalPoint point) {
+                                                          response::ModalPoint point, int passes) {
     const Eigen::LDLT<Eigen::MatrixXd> mass(system.mass());
-    for (int pass = 0; pass < kAccelerationPasses; ++pass) {
+    for (int pass = 0; pass < passes; ++pass) {
       point.pdd -= mass.solve(system.residual(point, false).r);
     }
     return point;
   }
 
   std::vector<loads::LoadVector> hubLoads(const BladeResponseSystem& system,
-                                          const response::PeriodicResponse& solution,
-                                          int samples) const {
+                                          const response::PeriodicResponse& solution, int samples,
+                                          int passes) const {
     std::vector<loads::LoadVector> rotating;
     for (const auto& point : solution.sample(samples)) {
-      rotating.push_back(system.rootLoads(withEquilibriumAcceleration(system, point)));
+      rotating.push_back(system.rootLoads(withEquilibriumAcceleration(system, point, passes)));
     }
     return loads::fixedFrameLoads(rotating, rotor_.blades);
   }
@@ -520,7 +523,8 @@ class Evaluator {
     loads::LoadVector mean{};
     // The means need far fewer azimuths than the Nb/rev content: with N samples only the N-th
     // and higher harmonics of the rotating loads alias into them.
-    const auto fixed = hubLoads(system, solution, kSteadySamples * rotor_.blades);
+    const auto fixed =
+        hubLoads(system, solution, kSteadySamples * rotor_.blades, kSteadyAccelerationPasses);
     for (const auto& l : fixed) {
       for (std::size_t i = 0; i < 6; ++i)
         mean[i] += l[i] / static_cast<double>(fixed.size());
@@ -591,7 +595,7 @@ class Evaluator {
     // The unsteady memory of the converged solution, on a trajectory finer than the output.
     system.beginIteration(solution.sample(kMemorySamplesPerOutput * rotor_.analysis.azimuth_steps));
     const int n = rotor_.analysis.azimuth_steps;
-    out.hub_loads = hubLoads(system, solution, n);
+    out.hub_loads = hubLoads(system, solution, n, kAccelerationPasses);
     try {
       out.vibratory = loads::vibratoryLoads(out.hub_loads, rotor_.blades);
     } catch (const std::exception& e) {
