@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numbers>
 #include <stdexcept>
 
@@ -14,45 +15,25 @@ BladeResponseSystem::BladeResponseSystem(const structure::BladeModel& blade,
                                          const BladeAirloads& airloads,
                                          const inflow::InflowModel& inflow,
                                          const OperatingPoint& op, double mu)
+    : BladeResponseSystem(blade,
+                          std::make_shared<const ModalBlade>(blade, basis, airloads.stations()),
+                          airloads, inflow, op, mu) {}
+
+BladeResponseSystem::BladeResponseSystem(const structure::BladeModel& blade,
+                                         std::shared_ptr<const ModalBlade> modal,
+                                         const BladeAirloads& airloads,
+                                         const inflow::InflowModel& inflow,
+                                         const OperatingPoint& op, double mu)
     : blade_(blade),
+      modal_(std::move(modal)),
       airloads_(airloads),
       inflow_(inflow),
       op_(op),
-      mu_(mu),
-      q_static_(basis.static_state) {
-  phi_.resize(blade.dofCount(), static_cast<Eigen::Index>(basis.modes.size()));
-  for (std::size_t k = 0; k < basis.modes.size(); ++k) {
-    phi_.col(static_cast<Eigen::Index>(k)) = basis.modes[k].shape;
-  }
-  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(blade.dofCount());
-  const auto f = blade.evaluate(q_static_, zero, zero, structure::BladeKinematics{}, true);
-  mass_ = phi_.transpose() * f.mass * phi_;
-  structural_damping_ = Eigen::VectorXd::Zero(size());
-  for (std::size_t k = 0; k < basis.modes.size(); ++k) {
-    structural_damping_(static_cast<Eigen::Index>(k)) =
-        2.0 * blade.rotor().analysis.structural_damping * std::abs(basis.modes[k].frequency);
-  }
-  damping_ = phi_.transpose() * f.gyroscopic * phi_;
-  damping_.diagonal() += structural_damping_;
-  stiffness_ = phi_.transpose() * f.stiffness * phi_;
-  for (Eigen::Index i = 0; i < blade.dofCount(); ++i) {
-    if (blade.dofKind(i) == structure::DofKind::Axial)
-      axial_.push_back(i);
-  }
-  const auto na = static_cast<Eigen::Index>(axial_.size());
-  Eigen::MatrixXd kuu(na, na);
-  for (Eigen::Index a = 0; a < na; ++a) {
-    for (Eigen::Index b = 0; b < na; ++b) {
-      kuu(a, b) =
-          f.stiffness(axial_[static_cast<std::size_t>(a)], axial_[static_cast<std::size_t>(b)]);
-    }
-  }
-  axial_stiffness_.compute(kuu);
-  axial_force_ = blade.reducedAxialForce(q_static_, phi_);
-  for (const double x : airloads.stations()) {
-    const auto map = blade.pointMap(x);
-    station_static_.push_back(map * q_static_);
-    station_map_.push_back(map * phi_);
+      mu_(mu) {
+  if (!modal_ || modal_->station_map.size() != airloads.stations().size() ||
+      modal_->phi.rows() != blade.dofCount()) {
+    throw std::invalid_argument(
+        "BladeResponseSystem: the modal blade does not fit the blade or the airloads");
   }
 }
 
@@ -68,30 +49,31 @@ BladeState BladeResponseSystem::bladeState(const response::ModalPoint& point) co
   // The axial equations S_u = K_uu u + g(other DOFs) = 0 hold along the trajectory, so with the
   // modal rates alone in q', q'' (axial rates zero), u = -K_uu^-1 S_u, u' = -K_uu^-1 dS_u/dpsi
   // and u'' = -K_uu^-1 d2S_u/dpsi2 (g does not depend on u).
-  BladeState s{point.psi, q_static_ + phi_ * point.p, phi_ * point.pd, phi_ * point.pdd};
+  BladeState s{point.psi, modal_->q_static + modal_->phi * point.p, modal_->phi * point.pd,
+               modal_->phi * point.pdd};
   const structure::AxialForceRates f =
-      axial_force_.rates(point.p, point.pd, point.pdd, kinematics(point.psi));
-  const Eigen::VectorXd du = axial_stiffness_.solve(-f.value);
-  const Eigen::VectorXd dud = axial_stiffness_.solve(-f.rate);
-  const Eigen::VectorXd dudd = axial_stiffness_.solve(-f.second_rate);
-  for (std::size_t a = 0; a < axial_.size(); ++a) {
+      modal_->axial_force.rates(point.p, point.pd, point.pdd, kinematics(point.psi));
+  const Eigen::VectorXd du = modal_->axial_stiffness.solve(-f.value);
+  const Eigen::VectorXd dud = modal_->axial_stiffness.solve(-f.rate);
+  const Eigen::VectorXd dudd = modal_->axial_stiffness.solve(-f.second_rate);
+  for (std::size_t a = 0; a < modal_->axial.size(); ++a) {
     const auto i = static_cast<Eigen::Index>(a);
-    s.q(axial_[a]) += du(i);
-    s.qd(axial_[a]) += dud(i);
-    s.qdd(axial_[a]) += dudd(i);
+    s.q(modal_->axial[a]) += du(i);
+    s.qd(modal_->axial[a]) += dud(i);
+    s.qdd(modal_->axial[a]) += dudd(i);
   }
   return s;
 }
 
 StationMotion BladeResponseSystem::stationMotion(std::size_t j, const Eigen::VectorXd& p,
                                                  const Eigen::VectorXd& pd) const {
-  return {station_static_[j] + station_map_[j] * p, station_map_[j] * pd};
+  return {modal_->station_static[j] + modal_->station_map[j] * p, modal_->station_map[j] * pd};
 }
 
 void BladeResponseSystem::beginIteration(const std::vector<response::ModalPoint>& trajectory) {
   if (!airloads_.unsteady() || trajectory.empty())
     return;
-  const std::size_t n = trajectory.size(), stations = station_map_.size();
+  const std::size_t n = trajectory.size(), stations = modal_->station_map.size();
   std::vector<StationMotion> motion(n * stations);
   for (std::size_t k = 0; k < n; ++k) {
     for (std::size_t j = 0; j < stations; ++j) {
@@ -177,7 +159,7 @@ Eigen::Vector3d memoryInputs(const aero::IndicialInput& in) {
 
 void BladeResponseSystem::memoryTangents(const std::vector<response::ModalPoint>& trajectory,
                                          const response::MemoryTangentSink& add) const {
-  const std::size_t count = trajectory.size(), stations = station_map_.size();
+  const std::size_t count = trajectory.size(), stations = modal_->station_map.size();
   if (memory_steps_.size() != count || count == 0)
     return;
   const Eigen::Index n = size();
@@ -208,7 +190,7 @@ void BladeResponseSystem::memoryTangents(const std::vector<response::ModalPoint>
       const auto row = static_cast<Eigen::Index>(3 * j);
       const Eigen::Vector3d u0 = memoryInputs(*base);
       for (Eigen::Index i = 0; i < n; ++i) {
-        const Eigen::Matrix<double, 6, 1> col = station_map_[j].col(i);
+        const Eigen::Matrix<double, 6, 1> col = modal_->station_map[j].col(i);
         const auto shifted = [&](const StationMotion& moved, double step) -> Eigen::Vector3d {
           const auto in = airloads_.indicialInput(j, moved, at, mu_, air);
           return in ? Eigen::Vector3d((memoryInputs(*in) - u0) / step) : Eigen::Vector3d::Zero();
@@ -223,7 +205,7 @@ void BladeResponseSystem::memoryTangents(const std::vector<response::ModalPoint>
         (v == 0 ? moved.x : v == 1 ? moved.cn_alpha : moved.cn_q) += dm;
         const StationLoad g = airloads_.stationLoad(j, m, at, mu_, air, &moved);
         l.residual_dm.col(row + v) =
-            -airloads_.weights()[j] * (station_map_[j].transpose() * (g - g0)) / dm;
+            -airloads_.weights()[j] * (modal_->station_map[j].transpose() * (g - g0)) / dm;
       }
     }
   }
@@ -344,10 +326,10 @@ Eigen::VectorXd BladeResponseSystem::modalAirload(const Eigen::VectorXd& p,
                                                   const Eigen::VectorXd& pd,
                                                   const AzimuthAir& air) const {
   Eigen::VectorXd f = Eigen::VectorXd::Zero(size());
-  for (std::size_t j = 0; j < station_map_.size(); ++j) {
+  for (std::size_t j = 0; j < modal_->station_map.size(); ++j) {
     const StationLoad g =
         airloads_.stationLoad(j, stationMotion(j, p, pd), air.at, mu_, air.inflow, air.memory(j));
-    f.noalias() += airloads_.weights()[j] * (station_map_[j].transpose() * g);
+    f.noalias() += airloads_.weights()[j] * (modal_->station_map[j].transpose() * g);
   }
   return f;
 }
@@ -363,25 +345,26 @@ response::ModalResidual BladeResponseSystem::residual(const response::ModalPoint
   const AzimuthAir air = airAt(point.psi);
   const Eigen::VectorXd aero = modalAirload(point.p, point.pd, air);
   response::ModalResidual r;
-  r.r = phi_.transpose() * f.force - aero + structural_damping_.cwiseProduct(point.pd);
+  r.r =
+      modal_->phi.transpose() * f.force - aero + modal_->structural_damping.cwiseProduct(point.pd);
   if (!tangents)
     return r;
   // dq/dp = T = Phi + E a', a' = -K_uu^-1 K_u: Phi (the axial condensation).
-  Eigen::MatrixXd transfer = phi_;
+  Eigen::MatrixXd transfer = modal_->phi;
   {
-    const auto na = static_cast<Eigen::Index>(axial_.size());
+    const auto na = static_cast<Eigen::Index>(modal_->axial.size());
     Eigen::MatrixXd kup(na, size());
     for (Eigen::Index a = 0; a < na; ++a) {
-      kup.row(a) = f.stiffness.row(axial_[static_cast<std::size_t>(a)]) * phi_;
+      kup.row(a) = f.stiffness.row(modal_->axial[static_cast<std::size_t>(a)]) * modal_->phi;
     }
-    const Eigen::MatrixXd da = axial_stiffness_.solve(-kup);
+    const Eigen::MatrixXd da = modal_->axial_stiffness.solve(-kup);
     for (Eigen::Index a = 0; a < na; ++a)
-      transfer.row(axial_[static_cast<std::size_t>(a)]) += da.row(a);
+      transfer.row(modal_->axial[static_cast<std::size_t>(a)]) += da.row(a);
   }
-  r.dr_dp = phi_.transpose() * f.stiffness * transfer;
-  r.dr_dpd = phi_.transpose() * f.gyroscopic * transfer;
-  r.dr_dpd.diagonal() += structural_damping_;
-  r.dr_dpdd = phi_.transpose() * f.mass * transfer;
+  r.dr_dp = modal_->phi.transpose() * f.stiffness * transfer;
+  r.dr_dpd = modal_->phi.transpose() * f.gyroscopic * transfer;
+  r.dr_dpd.diagonal() += modal_->structural_damping;
+  r.dr_dpdd = modal_->phi.transpose() * f.mass * transfer;
   // Airloads: forward differences in p and p' at this azimuth only.
   const double h = 1e-7;
   for (Eigen::Index i = 0; i < size(); ++i) {
@@ -400,7 +383,7 @@ std::vector<aero::SectionLoads> BladeResponseSystem::airloadsAt(
     const response::ModalPoint& point) const {
   std::vector<aero::SectionLoads> out;
   const AzimuthAir air = airAt(point.psi);
-  for (std::size_t j = 0; j < station_map_.size(); ++j) {
+  for (std::size_t j = 0; j < modal_->station_map.size(); ++j) {
     out.push_back(airloads_.sectionLoads(j, stationMotion(j, point.p, point.pd), air.at, mu_,
                                          air.inflow, air.memory(j)));
   }
@@ -413,7 +396,7 @@ loads::LoadVector BladeResponseSystem::rootLoads(const response::ModalPoint& poi
   Eigen::Vector3d force(inertial[0], inertial[1], inertial[2]);
   Eigen::Vector3d moment(inertial[3], inertial[4], inertial[5]);
   const AzimuthAir air = airAt(point.psi);
-  for (std::size_t j = 0; j < station_map_.size(); ++j) {
+  for (std::size_t j = 0; j < modal_->station_map.size(); ++j) {
     const StationMotion m = stationMotion(j, point.p, point.pd);
     const StationLoad g = airloads_.stationLoad(j, m, air.at, mu_, air.inflow, air.memory(j));
     const double w = airloads_.weights()[j];

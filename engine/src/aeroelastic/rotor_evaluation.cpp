@@ -13,6 +13,7 @@
 #include "initial_trim.hpp"
 #include "rotorstudio/aeroelastic/blade_airloads.hpp"
 #include "rotorstudio/aeroelastic/blade_response_system.hpp"
+#include "rotorstudio/aeroelastic/modal_blade.hpp"
 #include "rotorstudio/inflow/drees_inflow.hpp"
 #include "rotorstudio/inflow/free_wake_inflow.hpp"
 #include "rotorstudio/inflow/uniform_inflow.hpp"
@@ -117,6 +118,7 @@ class Evaluator {
         blade_(rotor),
         basis_(structure::computeModes(blade_, rotor.analysis.modes)),
         airloads_(rotor),
+        modal_(std::make_shared<const ModalBlade>(blade_, basis_, airloads_.stations())),
         inflow_(makeInflow(rotor, options.pool)),
         wake_(dynamic_cast<inflow::FreeWakeInflow*>(inflow_.get())),
         trim_(rotor),
@@ -350,7 +352,7 @@ class Evaluator {
   // its lifting line there (the elastic axis in shaft axes: x sin(beta_p) + w cos(beta_p)).
   inflow::CirculationGrid circulationOf(const TrimVector& x,
                                         const response::PeriodicSolution& solution) {
-    BladeResponseSystem system(blade_, basis_, airloads_, *inflow_, toOperatingPoint(x),
+    BladeResponseSystem system(blade_, modal_, airloads_, *inflow_, toOperatingPoint(x),
                                rotor_.flight.advance_ratio);
     const int steps =
         wake_->wake().geometry.empty()
@@ -462,7 +464,7 @@ class Evaluator {
   Solve solve(const TrimVector& x, const response::PeriodicResponse* warm, double looseness = 1.0) {
     ++solves_;
     updateInflow(x);
-    BladeResponseSystem system(blade_, basis_, airloads_, *inflow_, toOperatingPoint(x),
+    BladeResponseSystem system(blade_, modal_, airloads_, *inflow_, toOperatingPoint(x),
                                rotor_.flight.advance_ratio);
     Solve s;
     // A warm start is close to the solution: modified Newton (the Jacobian is rebuilt only when
@@ -589,7 +591,7 @@ class Evaluator {
     out.response_solves = solves_;
     out.response = report_;
     const OperatingPoint op = toOperatingPoint(x);
-    BladeResponseSystem system(blade_, basis_, airloads_, *inflow_, op,
+    BladeResponseSystem system(blade_, modal_, airloads_, *inflow_, op,
                                rotor_.flight.advance_ratio);
     const auto& solution = *s.solution;
     // The unsteady memory of the converged solution, on a trajectory finer than the output.
@@ -666,6 +668,7 @@ class Evaluator {
   structure::BladeModel blade_;
   structure::ModalBasis basis_;
   BladeAirloads airloads_;
+  std::shared_ptr<const ModalBlade> modal_;  // shared by every response system of the evaluation
   std::unique_ptr<inflow::InflowModel> inflow_;
   inflow::FreeWakeInflow* wake_;  // inflow_ when it is the free wake, else null
   std::optional<inflow::CirculationGrid> circulation_;  // of the last wake coupling

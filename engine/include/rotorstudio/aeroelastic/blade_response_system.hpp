@@ -8,7 +8,8 @@
 // S the nonlinear elastic and inertial force of the beam model (blade_model.hpp) and F_aero the
 // generalised quasi-steady airloads at the aerodynamic stations (blade_airloads.hpp). Its
 // constant linear part is M = I, C = Phi^T G(q_s) Phi + diag(2 zeta omega_k), K = Phi^T K(q_s) Phi
-// (zeta the rotor's analysis.structural_damping).
+// (zeta the rotor's analysis.structural_damping); these and the other design-fixed parts are a
+// ModalBlade (modal_blade.hpp), which the systems of one evaluation share.
 // Axial condensation: the bending modes carry no foreshortening, so with the axial DOFs frozen the
 // moderate-deflection strain u' + (v'^2 + w'^2)/2 would stretch the blade and stiffen it
 // artificially (EA w'^2). The axial DOFs are therefore condensed quasi-statically: for each
@@ -32,9 +33,11 @@
 #include <Eigen/LU>
 
 #include <array>
+#include <memory>
 #include <vector>
 
 #include "rotorstudio/aeroelastic/blade_airloads.hpp"
+#include "rotorstudio/aeroelastic/modal_blade.hpp"
 #include "rotorstudio/aeroelastic/operating_point.hpp"
 #include "rotorstudio/inflow/inflow_model.hpp"
 #include "rotorstudio/loads/load_vector.hpp"
@@ -52,15 +55,20 @@ struct BladeState {
 
 class BladeResponseSystem final : public response::ModalSystem {
  public:
-  // Keeps references to blade, basis, airloads and inflow: they must outlive the system.
+  // Keeps references to blade, airloads and inflow: they must outlive the system. The first form
+  // builds its own ModalBlade from the basis; the second shares one built for this blade and
+  // these airloads' stations (std::invalid_argument when it does not fit them).
   BladeResponseSystem(const structure::BladeModel& blade, const structure::ModalBasis& basis,
                       const BladeAirloads& airloads, const inflow::InflowModel& inflow,
                       const OperatingPoint& op, double mu);
+  BladeResponseSystem(const structure::BladeModel& blade, std::shared_ptr<const ModalBlade> modal,
+                      const BladeAirloads& airloads, const inflow::InflowModel& inflow,
+                      const OperatingPoint& op, double mu);
 
-  Eigen::Index size() const override { return phi_.cols(); }
-  const Eigen::MatrixXd& mass() const override { return mass_; }
-  const Eigen::MatrixXd& damping() const override { return damping_; }
-  const Eigen::MatrixXd& stiffness() const override { return stiffness_; }
+  Eigen::Index size() const override { return modal_->phi.cols(); }
+  const Eigen::MatrixXd& mass() const override { return modal_->mass; }
+  const Eigen::MatrixXd& damping() const override { return modal_->damping; }
+  const Eigen::MatrixXd& stiffness() const override { return modal_->stiffness; }
   response::ModalResidual residual(const response::ModalPoint& point, bool tangents) const override;
   void beginIteration(const std::vector<response::ModalPoint>& trajectory) override;
   void memoryTangents(const std::vector<response::ModalPoint>& trajectory,
@@ -122,23 +130,14 @@ class BladeResponseSystem final : public response::ModalSystem {
   std::vector<aero::IndicialState> memoryAt(double psi) const;
 
   const structure::BladeModel& blade_;
+  std::shared_ptr<const ModalBlade> modal_;
   const BladeAirloads& airloads_;
   const inflow::InflowModel& inflow_;
   OperatingPoint op_;
   double mu_;
-  Eigen::MatrixXd phi_;
-  Eigen::VectorXd q_static_;
-  Eigen::MatrixXd mass_, damping_, stiffness_;
-  Eigen::VectorXd structural_damping_;                    // 2 zeta omega_k per mode
   std::vector<double> memory_psi_;                        // trajectory azimuths, ascending
   std::vector<std::vector<aero::IndicialState>> memory_;  // [azimuth][station]
   std::vector<std::vector<MarchStep>> memory_steps_;      // the step into each azimuth
-  // Per aerodynamic station: the point variables at q_s and their map from p.
-  std::vector<Eigen::Matrix<double, 6, 1>> station_static_;
-  std::vector<Eigen::Matrix<double, 6, Eigen::Dynamic>> station_map_;
-  std::vector<Eigen::Index> axial_;                       // the axial free DOFs
-  Eigen::PartialPivLU<Eigen::MatrixXd> axial_stiffness_;  // K_uu, constant
-  structure::ReducedAxialForce axial_force_;              // S_u on q_s + Phi p
 };
 
 }  // namespace rotorstudio::aeroelastic

@@ -1,0 +1,37 @@
+#pragma once
+// ModalBlade: the part of the blade's modal equations (blade_response_system.hpp) that is fixed
+// for one design, whatever the trim state and the inflow: the modes Phi about the static state
+// q_s, the constant modal matrices M = Phi^T M(q_s) Phi, C = Phi^T G(q_s) Phi + diag(2 zeta
+// omega_k), K = Phi^T K(q_s) Phi, each aerodynamic station's point map, and the axial
+// condensation's K_uu and reduced axial force. Built once per evaluation and shared by all its
+// response systems (every trim iteration builds one).
+#include <Eigen/Core>
+#include <Eigen/LU>
+
+#include <vector>
+
+#include "rotorstudio/structure/blade_model.hpp"
+#include "rotorstudio/structure/modes.hpp"
+
+namespace rotorstudio::aeroelastic {
+
+struct ModalBlade {
+  // `stations`: the aerodynamic stations (BladeAirloads::stations()). The result refers to
+  // `blade` (its reduced axial force), which must outlive it.
+  ModalBlade(const structure::BladeModel& blade, const structure::ModalBasis& basis,
+             const std::vector<double>& stations);
+
+  Eigen::MatrixXd phi;       // FE DOFs x modes
+  Eigen::VectorXd q_static;  // q_s
+  Eigen::MatrixXd mass, damping, stiffness;
+  Eigen::VectorXd structural_damping;  // 2 zeta omega_k per mode
+  // Per aerodynamic station: the point variables [u, v, w, v', w', phi] at q_s and their map
+  // from p.
+  std::vector<Eigen::Matrix<double, 6, 1>> station_static;
+  std::vector<Eigen::Matrix<double, 6, Eigen::Dynamic>> station_map;
+  std::vector<Eigen::Index> axial;                       // the axial free DOFs
+  Eigen::PartialPivLU<Eigen::MatrixXd> axial_stiffness;  // K_uu, constant
+  structure::ReducedAxialForce axial_force;              // S_u on q_s + Phi p
+};
+
+}  // namespace rotorstudio::aeroelastic

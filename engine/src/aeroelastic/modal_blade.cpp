@@ -1,0 +1,46 @@
+#include "rotorstudio/aeroelastic/modal_blade.hpp"
+
+#include <cmath>
+
+namespace rotorstudio::aeroelastic {
+
+ModalBlade::ModalBlade(const structure::BladeModel& blade, const structure::ModalBasis& basis,
+                       const std::vector<double>& stations)
+    : q_static(basis.static_state) {
+  const auto modes = static_cast<Eigen::Index>(basis.modes.size());
+  phi.resize(blade.dofCount(), modes);
+  for (Eigen::Index k = 0; k < modes; ++k)
+    phi.col(k) = basis.modes[static_cast<std::size_t>(k)].shape;
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(blade.dofCount());
+  const auto f = blade.evaluate(q_static, zero, zero, structure::BladeKinematics{}, true);
+  mass = phi.transpose() * f.mass * phi;
+  structural_damping = Eigen::VectorXd::Zero(modes);
+  for (Eigen::Index k = 0; k < modes; ++k) {
+    structural_damping(k) = 2.0 * blade.rotor().analysis.structural_damping *
+                            std::abs(basis.modes[static_cast<std::size_t>(k)].frequency);
+  }
+  damping = phi.transpose() * f.gyroscopic * phi;
+  damping.diagonal() += structural_damping;
+  stiffness = phi.transpose() * f.stiffness * phi;
+  for (Eigen::Index i = 0; i < blade.dofCount(); ++i) {
+    if (blade.dofKind(i) == structure::DofKind::Axial)
+      axial.push_back(i);
+  }
+  const auto na = static_cast<Eigen::Index>(axial.size());
+  Eigen::MatrixXd kuu(na, na);
+  for (Eigen::Index a = 0; a < na; ++a) {
+    for (Eigen::Index b = 0; b < na; ++b) {
+      kuu(a, b) =
+          f.stiffness(axial[static_cast<std::size_t>(a)], axial[static_cast<std::size_t>(b)]);
+    }
+  }
+  axial_stiffness.compute(kuu);
+  axial_force = blade.reducedAxialForce(q_static, phi);
+  for (const double x : stations) {
+    const auto map = blade.pointMap(x);
+    station_static.push_back(map * q_static);
+    station_map.push_back(map * phi);
+  }
+}
+
+}  // namespace rotorstudio::aeroelastic
