@@ -54,7 +54,7 @@ void BM_AxialForce(benchmark::State& state) {
 BENCHMARK(BM_AxialForce)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 // The same rates from the reduced axial force on the static state plus 9 modes (what the
-// evaluation uses since engine 0.3.3).
+// evaluation uses since engine 0.3.4).
 void BM_ReducedAxialForce(benchmark::State& state) {
   const auto rotor = baseline(10);
   const rotorstudio::structure::BladeModel blade(rotor);
