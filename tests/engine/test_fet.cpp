@@ -504,6 +504,25 @@ TEST(Fet, EstimatedStopSavesTheLastAssembly) {
   EXPECT_EQ(warm.report().iterations, 1);
   EXPECT_EQ(again.evaluations, points);
   EXPECT_LT(relativeDifference(warm, measured), 1e-9);
+
+  // A system that fails in that last march is reported, not propagated.
+  class FailingMarch final : public Duffing {
+   public:
+    explicit FailingMarch(int fail_at) : Duffing(3, 0.2), fail_at_(fail_at) {}
+    void beginIteration(const std::vector<response::ModalPoint>& trajectory) override {
+      Duffing::beginIteration(trajectory);
+      if (iterations_begun == fail_at_)
+        throw std::runtime_error("memory diverged");
+    }
+
+   private:
+    int fail_at_;
+  };
+  FailingMarch failing(estimated_system.iterations_begun);
+  const auto failed = solver.solve(failing);
+  EXPECT_FALSE(failed.report().converged);
+  EXPECT_NE(failed.report().reason.find("after iteration"), std::string::npos)
+      << failed.report().reason;
 }
 
 }  // namespace

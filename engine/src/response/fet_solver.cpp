@@ -310,7 +310,15 @@ PeriodicSolution FetSolver::solve(ModalSystem& system, const PeriodicResponse* i
     if (estimated) {
       // The system sees the returned solution's trajectory last (a system with memory keeps the
       // memory of the trajectory it was last given, ModalSystem::beginIteration).
-      system.beginIteration(trajectory(nodal));
+      try {
+        system.beginIteration(trajectory(nodal));
+      } catch (const InputError&) {
+        throw;
+      } catch (const std::runtime_error& error) {
+        report.reason =
+            "the modal system failed after iteration " + std::to_string(k) + ": " + error.what();
+        break;
+      }
       report.converged = true;
       report.change *= rate / (1.0 - rate);
       report.residual *= rate;
