@@ -403,12 +403,17 @@ ReducedAxialForce BladeModel::reducedAxialForce(const Eigen::VectorXd& q0,
       const double tension = ea * (g(0) + 0.5 * (g(1) * g(1) + g(2) * g(2)));
       const double inertial = mass * (oxz * sp(2) - ozz * (point.x + sp(0)));
       const Eigen::RowVectorXd inertial_row = mass * (oxz * spr.row(2) - ozz * spr.row(0));
+      // Weight x d(u')/d(axial DOF i) and weight x d(u)/d(axial DOF i).
+      std::array<double, 4> strain_weight{}, point_weight{};
+      for (std::size_t i = 0; i < axial.size(); ++i) {
+        strain_weight[i] = point.weight * maps.strain(0, static_cast<Eigen::Index>(i));
+        point_weight[i] = point.weight * maps.point(0, static_cast<Eigen::Index>(i));
+      }
       for (std::size_t i = 0; i < axial.size(); ++i) {
         if (axial[i] < 0)
           continue;
         const auto a = static_cast<Eigen::Index>(axial[i]);
-        const double sw = point.weight * maps.strain(0, static_cast<Eigen::Index>(i));
-        const double pw = point.weight * maps.point(0, static_cast<Eigen::Index>(i));
+        const double sw = strain_weight[i], pw = point_weight[i];
         r.constant_(a) += sw * tension + pw * inertial;
         r.linear_.row(a) += sw * tension_row + pw * inertial_row;
         r.quadratic_.middleRows(a * m, m) += sw * tension_quadratic;
@@ -420,10 +425,8 @@ ReducedAxialForce BladeModel::reducedAxialForce(const Eigen::VectorXd& q0,
         continue;
       ReducedAxialForce::OffsetPoint o;
       o.axial = axial;
-      for (std::size_t i = 0; i < axial.size(); ++i) {
-        o.strain[i] = point.weight * maps.strain(0, static_cast<Eigen::Index>(i));
-        o.point[i] = point.weight * maps.point(0, static_cast<Eigen::Index>(i));
-      }
+      o.strain = strain_weight;
+      o.point = point_weight;
       o.ea_offset = ea_offset;
       o.m_eg = point.inertia.m_eg;
       o.twist = point.twist;
