@@ -37,9 +37,9 @@ constexpr int kTangentStride = 8;           // FET tangents at every 8th point (
 constexpr int kTipFlapSamples = 36;         // for the wind-tunnel trim's flapping
 constexpr int kMemorySamplesPerOutput = 4;  // unsteady memory marching for the outputs
 constexpr int kSteadySamples = 9;           // per blade, for the trim's steady hub loads
-constexpr int kAccelerationPasses = 3;      // equilibrium recovery of p'' for the loads
-// and for the trim's steady hub loads: each pass cuts the error of p'' about 1000 times, and the
-// trimmed baseline with 2 instead of 3 moves by 1e-9 deg, its 4/rev loads by 2.5e-10 relative.
+constexpr int kAccelerationPasses = 3;      // equilibrium recovery of p'' for the output loads
+// The trim's steady hub loads take fewer: each pass cuts the error of p'' about 1000 times, and
+// the trimmed baseline with 2 instead of 3 moves by 1e-9 deg, its 4/rev loads by 2.5e-10.
 constexpr int kSteadyAccelerationPasses = 2;
 constexpr int kMaxWakeCouplings = 10;            // free wake: plain couplings at most
 constexpr double kWakeInflowTolerance = 2e-3;    // change of lambda_i between couplings / peak
