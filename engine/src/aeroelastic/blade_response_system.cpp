@@ -169,6 +169,7 @@ void BladeResponseSystem::memoryTangents(const std::vector<response::ModalPoint>
   // [X (= Y), cn_alpha, cn_q] (n x 3S); both zero where a station uses no memory.
   struct Local {
     Eigen::MatrixXd inputs, residual_dm;
+    Eigen::MatrixXd residual_dx;  // the X (= Y) columns of residual_dm alone (n x S)
     std::vector<bool> memory;
   };
   std::vector<Local> local(count);
@@ -208,6 +209,7 @@ void BladeResponseSystem::memoryTangents(const std::vector<response::ModalPoint>
             -airloads_.weights()[j] * (modal_->station_map[j].transpose() * (g - g0)) / dm;
       }
     }
+    l.residual_dx = l.residual_dm(Eigen::all, Eigen::seq(0, rows - 1, 3));
   }
   // From every source point k, follow each station's memory response forward around the
   // revolution. A change of the state at k changes the march's inputs by J(psi) times a hat
@@ -221,6 +223,10 @@ void BladeResponseSystem::memoryTangents(const std::vector<response::ModalPoint>
   // the chains' weights of every station.
   using V = aero::MemoryStep::Variable;
   constexpr double kCutoff = 1e-3;
+  // The non-circulatory chains (cn_alpha, cn_q) decay within a few points (about 0.1 per point
+  // on the baseline, against 0.9 for X and Y). Once all of a source's are below this fraction of
+  // their largest value, its chains go on with the X (= Y) rows alone: a third of the work.
+  constexpr double kNegligible = 1e-12;
   struct Chains {
     std::array<double, 4> hat{}, into{}, out{};
   };
@@ -235,14 +241,23 @@ void BladeResponseSystem::memoryTangents(const std::vector<response::ModalPoint>
       }
     }
   };
-  Eigen::MatrixXd into_inputs, out_inputs, combined(rows, 2 * n), block(n, 2 * n);
-  Eigen::VectorXd hat(rows), into(rows), out(rows);
+  const auto xRows = Eigen::seq(0, rows - 1, 3);
+  const auto s_count = static_cast<Eigen::Index>(stations);
+  Eigen::MatrixXd into_inputs, out_inputs, combined, block(n, 2 * n);
+  Eigen::MatrixXd inputs_x, into_x, out_x;  // their X (= Y) rows
+  Eigen::VectorXd hat, into, out;
   std::vector<Chains> chains(stations);
   std::vector<std::array<double, 4>> scale(stations);
+  std::vector<double> largest_cn(stations);
   for (std::size_t k = 0; k < count; ++k) {
     const Local& source = local[k];
     difference(local[(k + count - 1) % count], source, into_inputs);
     difference(local[(k + 1) % count], source, out_inputs);
+    inputs_x = source.inputs(xRows, Eigen::all);
+    into_x = into_inputs(xRows, Eigen::all);
+    out_x = out_inputs(xRows, Eigen::all);
+    std::fill(largest_cn.begin(), largest_cn.end(), 0.0);
+    bool x_only = false;
     bool any = false;
     for (std::size_t j = 0; j < stations; ++j) {
       chains[j] = Chains{};
@@ -256,17 +271,26 @@ void BladeResponseSystem::memoryTangents(const std::vector<response::ModalPoint>
     }
     for (std::size_t step = 0; any && step < count; ++step) {
       const std::size_t i = (k + step) % count;
+      // The rows of the memory inputs, [X + Y, cn_alpha, cn_q] per station, or X + Y alone.
+      const Eigen::Index vars = x_only ? 1 : 3;
+      const auto put = [&](Eigen::VectorXd& w, Eigen::Index j, const std::array<double, 4>& c) {
+        w(vars * j) = c[V::kX] + c[V::kY];
+        if (!x_only)
+          w.segment<2>(3 * j + 1) << c[V::kCnAlpha], c[V::kCnQ];
+      };
+      hat.resize(vars * s_count);
+      into.resize(vars * s_count);
+      out.resize(vars * s_count);
       for (std::size_t j = 0; j < stations; ++j) {
-        const auto row = static_cast<Eigen::Index>(3 * j);
-        const Chains& c = chains[j];
-        hat.segment<3>(row) << c.hat[V::kX] + c.hat[V::kY], c.hat[V::kCnAlpha], c.hat[V::kCnQ];
-        into.segment<3>(row) << c.into[V::kX] + c.into[V::kY], c.into[V::kCnAlpha], c.into[V::kCnQ];
-        out.segment<3>(row) << c.out[V::kX] + c.out[V::kY], c.out[V::kCnAlpha], c.out[V::kCnQ];
+        const auto row = static_cast<Eigen::Index>(j);
+        put(hat, row, chains[j].hat);
+        put(into, row, chains[j].into);
+        put(out, row, chains[j].out);
       }
-      combined.noalias() = hat.asDiagonal() * source.inputs;
-      combined.noalias() += into.asDiagonal() * into_inputs;
-      combined.noalias() += out.asDiagonal() * out_inputs;
-      block.noalias() = local[i].residual_dm * combined;
+      combined.noalias() = hat.asDiagonal() * (x_only ? inputs_x : source.inputs);
+      combined.noalias() += into.asDiagonal() * (x_only ? into_x : into_inputs);
+      combined.noalias() += out.asDiagonal() * (x_only ? out_x : out_inputs);
+      block.noalias() = (x_only ? local[i].residual_dx : local[i].residual_dm) * combined;
       add(i, k, block.leftCols(n), block.rightCols(n));
       // The chains at the next point, and whether any is still significant.
       const std::size_t next = (i + 1) % count;
@@ -282,6 +306,20 @@ void BladeResponseSystem::memoryTangents(const std::vector<response::ModalPoint>
           c.into[v] = d * c.into[v];
           c.out[v] = d * c.out[v] + (step == 0 ? s.bump[v] : 0.0);
           any = any || std::abs(c.hat[v]) > kCutoff * scale[j][v];
+        }
+      }
+      // The chains' values after the source's own step are their largest (then they only
+      // decay), so once negligible they stay so.
+      if (!x_only) {
+        x_only = step > 0;
+        for (std::size_t j = 0; j < stations; ++j) {
+          const Chains& c = chains[j];
+          double now = 0.0;
+          for (const std::size_t v : {std::size_t{V::kCnAlpha}, std::size_t{V::kCnQ}})
+            now = std::max({now, std::abs(c.hat[v]), std::abs(c.into[v]), std::abs(c.out[v])});
+          if (step == 0)
+            largest_cn[j] = now;
+          x_only = x_only && now <= kNegligible * largest_cn[j];
         }
       }
     }
