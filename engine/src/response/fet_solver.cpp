@@ -36,7 +36,8 @@ double maxNorm(const Eigen::MatrixBase<Derived>& x) {
   return x.size() == 0 ? 0.0 : x.template lpNorm<Eigen::Infinity>();
 }
 
-void requireSize(const Eigen::MatrixXd& m, Eigen::Index rows, Eigen::Index cols, const char* what) {
+void requireSize(const Eigen::Ref<const Eigen::MatrixXd>& m, Eigen::Index rows, Eigen::Index cols,
+                 const char* what) {
   if (m.rows() != rows || m.cols() != cols)
     throw std::logic_error(std::string("ModalSystem::residual returned a wrongly sized ") + what);
 }
@@ -179,10 +180,13 @@ void FetSolver::addMemoryTangents(const ModalSystem& system, const std::vector<M
   const auto elements = static_cast<std::size_t>(options_.elements);
   // The block of point i against point k enters the Jacobian as
   //   J(node a of e_i, node b of e_k) += w_i N_a(i) [N_b(k) dr_dp + N_b'(k) dr_dpd].
-  // The bracket is summed first over the sources k of each element e_k, into a strip per
-  // (i, e_k) holding its `nodes` column blocks; each strip then enters the Jacobian once per row
-  // node a.
-  std::vector<Eigen::MatrixXd> strips(points.size() * elements);
+  // The blocks of each (i, e_k) are kept as the columns of one matrix, vec(dr_dp) of each
+  // source point of e_k, then vec(dr_dpd); one product with the shape functions then gives the
+  // bracket for every node b of e_k (a strip), which enters the Jacobian once per row node a.
+  const auto points_per_element = static_cast<Eigen::Index>(per_element);
+  Eigen::MatrixXd shapes(2 * points_per_element, nodes);  // [N(q, b); N'(q, b)]
+  shapes << n_, dn_;
+  std::vector<Eigen::MatrixXd> sources(points.size() * elements);
   system.memoryTangents(
       points, [&](std::size_t i, std::size_t k, const Eigen::Ref<const Eigen::MatrixXd>& dr_dp,
                   const Eigen::Ref<const Eigen::MatrixXd>& dr_dpd) {
@@ -192,25 +196,27 @@ void FetSolver::addMemoryTangents(const ModalSystem& system, const std::vector<M
         requireSize(dr_dpd, n, n, "memory tangent");
         const std::size_t ek = k / per_element;
         const auto qk = static_cast<Eigen::Index>(k % per_element);
-        Eigen::MatrixXd& strip = strips[i * elements + ek];
-        if (strip.size() == 0)
-          strip.setZero(n, nodes * n);
-        for (int b = 0; b < nodes; ++b)
-          strip.middleCols(b * n, n).noalias() += n_(qk, b) * dr_dp + dn_(qk, b) * dr_dpd;
+        Eigen::MatrixXd& blocks = sources[i * elements + ek];
+        if (blocks.size() == 0)
+          blocks.setZero(n * n, 2 * points_per_element);
+        blocks.col(qk) += dr_dp.reshaped();
+        blocks.col(points_per_element + qk) += dr_dpd.reshaped();
       });
+  Eigen::MatrixXd strip;
   for (std::size_t i = 0; i < points.size(); ++i) {
     const int ei = static_cast<int>(i / per_element);
     const auto qi = static_cast<Eigen::Index>(i % per_element);
     for (std::size_t ek = 0; ek < elements; ++ek) {
-      const Eigen::MatrixXd& strip = strips[i * elements + ek];
-      if (strip.size() == 0)
+      const Eigen::MatrixXd& blocks = sources[i * elements + ek];
+      if (blocks.size() == 0)
         continue;
+      strip.noalias() = blocks * shapes;  // column b: vec of the bracket for node b
       for (int a = 0; a < nodes; ++a) {
         const double scale = weights_(qi) * n_(qi, a);
         const Eigen::Index row = mesh_.node(ei, a) * n;
         for (int b = 0; b < nodes; ++b) {
           jacobian.block(row, mesh_.node(static_cast<int>(ek), b) * n, n, n) +=
-              scale * strip.middleCols(b * n, n);
+              scale * strip.col(b).reshaped(n, n);
         }
       }
     }
