@@ -525,4 +525,33 @@ TEST(Fet, EstimatedStopSavesTheLastAssembly) {
       << failed.report().reason;
 }
 
+TEST(Fet, EstimatedStopCanLeaveTheSystemAtTheLastAssembly) {
+  response::FetOptions options;
+  options.tolerance = 1e-10;
+  options.residual_tolerance = 1e-10;
+  options.jacobian_interval = 1000;
+  options.slow_convergence_ratio = 1e6;
+  options.estimated_stop = true;
+  Duffing marched(3, 0.2);
+  const auto with_march = response::FetSolver(options).solve(marched);
+  options.march_returned_solution = false;
+  Duffing unmarched(3, 0.2);
+  const auto without = response::FetSolver(options).solve(unmarched);
+  ASSERT_TRUE(with_march.report().converged) << with_march.report().summary();
+  ASSERT_TRUE(without.report().converged) << without.report().summary();
+  // The same solution, one trajectory fewer given to the system.
+  EXPECT_EQ(relativeDifference(without, with_march), 0.0);
+  EXPECT_EQ(unmarched.iterations_begun, marched.iterations_begun - 1);
+  EXPECT_EQ(unmarched.evaluations, marched.evaluations);
+  // The system holds the trajectory of the last assembly: the iterate before the last
+  // correction, which a solve stopped one correction earlier returns.
+  options.estimated_stop = false;
+  options.max_iterations = without.report().iterations - 1;
+  Duffing earlier_system(3, 0.2);
+  const auto earlier = response::FetSolver(options).solve(earlier_system);
+  const double psi = unmarched.first_point.psi;
+  EXPECT_LT((unmarched.first_point.p - earlier.at(psi).p).lpNorm<Eigen::Infinity>(), 1e-14);
+  EXPECT_GT((unmarched.first_point.p - without.at(psi).p).lpNorm<Eigen::Infinity>(), 0.0);
+}
+
 }  // namespace

@@ -386,6 +386,10 @@ class Evaluator {
         std::max(o.jacobian_interval, warm ? kWarmJacobianInterval : kColdJacobianInterval);
     o.tangent_stride = std::max(o.tangent_stride, kTangentStride);
     o.estimated_stop = true;  // saves most solves their last residual assembly
+    // and the memory march on the returned iterate: the trim's steady hub loads then see the
+    // memory one correction behind (the stop put it below (1 - theta) / theta times the
+    // solve's tolerance); the baseline's loads move by about 1e-9 (docs/performance.md).
+    o.march_returned_solution = false;
     o.elements = rotor.analysis.time_elements;
     o.order = rotor.analysis.time_order;
     return o;

@@ -315,9 +315,11 @@ PeriodicSolution FetSolver::solve(ModalSystem& system, const PeriodicResponse* i
     report.iterations = k + 1;
     if (estimated) {
       // The system sees the returned solution's trajectory last (a system with memory keeps the
-      // memory of the trajectory it was last given, ModalSystem::beginIteration).
+      // memory of the trajectory it was last given, ModalSystem::beginIteration), unless the
+      // options leave it at the last assembly's.
       try {
-        system.beginIteration(trajectory(nodal));
+        if (options_.march_returned_solution)
+          system.beginIteration(trajectory(nodal));
       } catch (const InputError&) {
         throw;
       } catch (const std::runtime_error& error) {

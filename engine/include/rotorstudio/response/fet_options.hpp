@@ -27,6 +27,12 @@ struct FetOptions {
   // solve ends only on a measured change and residual (the iterate kept without its last
   // correction).
   bool estimated_stop = false;
+  // After an estimated stop, whether the system is given the returned solution's trajectory
+  // once more (ModalSystem::beginIteration), so that a system with memory holds the memory of
+  // the solution it returns (true). False saves that march: the system keeps the trajectory of
+  // the last assembly, the returned solution minus its last correction, which the stop put
+  // below (1 - theta) / theta times the tolerance.
+  bool march_returned_solution = true;
 
   // Modified Newton: the Jacobian is rebuilt and refactored at the first iteration, at least
   // every jacobian_interval iterations, and whenever a correction was larger than
