@@ -223,9 +223,10 @@ void BladeResponseSystem::memoryTangents(const std::vector<response::ModalPoint>
   // the chains' weights of every station.
   using V = aero::MemoryStep::Variable;
   constexpr double kCutoff = 1e-3;
-  // The non-circulatory chains (cn_alpha, cn_q) decay within a few points (about 0.1 per point
-  // on the baseline, against 0.9 for X and Y). Once all of a source's are below this fraction of
-  // their largest value, its chains go on with the X (= Y) rows alone: a third of the work.
+  // The non-circulatory chains (cn_alpha, cn_q) decay within a few points (by about 0.13 per
+  // point on the baseline, against 0.92 for X and Y at the slowest station). Once all of a
+  // source's are below this fraction of their start (their values after its own step, the
+  // largest), its chains go on with the X (= Y) rows alone: a third of the work.
   constexpr double kNegligible = 1e-12;
   struct Chains {
     std::array<double, 4> hat{}, into{}, out{};
