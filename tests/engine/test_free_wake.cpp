@@ -225,9 +225,10 @@ TEST(FreeWake, HoverNearWakeTrailersMeanInflowItem12) {
   RecordProperty("hover_near_wake", text.str());
 }
 
-// What does NOT hold yet with the near-wake trailers: kappa comes out 0.96 (needs 1.0-1.3), and
-// the young tip vortex climbs (z(90) = +0.020 R) instead of descending slowly, in the upwash of
-// the previous blade's vortex, which then passes 0.02 R above the blade (docs/free_wake.md).
+// What does NOT hold yet with the near-wake trailers: kappa comes out 0.94 (needs 1.0-1.3), and
+// the young tip vortex climbs (z(90) = +0.018 R) instead of descending slowly, in the upwash of
+// the previous blade's vortex, which then passes 0.02 R above the blade (docs/free_wake.md,
+// also "Item 12 with the near-wake trailers" for what was varied).
 TEST(FreeWake, DISABLED_HoverNearWakeTrailersInducedPowerAndDescentItem12) {
   const Hover& h = hover(10.0, inflow::NearWake::Trailers);
   ASSERT_TRUE(h.converged);
