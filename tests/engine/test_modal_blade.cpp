@@ -28,7 +28,7 @@ TEST(ModalBlade, SharedGivesTheSystemsWhatTheyBuildThemselves) {
   ASSERT_EQ(n, static_cast<Eigen::Index>(setup.basis.modes.size()));
   // Mass-normalised modes: the modal mass is the identity.
   EXPECT_LT((modal->mass - Eigen::MatrixXd::Identity(n, n)).lpNorm<Eigen::Infinity>(), 1e-9);
-  EXPECT_EQ(modal->station_map.size(), setup.airloads.stations().size());
+  EXPECT_EQ(modal->stationCount(), setup.airloads.stations().size());
 
   const aeroelastic::OperatingPoint op{0.25, 0.02, -0.09, 0.095, -0.04};
   const double mu = setup.rotor.flight.advance_ratio;

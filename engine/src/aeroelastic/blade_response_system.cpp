@@ -30,7 +30,7 @@ BladeResponseSystem::BladeResponseSystem(const structure::BladeModel& blade,
       inflow_(inflow),
       op_(op),
       mu_(mu) {
-  if (!modal_ || modal_->station_map.size() != airloads.stations().size() ||
+  if (!modal_ || modal_->stationCount() != airloads.stations().size() ||
       modal_->phi.rows() != blade.dofCount()) {
     throw std::invalid_argument(
         "BladeResponseSystem: the modal blade does not fit the blade or the airloads");
@@ -65,20 +65,23 @@ BladeState BladeResponseSystem::bladeState(const response::ModalPoint& point) co
   return s;
 }
 
-StationMotion BladeResponseSystem::stationMotion(std::size_t j, const Eigen::VectorXd& p,
-                                                 const Eigen::VectorXd& pd) const {
-  return {modal_->station_static[j] + modal_->station_map[j] * p, modal_->station_map[j] * pd};
+BladeResponseSystem::StationMotions BladeResponseSystem::stationMotions(
+    const Eigen::VectorXd& p, const Eigen::VectorXd& pd) const {
+  StationMotions m{modal_->station_static, Eigen::VectorXd()};
+  m.s.noalias() += modal_->station_map * p;
+  m.sd.noalias() = modal_->station_map * pd;
+  return m;
 }
 
 void BladeResponseSystem::beginIteration(const std::vector<response::ModalPoint>& trajectory) {
   if (!airloads_.unsteady() || trajectory.empty())
     return;
-  const std::size_t n = trajectory.size(), stations = modal_->station_map.size();
+  const std::size_t n = trajectory.size(), stations = modal_->stationCount();
   std::vector<StationMotion> motion(n * stations);
   for (std::size_t k = 0; k < n; ++k) {
-    for (std::size_t j = 0; j < stations; ++j) {
-      motion[k * stations + j] = stationMotion(j, trajectory[k].p, trajectory[k].pd);
-    }
+    const StationMotions at = stationMotions(trajectory[k].p, trajectory[k].pd);
+    for (std::size_t j = 0; j < stations; ++j)
+      motion[k * stations + j] = at.at(j);
   }
   memory_psi_.resize(n);
   memory_.assign(n, std::vector<aero::IndicialState>(stations));
@@ -159,7 +162,7 @@ Eigen::Vector3d memoryInputs(const aero::IndicialInput& in) {
 
 void BladeResponseSystem::memoryTangents(const std::vector<response::ModalPoint>& trajectory,
                                          const response::MemoryTangentSink& add) const {
-  const std::size_t count = trajectory.size(), stations = modal_->station_map.size();
+  const std::size_t count = trajectory.size(), stations = modal_->stationCount();
   if (memory_steps_.size() != count || count == 0)
     return;
   const Eigen::Index n = size();
@@ -182,8 +185,9 @@ void BladeResponseSystem::memoryTangents(const std::vector<response::ModalPoint>
     l.inputs.setZero(rows, 2 * n);
     l.residual_dm.setZero(n, rows);
     l.memory.assign(stations, false);
+    const StationMotions motions = stationMotions(point.p, point.pd);
     for (std::size_t j = 0; j < stations; ++j) {
-      const StationMotion m = stationMotion(j, point.p, point.pd);
+      const StationMotion m = motions.at(j);
       const auto base = airloads_.indicialInput(j, m, at, mu_, air);
       if (!base)
         continue;
@@ -191,7 +195,7 @@ void BladeResponseSystem::memoryTangents(const std::vector<response::ModalPoint>
       const auto row = static_cast<Eigen::Index>(3 * j);
       const Eigen::Vector3d u0 = memoryInputs(*base);
       for (Eigen::Index i = 0; i < n; ++i) {
-        const Eigen::Matrix<double, 6, 1> col = modal_->station_map[j].col(i);
+        const Eigen::Matrix<double, 6, 1> col = modal_->stationMap(j).col(i);
         const auto shifted = [&](const StationMotion& moved, double step) -> Eigen::Vector3d {
           const auto in = airloads_.indicialInput(j, moved, at, mu_, air);
           return in ? Eigen::Vector3d((memoryInputs(*in) - u0) / step) : Eigen::Vector3d::Zero();
@@ -206,7 +210,7 @@ void BladeResponseSystem::memoryTangents(const std::vector<response::ModalPoint>
         (v == 0 ? moved.x : v == 1 ? moved.cn_alpha : moved.cn_q) += dm;
         const StationLoad g = airloads_.stationLoad(j, m, at, mu_, air, &moved);
         l.residual_dm.col(row + v) =
-            -airloads_.weights()[j] * (modal_->station_map[j].transpose() * (g - g0)) / dm;
+            -airloads_.weights()[j] * (modal_->stationMap(j).transpose() * (g - g0)) / dm;
       }
     }
     l.residual_dx = l.residual_dm(Eigen::all, Eigen::seq(0, rows - 1, 3));
@@ -364,13 +368,14 @@ BladeResponseSystem::AzimuthAir BladeResponseSystem::airAt(double psi) const {
 Eigen::VectorXd BladeResponseSystem::modalAirload(const Eigen::VectorXd& p,
                                                   const Eigen::VectorXd& pd,
                                                   const AzimuthAir& air) const {
-  Eigen::VectorXd f = Eigen::VectorXd::Zero(size());
-  for (std::size_t j = 0; j < modal_->station_map.size(); ++j) {
-    const StationLoad g =
-        airloads_.stationLoad(j, stationMotion(j, p, pd), air.at, mu_, air.inflow, air.memory(j));
-    f.noalias() += airloads_.weights()[j] * (modal_->station_map[j].transpose() * g);
+  const StationMotions motions = stationMotions(p, pd);
+  Eigen::VectorXd loads(modal_->station_static.size());  // weighted, stacked like the maps
+  for (std::size_t j = 0; j < modal_->stationCount(); ++j) {
+    loads.segment<6>(6 * static_cast<Eigen::Index>(j)) =
+        airloads_.weights()[j] *
+        airloads_.stationLoad(j, motions.at(j), air.at, mu_, air.inflow, air.memory(j));
   }
-  return f;
+  return modal_->station_map.transpose() * loads;
 }
 
 response::ModalResidual BladeResponseSystem::residual(const response::ModalPoint& point,
@@ -422,9 +427,9 @@ std::vector<aero::SectionLoads> BladeResponseSystem::airloadsAt(
     const response::ModalPoint& point) const {
   std::vector<aero::SectionLoads> out;
   const AzimuthAir air = airAt(point.psi);
-  for (std::size_t j = 0; j < modal_->station_map.size(); ++j) {
-    out.push_back(airloads_.sectionLoads(j, stationMotion(j, point.p, point.pd), air.at, mu_,
-                                         air.inflow, air.memory(j)));
+  const StationMotions motions = stationMotions(point.p, point.pd);
+  for (std::size_t j = 0; j < modal_->stationCount(); ++j) {
+    out.push_back(airloads_.sectionLoads(j, motions.at(j), air.at, mu_, air.inflow, air.memory(j)));
   }
   return out;
 }
@@ -435,8 +440,9 @@ loads::LoadVector BladeResponseSystem::rootLoads(const response::ModalPoint& poi
   Eigen::Vector3d force(inertial[0], inertial[1], inertial[2]);
   Eigen::Vector3d moment(inertial[3], inertial[4], inertial[5]);
   const AzimuthAir air = airAt(point.psi);
-  for (std::size_t j = 0; j < modal_->station_map.size(); ++j) {
-    const StationMotion m = stationMotion(j, point.p, point.pd);
+  const StationMotions motions = stationMotions(point.p, point.pd);
+  for (std::size_t j = 0; j < modal_->stationCount(); ++j) {
+    const StationMotion m = motions.at(j);
     const StationLoad g = airloads_.stationLoad(j, m, air.at, mu_, air.inflow, air.memory(j));
     const double w = airloads_.weights()[j];
     const Eigen::Vector3d f = g.head<3>();

@@ -36,10 +36,13 @@ ModalBlade::ModalBlade(const structure::BladeModel& blade, const structure::Moda
   }
   axial_stiffness.compute(kuu);
   axial_force = blade.reducedAxialForce(q_static, phi);
-  for (const double x : stations) {
-    const auto map = blade.pointMap(x);
-    station_static.push_back(map * q_static);
-    station_map.push_back(map * phi);
+  const auto count = static_cast<Eigen::Index>(stations.size());
+  station_static.resize(6 * count);
+  station_map.resize(6 * count, modes);
+  for (Eigen::Index j = 0; j < count; ++j) {
+    const auto map = blade.pointMap(stations[static_cast<std::size_t>(j)]);
+    station_static.segment<6>(6 * j) = map * q_static;
+    station_map.middleRows<6>(6 * j) = map * phi;
   }
 }
 

@@ -109,8 +109,16 @@ class BladeResponseSystem final : public response::ModalSystem {
                    int substeps, std::vector<aero::IndicialState>& state,
                    std::vector<MarchStep>& steps) const;
   structure::BladeKinematics kinematics(double psi) const;
-  StationMotion stationMotion(std::size_t j, const Eigen::VectorXd& p,
-                              const Eigen::VectorXd& pd) const;
+  // Every station's motion at the modal state (p, p'): station j's s and sd are rows
+  // 6 j .. 6 j + 5 (ModalBlade's stacking).
+  struct StationMotions {
+    Eigen::VectorXd s, sd;
+    StationMotion at(std::size_t j) const {
+      const auto row = 6 * static_cast<Eigen::Index>(j);
+      return {s.segment<6>(row), sd.segment<6>(row)};
+    }
+  };
+  StationMotions stationMotions(const Eigen::VectorXd& p, const Eigen::VectorXd& pd) const;
   // What the airloads at one azimuth share for any motion: the azimuth, the inflow at the
   // stations and every station's unsteady memory there (empty when there is none).
   struct AzimuthAir {

@@ -25,10 +25,15 @@ struct ModalBlade {
   Eigen::VectorXd q_static;  // q_s
   Eigen::MatrixXd mass, damping, stiffness;
   Eigen::VectorXd structural_damping;  // 2 zeta omega_k per mode
-  // Per aerodynamic station: the point variables [u, v, w, v', w', phi] at q_s and their map
-  // from p.
-  std::vector<Eigen::Matrix<double, 6, 1>> station_static;
-  std::vector<Eigen::Matrix<double, 6, Eigen::Dynamic>> station_map;
+  // The aerodynamic stations' point variables [u, v, w, v', w', phi], stacked six rows per
+  // station (rows 6 j .. 6 j + 5 for station j): at q_s, and their map from p (6 S x modes), so
+  // that all stations move with one product.
+  Eigen::VectorXd station_static;
+  Eigen::MatrixXd station_map;
+  std::size_t stationCount() const { return static_cast<std::size_t>(station_static.size() / 6); }
+  auto stationMap(std::size_t j) const {
+    return station_map.middleRows<6>(6 * static_cast<Eigen::Index>(j));
+  }
   std::vector<Eigen::Index> axial;                       // the axial free DOFs
   Eigen::PartialPivLU<Eigen::MatrixXd> axial_stiffness;  // K_uu, constant
   structure::ReducedAxialForce axial_force;              // S_u on q_s + Phi p
