@@ -169,7 +169,12 @@ StructuralForces BladeModel::evaluate(const Eigen::VectorXd& q, const Eigen::Vec
     const auto dofs = elementDofs(el);
     const detail::ElementVector qe = gather(q, el), qde = gather(qd, el), qdde = gather(qdd, el);
     detail::ElementVector fe = detail::ElementVector::Zero();
-    detail::ElementMatrix ke = detail::ElementMatrix::Zero(), ce = ke, me = ke;
+    detail::ElementMatrix ke, ce, me;  // element tangents, only when asked for
+    if (tangents) {
+      ke.setZero();
+      ce.setZero();
+      me.setZero();
+    }
 
     for (std::size_t gp = 0; gp < kGaussXi.size(); ++gp) {
       const detail::GaussPoint& point =
