@@ -365,17 +365,28 @@ BladeResponseSystem::AzimuthAir BladeResponseSystem::airAt(double psi) const {
   return {at, airloads_.stationInflow(at, inflow_), memoryAt(psi)};
 }
 
-Eigen::VectorXd BladeResponseSystem::modalAirload(const Eigen::VectorXd& p,
-                                                  const Eigen::VectorXd& pd,
-                                                  const AzimuthAir& air) const {
-  const StationMotions motions = stationMotions(p, pd);
-  Eigen::VectorXd loads(modal_->station_static.size());  // weighted, stacked like the maps
+Eigen::VectorXd BladeResponseSystem::weightedStationLoads(const StationMotions& motions,
+                                                          const AzimuthAir& air) const {
+  Eigen::VectorXd loads(modal_->station_static.size());
   for (std::size_t j = 0; j < modal_->stationCount(); ++j) {
     loads.segment<6>(6 * static_cast<Eigen::Index>(j)) =
         airloads_.weights()[j] *
         airloads_.stationLoad(j, motions.at(j), air.at, mu_, air.inflow, air.memory(j));
   }
-  return modal_->station_map.transpose() * loads;
+  return loads;
+}
+
+Eigen::VectorXd BladeResponseSystem::modalAirload(const Eigen::VectorXd& p,
+                                                  const Eigen::VectorXd& pd,
+                                                  const AzimuthAir& air) const {
+  return modal_->station_map.transpose() * weightedStationLoads(stationMotions(p, pd), air);
+}
+
+Eigen::VectorXd BladeResponseSystem::structuralResidual(const response::ModalPoint& point) const {
+  const BladeState s = bladeState(point);
+  const structure::StructuralForces f =
+      blade_.evaluate(s.q, s.qd, s.qdd, kinematics(point.psi), false);
+  return modal_->phi.transpose() * f.force + modal_->structural_damping.cwiseProduct(point.pd);
 }
 
 response::ModalResidual BladeResponseSystem::residual(const response::ModalPoint& point,
@@ -435,20 +446,37 @@ std::vector<aero::SectionLoads> BladeResponseSystem::airloadsAt(
 }
 
 loads::LoadVector BladeResponseSystem::rootLoads(const response::ModalPoint& point) const {
+  const StationMotions motions = stationMotions(point.p, point.pd);
+  return rootLoads(point, motions, weightedStationLoads(motions, airAt(point.psi)));
+}
+
+loads::LoadVector BladeResponseSystem::equilibriumRootLoads(response::ModalPoint point,
+                                                            int passes) const {
+  if (!point.p.allFinite() || !point.pd.allFinite() || !point.pdd.allFinite()) {
+    throw std::runtime_error("blade response: non-finite modal state");
+  }
+  const StationMotions motions = stationMotions(point.p, point.pd);
+  const Eigen::VectorXd loads = weightedStationLoads(motions, airAt(point.psi));
+  const Eigen::VectorXd aero = modal_->station_map.transpose() * loads;
+  for (int pass = 0; pass < passes; ++pass)
+    point.pdd -= modal_->mass_factor.solve(structuralResidual(point) - aero);
+  return rootLoads(point, motions, loads);
+}
+
+loads::LoadVector BladeResponseSystem::rootLoads(const response::ModalPoint& point,
+                                                 const StationMotions& motions,
+                                                 const Eigen::VectorXd& weighted_loads) const {
   const BladeState s = bladeState(point);
   const loads::LoadVector inertial = blade_.inertialLoads(s.q, s.qd, s.qdd, kinematics(point.psi));
   Eigen::Vector3d force(inertial[0], inertial[1], inertial[2]);
   Eigen::Vector3d moment(inertial[3], inertial[4], inertial[5]);
-  const AzimuthAir air = airAt(point.psi);
-  const StationMotions motions = stationMotions(point.p, point.pd);
   for (std::size_t j = 0; j < modal_->stationCount(); ++j) {
     const StationMotion m = motions.at(j);
-    const StationLoad g = airloads_.stationLoad(j, m, air.at, mu_, air.inflow, air.memory(j));
-    const double w = airloads_.weights()[j];
+    const auto g = weighted_loads.segment<6>(6 * static_cast<Eigen::Index>(j));
     const Eigen::Vector3d f = g.head<3>();
     const Eigen::Vector3d r(airloads_.stations()[j] + m.s(0), m.s(1), m.s(2));
-    force += w * f;
-    moment += w * (r.cross(f) + Eigen::Vector3d(g(5), 0.0, 0.0));
+    force += f;
+    moment += r.cross(f) + Eigen::Vector3d(g(5), 0.0, 0.0);
   }
   // Preconed blade frame -> rotating hub-plane frame [radial, tangential, vertical].
   const double cb = std::cos(blade_.rotor().precone), sb = std::sin(blade_.rotor().precone);

@@ -14,6 +14,7 @@ ModalBlade::ModalBlade(const structure::BladeModel& blade, const structure::Moda
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(blade.dofCount());
   const auto f = blade.evaluate(q_static, zero, zero, structure::BladeKinematics{}, true);
   mass = phi.transpose() * f.mass * phi;
+  mass_factor.compute(mass);
   structural_damping = Eigen::VectorXd::Zero(modes);
   for (Eigen::Index k = 0; k < modes; ++k) {
     structural_damping(k) = 2.0 * blade.rotor().analysis.structural_damping *

@@ -492,25 +492,12 @@ class Evaluator {
     return s;
   }
 
-  // The C0 time elements give p'' only to order r - 1 and discontinuous between elements, while
-  // force summation needs accelerations accurate enough for the small Nb/rev residue of large
-  // rotating loads. So p'' is recovered from the modal equations at the point: a few passes of
-  // p'' <- p'' - M^-1 r(p, p', p''), the nonlinear p'' dependence being weak.
-  static response::ModalPoint withEquilibriumAcceleration(const BladeResponseSystem& system,
-                                                          response::ModalPoint point, int passes) {
-    const Eigen::LDLT<Eigen::MatrixXd> mass(system.mass());
-    for (int pass = 0; pass < passes; ++pass) {
-      point.pdd -= mass.solve(system.residual(point, false).r);
-    }
-    return point;
-  }
-
   std::vector<loads::LoadVector> hubLoads(const BladeResponseSystem& system,
                                           const response::PeriodicResponse& solution, int samples,
                                           int passes) const {
     std::vector<loads::LoadVector> rotating;
     for (const auto& point : solution.sample(samples)) {
-      rotating.push_back(system.rootLoads(withEquilibriumAcceleration(system, point, passes)));
+      rotating.push_back(system.equilibriumRootLoads(point, passes));
     }
     return loads::fixedFrameLoads(rotating, rotor_.blades);
   }

@@ -79,6 +79,13 @@ class BladeResponseSystem final : public response::ModalSystem {
   // the span), in the rotating hub-plane frame [radial, tangential (direction of rotation),
   // vertical], forces and moments about the hub centre, model units.
   loads::LoadVector rootLoads(const response::ModalPoint& point) const;
+  // rootLoads at the point with p'' recovered from the modal equations: `passes` times
+  // p'' <- p'' - M^-1 r(p, p', p''). The C0 time elements give p'' only to order r - 1 and
+  // discontinuous between elements, while force summation needs accelerations accurate enough
+  // for the small Nb/rev residue of large rotating loads; each pass cuts the error of p'' about
+  // 1000 times (r depends on p'' weakly beyond M p''). The airloads, which do not depend on p'',
+  // are evaluated once for the passes and the loads.
+  loads::LoadVector equilibriumRootLoads(response::ModalPoint point, int passes) const;
   // The section loads at every aerodynamic station.
   std::vector<aero::SectionLoads> airloadsAt(const response::ModalPoint& point) const;
 
@@ -130,9 +137,18 @@ class BladeResponseSystem final : public response::ModalSystem {
     }
   };
   AzimuthAir airAt(double psi) const;
+  // Every station's load at its motion at the azimuth of `air`, times its span weight, stacked
+  // six rows per station as the maps (their modal airload is station_map^T times it).
+  Eigen::VectorXd weightedStationLoads(const StationMotions& motions, const AzimuthAir& air) const;
   // Phi^T F_aero at modal state (p, p') at the azimuth of `air`.
   Eigen::VectorXd modalAirload(const Eigen::VectorXd& p, const Eigen::VectorXd& pd,
                                const AzimuthAir& air) const;
+  // The residual without the airloads: Phi^T F_structural(q, q', q'') + the structural damping
+  // (forces only).
+  Eigen::VectorXd structuralResidual(const response::ModalPoint& point) const;
+  // Force summation from the station motions and weighted loads at the point (rootLoads).
+  loads::LoadVector rootLoads(const response::ModalPoint& point, const StationMotions& motions,
+                              const Eigen::VectorXd& weighted_loads) const;
   // The unsteady memory of every station at psi (linear in psi between trajectory points,
   // periodic), or empty when there is none.
   std::vector<aero::IndicialState> memoryAt(double psi) const;

@@ -5,6 +5,7 @@
 // omega_k), K = Phi^T K(q_s) Phi, each aerodynamic station's point map, and the axial
 // condensation's K_uu and reduced axial force. Built once per evaluation and shared by all its
 // response systems (every trim iteration builds one).
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <Eigen/LU>
 
@@ -24,7 +25,8 @@ struct ModalBlade {
   Eigen::MatrixXd phi;       // FE DOFs x modes
   Eigen::VectorXd q_static;  // q_s
   Eigen::MatrixXd mass, damping, stiffness;
-  Eigen::VectorXd structural_damping;  // 2 zeta omega_k per mode
+  Eigen::LDLT<Eigen::MatrixXd> mass_factor;  // of the modal mass
+  Eigen::VectorXd structural_damping;        // 2 zeta omega_k per mode
   // The aerodynamic stations' point variables [u, v, w, v', w', phi], stacked six rows per
   // station (rows 6 j .. 6 j + 5 for station j): at q_s, and their map from p (6 S x modes), so
   // that all stations move with one product.
