@@ -464,16 +464,23 @@ TEST(Fet, ALooserSolveStopsEarlierWithinItsTolerance) {
   }
 }
 
-// Stopping on the estimated error (FetOptions::estimated_stop): with modified Newton (linear
-// convergence) the solve ends one residual assembly earlier, on the iterate the measured stop
-// returns one iteration later, and the system last saw that iterate's trajectory. The cache keeps
-// the Jacobian's rate for the next solve, whose first correction may then end it.
-TEST(Fet, EstimatedStopSavesTheLastAssembly) {
+// Tight tolerances and the first Jacobian kept for the whole solve (modified Newton), so that
+// the corrections contract at a steady rate.
+response::FetOptions modifiedNewtonOptions() {
   response::FetOptions options;
   options.tolerance = 1e-10;
   options.residual_tolerance = 1e-10;
   options.jacobian_interval = 1000;
   options.slow_convergence_ratio = 1e6;
+  return options;
+}
+
+// Stopping on the estimated error (FetOptions::estimated_stop): with modified Newton (linear
+// convergence) the solve ends one residual assembly earlier, on the iterate the measured stop
+// returns one iteration later, and the system last saw that iterate's trajectory. The cache keeps
+// the Jacobian's rate for the next solve, whose first correction may then end it.
+TEST(Fet, EstimatedStopSavesTheLastAssembly) {
+  response::FetOptions options = modifiedNewtonOptions();
   Duffing measured_system(3, 0.2);
   const auto measured = response::FetSolver(options).solve(measured_system);
   options.estimated_stop = true;
@@ -525,12 +532,11 @@ TEST(Fet, EstimatedStopSavesTheLastAssembly) {
       << failed.report().reason;
 }
 
+// With march_returned_solution off, an estimated stop returns the same solution without giving
+// the system its trajectory: the system keeps the last assembly's (the evaluation's hub loads
+// then use that memory, docs/evaluation.md).
 TEST(Fet, EstimatedStopCanLeaveTheSystemAtTheLastAssembly) {
-  response::FetOptions options;
-  options.tolerance = 1e-10;
-  options.residual_tolerance = 1e-10;
-  options.jacobian_interval = 1000;
-  options.slow_convergence_ratio = 1e6;
+  response::FetOptions options = modifiedNewtonOptions();
   options.estimated_stop = true;
   Duffing marched(3, 0.2);
   const auto with_march = response::FetSolver(options).solve(marched);
