@@ -153,6 +153,11 @@ void BladeResponseSystem::marchMemory(const StationMotion* from, const StationMo
 
 namespace {
 
+void requireFinite(const response::ModalPoint& point) {
+  if (!point.p.allFinite() || !point.pd.allFinite() || !point.pdd.allFinite())
+    throw std::runtime_error("blade response: non-finite modal state");
+}
+
 // The memory inputs of aero::MemoryStep's chains: alpha_3/4 (X and Y), alpha, pitch rate.
 Eigen::Vector3d memoryInputs(const aero::IndicialInput& in) {
   return {in.alphaThreeQuarter(), in.alpha, in.pitch_rate};
@@ -261,7 +266,6 @@ void BladeResponseSystem::memoryTangents(const std::vector<response::ModalPoint>
     inputs_x = source.inputs(xRows, Eigen::all);
     into_x = into_inputs(xRows, Eigen::all);
     out_x = out_inputs(xRows, Eigen::all);
-    std::fill(largest_cn.begin(), largest_cn.end(), 0.0);
     bool x_only = false;
     bool any = false;
     for (std::size_t j = 0; j < stations; ++j) {
@@ -391,9 +395,7 @@ Eigen::VectorXd BladeResponseSystem::structuralResidual(const response::ModalPoi
 
 response::ModalResidual BladeResponseSystem::residual(const response::ModalPoint& point,
                                                       bool tangents) const {
-  if (!point.p.allFinite() || !point.pd.allFinite() || !point.pdd.allFinite()) {
-    throw std::runtime_error("blade response: non-finite modal state");
-  }
+  requireFinite(point);
   const BladeState s = bladeState(point);
   const structure::StructuralForces f =
       blade_.evaluate(s.q, s.qd, s.qdd, kinematics(point.psi), tangents);
@@ -452,9 +454,7 @@ loads::LoadVector BladeResponseSystem::rootLoads(const response::ModalPoint& poi
 
 loads::LoadVector BladeResponseSystem::equilibriumRootLoads(response::ModalPoint point,
                                                             int passes) const {
-  if (!point.p.allFinite() || !point.pd.allFinite() || !point.pdd.allFinite()) {
-    throw std::runtime_error("blade response: non-finite modal state");
-  }
+  requireFinite(point);
   const StationMotions motions = stationMotions(point.p, point.pd);
   const Eigen::VectorXd loads = weightedStationLoads(motions, airAt(point.psi));
   const Eigen::VectorXd aero = modal_->station_map.transpose() * loads;
