@@ -551,10 +551,13 @@ TEST(Fet, EstimatedStopCanLeaveTheSystemAtTheLastAssembly) {
   EXPECT_EQ(unmarched.evaluations, marched.evaluations);
   // The system holds the trajectory of the last assembly: the iterate before the last
   // correction, which a solve stopped one correction earlier returns.
+  ASSERT_GE(without.report().iterations, 2);
   options.estimated_stop = false;
   options.max_iterations = without.report().iterations - 1;
   Duffing earlier_system(3, 0.2);
   const auto earlier = response::FetSolver(options).solve(earlier_system);
+  EXPECT_FALSE(earlier.report().converged);  // stopped at the cap, one correction short
+  EXPECT_EQ(earlier.report().iterations, without.report().iterations - 1);
   const double psi = unmarched.first_point.psi;
   EXPECT_LT((unmarched.first_point.p - earlier.at(psi).p).lpNorm<Eigen::Infinity>(), 1e-14);
   EXPECT_GT((unmarched.first_point.p - without.at(psi).p).lpNorm<Eigen::Infinity>(), 0.0);

@@ -234,8 +234,8 @@ void BladeResponseSystem::memoryTangents(const std::vector<response::ModalPoint>
   constexpr double kCutoff = 1e-3;
   // The non-circulatory chains (cn_alpha, cn_q) decay within a few points (by about 0.13 per
   // point on the baseline, against 0.92 for X and Y at the slowest station). Once all of a
-  // source's are below this fraction of their start (their values after its own step, the
-  // largest), its chains go on with the X (= Y) rows alone: a third of the work.
+  // source's are below this fraction of their values after its own step (from there on they
+  // only decay), its chains go on with the X (= Y) rows alone: a third of the work.
   constexpr double kNegligible = 1e-12;
   struct Chains {
     std::array<double, 4> hat{}, into{}, out{};
@@ -317,8 +317,8 @@ void BladeResponseSystem::memoryTangents(const std::vector<response::ModalPoint>
           any = any || std::abs(c.hat[v]) > kCutoff * scale[j][v];
         }
       }
-      // The chains' values after the source's own step are their largest (then they only
-      // decay), so once negligible they stay so.
+      // From the source's own step on the chains only decay (each step multiplies them by its
+      // decay, at most 1), so once negligible they stay so.
       if (!x_only) {
         x_only = step > 0;
         for (std::size_t j = 0; j < stations; ++j) {
@@ -458,8 +458,10 @@ loads::LoadVector BladeResponseSystem::equilibriumRootLoads(response::ModalPoint
   const StationMotions motions = stationMotions(point.p, point.pd);
   const Eigen::VectorXd loads = weightedStationLoads(motions, airAt(point.psi));
   const Eigen::VectorXd aero = modal_->station_map.transpose() * loads;
-  for (int pass = 0; pass < passes; ++pass)
+  for (int pass = 0; pass < passes; ++pass) {
     point.pdd -= modal_->mass_factor.solve(structuralResidual(point) - aero);
+    requireFinite(point);
+  }
   return rootLoads(point, motions, loads);
 }
 

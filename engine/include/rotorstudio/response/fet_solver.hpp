@@ -30,7 +30,9 @@
 // (R = R_lin - R_f; residual is 0 when both are 0). Iterations counts the corrections applied:
 // a linear system converges in 1. With FetOptions::estimated_stop the iteration may also end on
 // the estimated error of the corrected iterate (the correction then applied). Either way the
-// system's last beginIteration is of the returned solution's trajectory.
+// system's last beginIteration is of the returned solution's trajectory, unless
+// FetOptions::march_returned_solution is false: after an estimated stop it is then the last
+// assembly's (the returned solution minus its last correction).
 //
 // Failure is reported, not thrown: converged = false with a reason (iteration cap, residual()
 // throwing std::runtime_error other than InputError, a non-finite residual, a singular Jacobian);
