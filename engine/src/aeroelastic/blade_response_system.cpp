@@ -388,8 +388,12 @@ Eigen::VectorXd BladeResponseSystem::modalAirload(const Eigen::VectorXd& p,
 
 Eigen::VectorXd BladeResponseSystem::structuralResidual(const response::ModalPoint& point) const {
   const BladeState s = bladeState(point);
-  const structure::StructuralForces f =
-      blade_.evaluate(s.q, s.qd, s.qdd, kinematics(point.psi), false);
+  return modalStructuralForce(blade_.evaluate(s.q, s.qd, s.qdd, kinematics(point.psi), false),
+                              point);
+}
+
+Eigen::VectorXd BladeResponseSystem::modalStructuralForce(const structure::StructuralForces& f,
+                                                          const response::ModalPoint& point) const {
   return modal_->phi.transpose() * f.force + modal_->structural_damping.cwiseProduct(point.pd);
 }
 
@@ -402,8 +406,7 @@ response::ModalResidual BladeResponseSystem::residual(const response::ModalPoint
   const AzimuthAir air = airAt(point.psi);
   const Eigen::VectorXd aero = modalAirload(point.p, point.pd, air);
   response::ModalResidual r;
-  r.r =
-      modal_->phi.transpose() * f.force - aero + modal_->structural_damping.cwiseProduct(point.pd);
+  r.r = modalStructuralForce(f, point) - aero;
   if (!tangents)
     return r;
   // dq/dp = T = Phi + E a', a' = -K_uu^-1 K_u: Phi (the axial condensation).

@@ -146,6 +146,9 @@ class BladeResponseSystem final : public response::ModalSystem {
   // The residual without the airloads: Phi^T F_structural(q, q', q'') + the structural damping
   // (forces only).
   Eigen::VectorXd structuralResidual(const response::ModalPoint& point) const;
+  // Phi^T f + the structural damping forces at the point, for structural forces f at its state.
+  Eigen::VectorXd modalStructuralForce(const structure::StructuralForces& f,
+                                       const response::ModalPoint& point) const;
   // Force summation from the station motions and weighted loads at the point (rootLoads).
   loads::LoadVector rootLoads(const response::ModalPoint& point, const StationMotions& motions,
                               const Eigen::VectorXd& weighted_loads) const;
