@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <numbers>
 #include <sstream>
@@ -92,11 +93,14 @@ inflow::FreeWakeConfig hoverConfig(double dpsi, inflow::NearWake near_wake) {
   return c;
 }
 
-Hover trimHover(double dpsi, inflow::NearWake near_wake) {
-  const Span span = gaussStations(15, 0.2);
-  inflow::CirculationGrid g = grid(span, 36);
-  numerics::ThreadPool pool(2);
-  inflow::FreeWakeInflow model(hoverConfig(dpsi, near_wake), &pool);
+// A wake for the hover trim: from the blade's state (its circulation with the inflow it saw and
+// its sensitivity), the psi-mean induced inflow per station and the tip-vortex geometry.
+struct HoverWake {
+  std::function<std::vector<double>(const inflow::InflowState&)> inflow;
+  std::function<inflow::TipVortexGeometry()> geometry;
+};
+
+Hover trimHover(const Span& span, inflow::CirculationGrid g, const HoverWake& wake) {
   const double a = 5.73, chord = 0.055, twist = -8.0 * kDeg, theta75 = 8.5 * kDeg;
   const int blades = 4;
   std::vector<double> lambda(span.x.size(), std::sqrt(0.005 / 2.0));
@@ -117,14 +121,11 @@ Hover trimHover(double dpsi, inflow::NearWake near_wake) {
     state.ct = thrust(g, span, 0.0, blades);
     state.blades = blades;
     state.circulation = g;
-    model.update(state);
+    const std::vector<double> induced = wake.inflow(state);
     double change = 0.0;
     for (std::size_t j = 0; j < span.x.size(); ++j) {
-      double mean = 0.0;
-      for (const double psi : g.psi)
-        mean += model.inducedLambda(span.x[j], psi) / static_cast<double>(g.psi.size());
-      change = std::max(change, std::abs(mean - lambda[j]));
-      lambda[j] = 0.5 * (lambda[j] + mean);
+      change = std::max(change, std::abs(induced[j] - lambda[j]));
+      lambda[j] = 0.5 * (lambda[j] + induced[j]);
     }
     h.ct = state.ct;
     if (change < 1e-4) {  // 0.2 % of the inflow: CT settled to ~1e-4 relative
@@ -142,11 +143,33 @@ Hover trimHover(double dpsi, inflow::NearWake near_wake) {
   }
   h.lambda_mean = mean / area;
   h.kappa = cp / (std::pow(h.ct, 1.5) / std::sqrt(2.0));
-  h.geometry = model.wake().geometry;
+  h.geometry = wake.geometry();
   h.lambda = lambda;
   for (std::size_t j = 0; j < span.x.size(); ++j)
     h.gamma.push_back(g.gamma(static_cast<Eigen::Index>(j), 0));
   return h;
+}
+
+// The hover trim to its own free wake.
+Hover trimHover(double dpsi, inflow::NearWake near_wake) {
+  const Span span = gaussStations(15, 0.2);
+  const inflow::CirculationGrid g = grid(span, 36);
+  numerics::ThreadPool pool(2);
+  inflow::FreeWakeInflow model(hoverConfig(dpsi, near_wake), &pool);
+  const HoverWake wake{[&](const inflow::InflowState& state) {
+                         model.update(state);
+                         std::vector<double> means;
+                         for (const double x : span.x) {
+                           double mean = 0.0;
+                           for (const double psi : g.psi)
+                             mean +=
+                                 model.inducedLambda(x, psi) / static_cast<double>(g.psi.size());
+                           means.push_back(mean);
+                         }
+                         return means;
+                       },
+                       [&] { return model.wake().geometry; }};
+  return trimHover(span, g, wake);
 }
 
 // The hover trims are shared by the tests below (computed once per process). The default near
@@ -235,6 +258,54 @@ TEST(FreeWake, DISABLED_HoverNearWakeTrailersInducedPowerAndDescentItem12) {
   EXPECT_GE(h.kappa, 1.0);
   EXPECT_LE(h.kappa, 1.3);
   EXPECT_LT(h.geometry.marker(0, 9).z(), 0.0);
+}
+
+// The vortex system against momentum theory, on a wake that obeys it: with a vanishing
+// circulation and an axial through-flow lambda_h = sqrt(CT/2) (mu = 1e-5 and a shaft tilt of
+// nearly 90 deg), the solved geometry is the rigid helix of the momentum descent (r = 1, z =
+// -lambda_h zeta); its inflow for the blade's whole circulation (linear in it, the geometry
+// frozen: WakeInfluence) trims the item-12 blade to item 12's bounds. Measured with 2 + 10 turns:
+// kappa 1.066, mean inflow 1.043 sqrt(CT/2) (1.095 and 1.070 with 2 + 30 turns). The free
+// geometry of the same blade gives kappa 0.94 (docs/free_wake.md: the contraction lowers it).
+TEST(FreeWake, HoverOnTheRigidMomentumHelixMeetsTheInducedPowerBoundsItem12) {
+  const Span span = gaussStations(15, 0.2);
+  const inflow::CirculationGrid g = grid(span, 36);
+  numerics::ThreadPool pool(2);
+  inflow::FreeWakeConfig config = hoverConfig(10.0 * kDeg, inflow::NearWake::Trailers);
+  config.far_wake_turns = 10.0;
+  const inflow::FreeWake wake(config, &pool);
+  constexpr double kVanishing = 1e-6, kMu = 1e-5;
+  inflow::FreeWakeSolution solution;
+  double lambda_h = 0.0;
+  const HoverWake helix{[&](const inflow::InflowState& blade) {
+                          lambda_h = std::sqrt(blade.ct / 2.0);
+                          inflow::InflowState state = blade;
+                          state.ct = 1e-12;  // no momentum inflow on top of the through-flow
+                          state.mu = kMu;
+                          state.shaft_tilt = std::atan(lambda_h / kMu);
+                          state.circulation->gamma *= kVanishing;
+                          solution = wake.solve(state);
+                          const Eigen::MatrixXd lambda =
+                              solution.influence.implicitInflow(*blade.circulation);
+                          std::vector<double> means;
+                          for (Eigen::Index j = 0; j < lambda.rows(); ++j)
+                            means.push_back(lambda.row(j).mean());
+                          return means;
+                        },
+                        [&] { return solution.geometry; }};
+  const Hover h = trimHover(span, g, helix);
+  ASSERT_TRUE(h.converged);
+  // The geometry is the helix: the marker after one turn at r = 1, 2 pi lambda_h below the tip.
+  const Eigen::Vector3d turn = h.geometry.marker(0, 36);
+  EXPECT_NEAR(radius(turn), 1.0, 1e-4);
+  EXPECT_NEAR(turn.z(), -2.0 * pi * lambda_h, 1e-4);
+  EXPECT_NEAR(h.lambda_mean / std::sqrt(h.ct / 2.0), 1.0, 0.15);
+  EXPECT_GE(h.kappa, 1.0);
+  EXPECT_LE(h.kappa, 1.3);
+  std::ostringstream text;
+  text << "CT " << h.ct << " mean lambda_i / sqrt(CT/2) " << h.lambda_mean / std::sqrt(h.ct / 2.0)
+       << " kappa " << h.kappa;
+  RecordProperty("hover_rigid_helix", text.str());
 }
 
 // ---- Forward flight: mu = 0.3, forward shaft tilt 5 deg, a prescribed circulation
