@@ -17,6 +17,7 @@
 #include "rotorstudio/aeroelastic/blade_airloads.hpp"
 #include "rotorstudio/aeroelastic/blade_response_system.hpp"
 #include "rotorstudio/inflow/drees_inflow.hpp"
+#include "rotorstudio/inflow/uniform_inflow.hpp"
 #include "rotorstudio/response/fet_solver.hpp"
 #include "support/blade_setup.hpp"
 #include "support/test_rotors.hpp"
@@ -104,6 +105,34 @@ TEST(MemoryTangents, MatchDifferencesOfTheRemarchedMemory) {
             << predicted.transpose() << "\ndifference " << total.transpose();
       }
     }
+  }
+}
+
+// The memory itself is the trajectory's periodic memory, whatever point its march starts from: in
+// hover without cyclic pitch the airloads do not depend on the azimuth itself, so a trajectory
+// shifted by m points around the revolution has the memory, and so the residuals, of the original
+// shifted by m points. The baseline airfoil: its separation point moves with the angle of attack.
+// (The two-revolution march of engine 0.3.5 and before differed by up to 4e-7 of the residual.)
+TEST(PeriodicMemory, DoesNotDependOnWhereTheRevolutionStarts) {
+  const test::BladeSetup<inflow::UniformInflow> setup(test::baselineRotor(), 0.005, 0.0);
+  const aeroelastic::OperatingPoint hover{0.2, 0.0, 0.0, 0.0, 0.0};
+  auto original = setup.system(hover, 0.0);
+  auto shifted = setup.system(hover, 0.0);
+  const auto points = trajectory(original.size());
+  const std::size_t count = points.size(), m = 37;
+  auto moved = points;
+  for (std::size_t k = 0; k < count; ++k) {
+    const response::ModalPoint& from = points[(k + m) % count];
+    moved[k].p = from.p;
+    moved[k].pd = from.pd;
+    moved[k].pdd = from.pdd;
+  }
+  original.beginIteration(points);
+  shifted.beginIteration(moved);
+  for (const std::size_t k : {std::size_t{0}, std::size_t{5}, std::size_t{50}, count - 1}) {
+    const Eigen::VectorXd a = original.residual(points[(k + m) % count], false).r;
+    const Eigen::VectorXd b = shifted.residual(moved[k], false).r;
+    EXPECT_LT((a - b).norm(), 1e-12 * a.norm()) << k << ": " << (a - b).norm() / a.norm();
   }
 }
 

@@ -248,22 +248,28 @@ TEST(SectionLoads, UnsteadySectionThroughReverseFlowIsFinite) {
 
 // The memory-only update (what the periodic response's march uses) leaves the same state and
 // reports the same step gains as the update that also computes the loads, in forward and reverse
-// flow alike.
+// flow alike; so does the update that leaves the separation point to the caller, with it lagged by
+// IndicialModel::lagSeparation.
 TEST(SectionLoads, MemoryOnlyAdvanceMatchesTheLoadsUpdate) {
   const aero::SectionScaling scaling;
   const aero::IndicialModel model(aero::Airfoil{}, aero::IndicialOptions::beddoes());
   const double dpsi = 2.0 * pi / 180.0;
   aero::IndicialState with_loads = model.steadyState({0.1, 0.0, 0.2});
   aero::IndicialState memory_only = with_loads;
+  aero::IndicialState deferred = with_loads;  // the separation point lagged by the caller
+  const auto target = [&](const aero::IndicialState& s) {
+    return aero::separationPoint(s.input.alphaThreeQuarter() - s.x - s.y, model.airfoil());
+  };
   int reversed = 0;
   for (int n = 1; n <= 360; ++n) {
     const double psi = n * dpsi;
     const aero::SectionFlow flow{0.25 + 0.4 * std::sin(psi), 0.04, 0.15 - 0.1 * std::sin(psi)};
     const double pitch_rate = -0.1 * std::cos(psi);
     aero::MemoryStep step;
-    reversed +=
+    const bool reverse =
         aero::unsteadySectionLoads(model, scaling, flow, pitch_rate, dpsi, with_loads, &step)
             .reversed;
+    reversed += reverse;
     const aero::MemoryStep same = aero::advanceSectionMemory(
         model, scaling, flow, aero::flowAngles(flow), pitch_rate, dpsi, memory_only);
     ASSERT_EQ(memory_only.x, with_loads.x) << n;
@@ -273,6 +279,15 @@ TEST(SectionLoads, MemoryOnlyAdvanceMatchesTheLoadsUpdate) {
     ASSERT_EQ(memory_only.f, with_loads.f) << n;
     ASSERT_EQ(same.decay, step.decay) << n;
     ASSERT_EQ(same.gain, step.gain) << n;
+    const double from = target(deferred);
+    const aero::MemoryStep linear =
+        aero::advanceSectionMemory(model, scaling, flow, aero::flowAngles(flow), pitch_rate, dpsi,
+                                   deferred, aero::SeparationLag::kDeferred);
+    ASSERT_EQ(linear.reset, reverse) << n;
+    if (!linear.reset)
+      deferred.f = model.lagSeparation(deferred.f, from, target(deferred), linear.ds).f;
+    ASSERT_EQ(deferred.x, with_loads.x) << n;
+    ASSERT_EQ(deferred.f, with_loads.f) << n;
   }
   EXPECT_GT(reversed, 20);
   EXPECT_NE(with_loads.x, 0.0);  // ends in forward flow with memory

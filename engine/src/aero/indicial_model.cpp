@@ -25,13 +25,6 @@ LagStep lagStep(double z) {
   return {1.0 + e, z > 0.0 ? -e / z : 1.0};
 }
 
-// Exact update of y' = (u - y) / t over ds for u linear from u0 to u1 (Leishman 2006 ch. 8
-// recursive form, ramp-invariant variant).
-double lag(double y, double u0, double u1, double ds, double t) {
-  const LagStep l = lagStep(ds / t);
-  return l.decay * y + (1.0 - l.decay) * u0 + (u1 - u0) * (1.0 - l.ramp);
-}
-
 }  // namespace
 
 IndicialModel::IndicialModel(const Airfoil& airfoil, const IndicialOptions& options)
@@ -93,6 +86,7 @@ MemoryStep IndicialModel::memoryStep(double mach, double ds) const {
     m.decay[v] = l.decay;
     m.gain[v] = step[v] * l.ramp;
   }
+  m.ds = ds;
   return m;
 }
 
@@ -104,22 +98,37 @@ UnsteadyCoefficients IndicialModel::advance(IndicialState& state, const Indicial
 
 MemoryStep IndicialModel::advanceState(IndicialState& state, const IndicialInput& next,
                                        double ds) const {
+  const auto target = [&] {
+    return separationPoint(state.input.alphaThreeQuarter() - state.x - state.y, airfoil_);
+  };
+  const double target_from = target();
+  const MemoryStep m = advanceLinear(state, next, ds);
+  state.f = lagSeparation(state.f, target_from, target(), ds).f;
+  return m;
+}
+
+MemoryStep IndicialModel::advanceLinear(IndicialState& state, const IndicialInput& next,
+                                        double ds) const {
   const MemoryStep m = memoryStep(next.mach, ds);
   const double d_alpha34 = next.alphaThreeQuarter() - state.input.alphaThreeQuarter();
   const double d_alpha = next.alpha - state.input.alpha;
   const double d_pitch_rate = next.pitch_rate - state.input.pitch_rate;
-  const double f_old =
-      separationPoint(state.input.alphaThreeQuarter() - state.x - state.y, airfoil_);
   using V = MemoryStep::Variable;
   state.x = m.decay[V::kX] * state.x + m.gain[V::kX] * d_alpha34;
   state.y = m.decay[V::kY] * state.y + m.gain[V::kY] * d_alpha34;
   state.cn_alpha = m.decay[V::kCnAlpha] * state.cn_alpha + m.gain[V::kCnAlpha] * d_alpha;
   state.cn_q = m.decay[V::kCnQ] * state.cn_q + m.gain[V::kCnQ] * d_pitch_rate;
   state.input = next;
-
-  const double f_new = separationPoint(next.alphaThreeQuarter() - state.x - state.y, airfoil_);
-  state.f = lag(state.f, f_old, f_new, ds, options_.separation_lag);
   return m;
+}
+
+SeparationLagStep IndicialModel::lagSeparation(double f, double target_from, double target_to,
+                                               double ds) const {
+  // Exact update of f' = (target - f) / T_f for a target linear over the step (Leishman 2006
+  // ch. 8 recursive form, ramp-invariant variant).
+  const LagStep l = lagStep(ds / options_.separation_lag);
+  return {l.decay * f + (1.0 - l.decay) * target_from + (target_to - target_from) * (1.0 - l.ramp),
+          l.decay};
 }
 
 IndicialDerivative IndicialModel::derivative(const IndicialState& state,

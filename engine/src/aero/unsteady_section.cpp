@@ -22,7 +22,8 @@ bool isReversed(const SectionFlow& flow, const FlowAngles& angles) {
 
 MemoryStep advanceSectionMemory(const IndicialModel& model, const SectionScaling& scaling,
                                 const SectionFlow& flow, const FlowAngles& angles,
-                                double pitch_rate, double dpsi, IndicialState& state) {
+                                double pitch_rate, double dpsi, IndicialState& state,
+                                SeparationLag separation) {
   IndicialInput input;
   input.mach = localMach(scaling.tip_mach, angles.speed);
   input.pitch_rate = angles.speed > 0.0 ? pitch_rate * scaling.chord / (2.0 * angles.speed) : 0.0;
@@ -30,10 +31,14 @@ MemoryStep advanceSectionMemory(const IndicialModel& model, const SectionScaling
     constexpr double kHalfPi = 0.5 * std::numbers::pi;
     input.alpha = std::clamp(angles.alpha, -kHalfPi, kHalfPi);
     state = model.steadyState(input);
-    return MemoryStep{};
+    MemoryStep reset;
+    reset.reset = true;
+    return reset;
   }
   input.alpha = angles.alpha;
-  return model.advanceState(state, input, semiChordsTravelled(angles.speed, dpsi, scaling.chord));
+  const double ds = semiChordsTravelled(angles.speed, dpsi, scaling.chord);
+  return separation == SeparationLag::kAdvance ? model.advanceState(state, input, ds)
+                                               : model.advanceLinear(state, input, ds);
 }
 
 SectionLoads unsteadySectionLoads(const IndicialModel& model, const SectionScaling& scaling,

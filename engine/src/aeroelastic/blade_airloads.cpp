@@ -128,14 +128,14 @@ aero::SectionLoads BladeAirloads::sectionLoads(std::size_t j, const StationMotio
   return aero::resolveSectionLoads(flow, angles, c, scaling_);
 }
 
-void BladeAirloads::advanceMemory(std::size_t j, const StationMotion& m, const Azimuth& at,
-                                  double mu, const StationInflow& inflow, double dpsi,
-                                  aero::IndicialState& memory, aero::MemoryStep* step) const {
+aero::MemoryStep BladeAirloads::advanceMemory(std::size_t j, const StationMotion& m,
+                                              const Azimuth& at, double mu,
+                                              const StationInflow& inflow, double dpsi,
+                                              aero::IndicialState& memory) const {
   const aero::SectionFlow flow = sectionFlow(j, m, at, mu, inflow);
-  const aero::MemoryStep s = aero::advanceSectionMemory(
-      *indicial_, scaling_, flow, aero::flowAngles(flow), at.pitch_rate + m.sd(5), dpsi, memory);
-  if (step)
-    *step = s;
+  return aero::advanceSectionMemory(*indicial_, scaling_, flow, aero::flowAngles(flow),
+                                    at.pitch_rate + m.sd(5), dpsi, memory,
+                                    aero::SeparationLag::kDeferred);
 }
 
 StationLoad BladeAirloads::stationLoad(std::size_t j, const StationMotion& m, const Azimuth& at,

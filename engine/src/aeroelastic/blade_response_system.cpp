@@ -8,6 +8,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "rotorstudio/aero/kirchhoff.hpp"
+
 namespace rotorstudio::aeroelastic {
 
 BladeResponseSystem::BladeResponseSystem(const structure::BladeModel& blade,
@@ -86,68 +88,130 @@ void BladeResponseSystem::beginIteration(const std::vector<response::ModalPoint>
   memory_psi_.resize(n);
   memory_.assign(n, std::vector<aero::IndicialState>(stations));
   memory_steps_.assign(n, std::vector<MarchStep>(stations));
+  std::vector<SeparationSample> samples(n * kMemorySubsteps * stations);
+  // Once around the revolution from a step change at the first point (its start is forgotten by
+  // closeRevolution), ending with the step from the last point back to the first.
   std::vector<aero::IndicialState> state(stations);
-  // The first revolution only gives the second its starting state, so its advancing half takes
-  // one step per point. Its retreating half keeps the sub-steps: a root station's memory restarts
-  // from rest where it leaves reverse flow (sin psi < 0) and carries into the second revolution
-  // (a single step over the whole first revolution moved the 4/rev Mx by 0.5 %, this by 2e-5).
-  const auto substeps = [](int revolution, double psi) {
-    return revolution == 0 && psi < std::numbers::pi ? 1 : kMemorySubsteps;
-  };
-  for (int revolution = 0; revolution < 2; ++revolution) {
-    for (std::size_t k = 0; k < n; ++k) {
-      const double psi = trajectory[k].psi;
-      const double previous =
-          k == 0 ? trajectory[n - 1].psi - 2.0 * std::numbers::pi : trajectory[k - 1].psi;
-      // The first step of the first revolution starts from rest (a step change).
-      const bool from_rest = revolution == 0 && k == 0;
-      if (from_rest) {
-        const Azimuth at(psi, op_);
-        const StationInflow air = airloads_.stationInflow(at, inflow_, InflowUse::Memory);
-        for (std::size_t j = 0; j < stations; ++j) {
-          airloads_.advanceMemory(j, motion[k * stations + j], at, mu_, air, 0.0, state[j],
-                                  &memory_steps_[k][j].step);
-        }
-      } else {
-        marchMemory(&motion[((k + n - 1) % n) * stations], &motion[k * stations], previous,
-                    psi - previous, substeps(revolution, psi), state, memory_steps_[k]);
-      }
-      memory_psi_[k] = psi;
-      memory_[k] = state;
-    }
+  {
+    const Azimuth at(trajectory[0].psi, op_);
+    const StationInflow air = airloads_.stationInflow(at, inflow_, InflowUse::Memory);
+    for (std::size_t j = 0; j < stations; ++j)
+      airloads_.advanceMemory(j, motion[j], at, mu_, air, 0.0, state[j]);
   }
+  const std::vector<aero::IndicialState> start = state;
+  for (std::size_t step = 1; step <= n; ++step) {
+    const std::size_t k = step % n;
+    const double psi = trajectory[k].psi;
+    const double previous =
+        k == 0 ? trajectory[n - 1].psi - 2.0 * std::numbers::pi : trajectory[k - 1].psi;
+    marchMemory(&motion[(step - 1) * stations], &motion[k * stations], previous, psi - previous,
+                state, memory_steps_[k], &samples[k * kMemorySubsteps * stations]);
+    memory_psi_[k] = psi;
+    memory_[k] = state;
+  }
+  closeRevolution(start, samples);
 }
 
 void BladeResponseSystem::marchMemory(const StationMotion* from, const StationMotion* to,
-                                      double psi_from, double dpsi, int substeps,
+                                      double psi_from, double dpsi,
                                       std::vector<aero::IndicialState>& state,
-                                      std::vector<MarchStep>& steps) const {
-  // Over `substeps` equal sub-steps, x_i = d_i x_(i-1) + g_i (u_i - u_(i-1)): for inputs
-  // u_i = t_i du the whole step is x = D x_0 + G du with D = prod d_i and G <- d_i G + g_i / S;
-  // for u_i = b(t_i) du, x = D x_0 + B du with B <- d_i B + g_i (b(t_i) - b(t_(i-1))).
+                                      std::vector<MarchStep>& steps,
+                                      SeparationSample* samples) const {
+  // Over S equal sub-steps, x_i = d_i x_(i-1) + g_i (u_i - u_(i-1)): for inputs u_i = t_i du the
+  // whole step is x = D x_0 + G du with D = prod d_i and G <- d_i G + g_i / S; for u_i = b(t_i) du,
+  // x = D x_0 + B du with B <- d_i B + g_i (b(t_i) - b(t_(i-1))).
   for (MarchStep& step : steps) {
     step.step.decay.fill(1.0);
     step.step.gain.fill(0.0);
     step.bump.fill(0.0);
   }
-  const double count = static_cast<double>(substeps);
+  const double count = static_cast<double>(kMemorySubsteps);
   const auto b = [](double t) { return t * (1.0 - t); };
-  for (int i = 1; i <= substeps; ++i) {
+  using V = aero::MemoryStep::Variable;
+  for (int i = 1; i <= kMemorySubsteps; ++i) {
     const double t = i / count, t_before = (i - 1) / count;
     const Azimuth at(psi_from + t * dpsi, op_);
     const StationInflow air = airloads_.stationInflow(at, inflow_, InflowUse::Memory);
     for (std::size_t j = 0; j < steps.size(); ++j) {
       const StationMotion m{from[j].s + t * (to[j].s - from[j].s),
                             from[j].sd + t * (to[j].sd - from[j].sd)};
-      aero::MemoryStep sub;
-      airloads_.advanceMemory(j, m, at, mu_, air, dpsi / count, state[j], &sub);
+      const aero::MemoryStep sub =
+          airloads_.advanceMemory(j, m, at, mu_, air, dpsi / count, state[j]);
       aero::MemoryStep& total = steps[j].step;
       for (std::size_t v = 0; v < 4; ++v) {
         total.gain[v] = sub.decay[v] * total.gain[v] + sub.gain[v] / count;
         steps[j].bump[v] = sub.decay[v] * steps[j].bump[v] + sub.gain[v] * (b(t) - b(t_before));
         total.decay[v] *= sub.decay[v];
       }
+      const aero::IndicialState& x = state[j];
+      samples[static_cast<std::size_t>(i - 1) * steps.size() + j] = {
+          x.input.alphaThreeQuarter() - x.x - x.y, sub.decay[V::kX], sub.decay[V::kY], sub.ds,
+          sub.reset};
     }
+  }
+}
+
+void BladeResponseSystem::closeRevolution(const std::vector<aero::IndicialState>& start,
+                                          const std::vector<SeparationSample>& samples) {
+  const std::size_t n = memory_.size(), stations = start.size();
+  const aero::IndicialModel& model = *airloads_.indicial();
+  using V = aero::MemoryStep::Variable;
+  const auto value = [](aero::IndicialState& s, std::size_t v) -> double& {
+    return v == V::kX ? s.x : v == V::kY ? s.y : v == V::kCnAlpha ? s.cn_alpha : s.cn_q;
+  };
+  constexpr auto kSubsteps = static_cast<std::size_t>(kMemorySubsteps);
+  std::vector<double> lag_product(n);
+  for (std::size_t j = 0; j < stations; ++j) {
+    // The linear variables: shift = x_0 - x_start = (x_end - x_start) / (1 - P).
+    std::array<double, 4> around{1.0, 1.0, 1.0, 1.0}, shift{};
+    for (std::size_t k = 0; k < n; ++k) {
+      for (std::size_t v = 0; v < 4; ++v)
+        around[v] *= memory_steps_[k][j].step.decay[v];
+    }
+    aero::IndicialState begin = start[j];
+    for (std::size_t v = 0; v < 4; ++v) {
+      if (around[v] < 1.0)
+        shift[v] = (value(memory_[0][j], v) - value(begin, v)) / (1.0 - around[v]);
+    }
+    std::array<double, 4> product{1.0, 1.0, 1.0, 1.0};
+    for (std::size_t step = 1; step <= n; ++step) {
+      const std::size_t k = step % n;
+      for (std::size_t v = 0; v < 4; ++v) {
+        product[v] *= memory_steps_[k][j].step.decay[v];
+        value(memory_[k][j], v) += product[v] * shift[v];
+      }
+    }
+    // The separation point over the sub-steps, its target from the periodic X and Y.
+    double decay_x = 1.0, decay_y = 1.0;  // since the first point
+    const auto target = [&](double alpha_e) {
+      return aero::separationPoint(alpha_e - decay_x * shift[V::kX] - decay_y * shift[V::kY],
+                                   model.airfoil());
+    };
+    double from = target(begin.input.alphaThreeQuarter() - begin.x - begin.y);
+    double f = begin.f, lag = 1.0;
+    for (std::size_t step = 1; step <= n; ++step) {
+      const std::size_t k = step % n;
+      for (std::size_t i = 0; i < kSubsteps; ++i) {
+        const SeparationSample& sample = samples[(k * kSubsteps + i) * stations + j];
+        decay_x *= sample.decay_x;
+        decay_y *= sample.decay_y;
+        const double to = target(sample.alpha_e);
+        if (sample.reset) {
+          f = to;  // the steady state of the reset
+          lag = 0.0;
+        } else {
+          const aero::SeparationLagStep l = model.lagSeparation(f, from, to, sample.ds);
+          f = l.f;
+          lag *= l.decay;
+        }
+        from = to;
+      }
+      memory_[k][j].f = f;
+      lag_product[k] = lag;
+    }
+    const double shift_f = lag < 1.0 ? (f - begin.f) / (1.0 - lag) : 0.0;
+    for (std::size_t k = 0; k < n; ++k)
+      memory_[k][j].f += lag_product[k] * shift_f;
   }
 }
 

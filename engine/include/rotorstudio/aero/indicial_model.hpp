@@ -55,6 +55,13 @@ namespace rotorstudio::aero {
 struct MemoryStep {
   enum Variable : std::size_t { kX = 0, kY, kCnAlpha, kCnQ };
   std::array<double, 4> decay{}, gain{};
+  double ds = 0.0;     // the step's length in semi-chords
+  bool reset = false;  // the memory was reset (reverse flow: unsteady_section.hpp); decays 0
+};
+
+// One step of the separation point's lag: the new f'' and the weight of the old one in it.
+struct SeparationLagStep {
+  double f = 1.0, decay = 0.0;
 };
 
 struct UnsteadyCoefficients {
@@ -82,6 +89,12 @@ class IndicialModel {
   // The same step without the loads (a march that only needs the memory), returning its linear
   // part (memoryStep(next.mach, ds)).
   MemoryStep advanceState(IndicialState& state, const IndicialInput& next, double ds) const;
+  // advanceState() without the separation point: X, Y, the impulsive states and the input move
+  // to `next`, f'' stays (a march that lags it afterwards, with lagSeparation).
+  MemoryStep advanceLinear(IndicialState& state, const IndicialInput& next, double ds) const;
+  // The separation point's lag over ds semi-chords from f'' = f, its target f(alpha_e)
+  // (kirchhoff.hpp) moving linearly from target_from to target_to: advanceState()'s f''.
+  SeparationLagStep lagSeparation(double f, double target_from, double target_to, double ds) const;
 
   // The gains of an advance() step of ds semi-chords ending at Mach `mach`.
   MemoryStep memoryStep(double mach, double ds) const;

@@ -18,16 +18,20 @@ namespace rotorstudio::aero {
 // Semi-chords travelled in dpsi at speed U (chord = c/R).
 double semiChordsTravelled(double speed, double dpsi, double chord);
 
-// Advances state over dpsi to `flow` (the flow at the new azimuth), with pitch_rate =
-// d theta / d psi there, and returns the loads per unit span (section_loads.hpp). `step`, when
-// given, receives the step's gains (IndicialModel::memoryStep); in reverse flow, where the state
-// is reset, all its decays and gains are zero (the memory forgets the past there).
-// The memory update of unsteadySectionLoads alone (no loads), for the flow's angles `angles`
-// (flowAngles(flow)); returns the step's gains.
+// The memory update of unsteadySectionLoads alone: advances state over dpsi to `flow` (the flow at
+// the new azimuth, `angles` = flowAngles(flow)), with pitch_rate = d theta / d psi there, and
+// returns the step's gains (IndicialModel::memoryStep). In reverse flow, where the state is reset,
+// all its decays and gains are zero and `reset` is set (the memory forgets the past there). With
+// SeparationLag::kDeferred the separation point is left to the caller (IndicialModel::advanceLinear;
+// a reset still sets it to its steady value).
+enum class SeparationLag { kAdvance, kDeferred };
 MemoryStep advanceSectionMemory(const IndicialModel& model, const SectionScaling& scaling,
                                 const SectionFlow& flow, const FlowAngles& angles,
-                                double pitch_rate, double dpsi, IndicialState& state);
+                                double pitch_rate, double dpsi, IndicialState& state,
+                                SeparationLag separation = SeparationLag::kAdvance);
 
+// The same step with the section's loads: returns the loads per unit span at the new azimuth
+// (section_loads.hpp); `step`, when given, receives the step's gains.
 SectionLoads unsteadySectionLoads(const IndicialModel& model, const SectionScaling& scaling,
                                   const SectionFlow& flow, double pitch_rate, double dpsi,
                                   IndicialState& state, MemoryStep* step = nullptr);

@@ -87,12 +87,15 @@ class BladeAirloads {
                           const StationInflow& inflow,
                           const aero::IndicialState* memory = nullptr) const;
   // Advances a station's unsteady state over dpsi to the motion at the azimuth (recursive indicial
-  // update; reset to the steady state in reverse flow), and the step's gains into `step` when
-  // given (aero::unsteadySectionLoads). Requires unsteady aerodynamics.
-  void advanceMemory(std::size_t j, const StationMotion& m, const Azimuth& at, double mu,
-                     const StationInflow& inflow, double dpsi, aero::IndicialState& memory,
-                     aero::MemoryStep* step = nullptr) const;
+  // update; reset to the steady state in reverse flow) and returns the step's gains
+  // (aero::advanceSectionMemory). The separation point is left for the caller to lag
+  // (aero::SeparationLag::kDeferred; indicial()->lagSeparation). Requires unsteady aerodynamics.
+  aero::MemoryStep advanceMemory(std::size_t j, const StationMotion& m, const Azimuth& at,
+                                 double mu, const StationInflow& inflow, double dpsi,
+                                 aero::IndicialState& memory) const;
   bool unsteady() const { return indicial_.has_value(); }
+  // The indicial model of unsteady aerodynamics, or null.
+  const aero::IndicialModel* indicial() const { return indicial_ ? &*indicial_ : nullptr; }
   // The input sectionLoads gives the indicial model with a memory at station j, or nullopt where
   // no memory is used (quasi-steady aerodynamics, reverse flow).
   std::optional<aero::IndicialInput> indicialInput(std::size_t j, const StationMotion& m,

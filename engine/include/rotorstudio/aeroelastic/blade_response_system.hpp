@@ -20,14 +20,13 @@
 // inertia of the correction and the Coriolis force on it are neglected (their ratio to the
 // centrifugal force is about 1 %). Unsteady aerodynamics: beginIteration() marches every station's
 // indicial state around the revolution along the solver's trajectory, in kMemorySubsteps
-// sub-steps between its points (two revolutions from the steady state: the memory of the indicial
-// responses is a fraction of a radian, so the second is periodic; the first, which only gives
-// the second its starting state, takes one step per point on the advancing side) and keeps it at
-// each trajectory azimuth; residual() then uses the memory interpolated
-// at its azimuth with the current angle of attack. At convergence the memory is that of the
-// periodic solution itself. A solver that never calls beginIteration (time marching) sees
-// quasi-steady airloads. Tangents: the structural and inertial parts are exact (Phi^T K T, Phi^T C
-// T, Phi^T M T by automatic differentiation at the point); the aerodynamic part by forward
+// sub-steps between its points, once, and closes it into the periodic memory of that trajectory
+// (closeRevolution: the memory variables are linear recursions, so the periodic state follows
+// from one revolution exactly) and keeps it at each trajectory azimuth; residual() then uses the
+// memory interpolated at its azimuth with the current angle of attack. At convergence the memory is
+// that of the periodic solution itself. A solver that never calls beginIteration (time marching)
+// sees quasi-steady airloads. Tangents: the structural and inertial parts are exact (Phi^T K T,
+// Phi^T C T, Phi^T M T by automatic differentiation at the point); the aerodynamic part by forward
 // differences in the modal coordinates at that point alone (airloads are local in psi).
 #include <Eigen/Core>
 #include <Eigen/LU>
@@ -109,12 +108,31 @@ class BladeResponseSystem final : public response::ModalSystem {
     std::array<double, 4> bump{};
   };
 
-  // Advances every station's memory (state[j] of station j) from motions from[j] at psi_from
-  // over dpsi > 0 to motions to[j], in `substeps` sub-steps, and each station's whole step's
-  // linear part into steps[j].
+  // What the separation point's lag needs of one sub-step of the march at one station: the
+  // effective angle alpha_e = alpha_3/4 - X - Y at its end, the decays of X and Y over it, its
+  // length in semi-chords and whether it reset the memory.
+  struct SeparationSample {
+    double alpha_e = 0.0, decay_x = 1.0, decay_y = 1.0, ds = 0.0;
+    bool reset = false;
+  };
+
+  // Advances every station's memory (state[j] of station j; the separation point is left as it
+  // is) from motions from[j] at psi_from over dpsi > 0 to motions to[j], in kMemorySubsteps
+  // sub-steps, and each station's whole step's linear part into steps[j]; sub-step i of station j
+  // into samples[i * stations + j].
   void marchMemory(const StationMotion* from, const StationMotion* to, double psi_from, double dpsi,
-                   int substeps, std::vector<aero::IndicialState>& state,
-                   std::vector<MarchStep>& steps) const;
+                   std::vector<aero::IndicialState>& state, std::vector<MarchStep>& steps,
+                   SeparationSample* samples) const;
+  // Turns memory_, marched once around the revolution from `start` at the first point (memory_[0]
+  // holds the end of the revolution), into the periodic memory of the trajectory. Each linear
+  // variable obeys x_k = D_k x_(k-1) + c_k (D_k the decay of the step into point k, c_k
+  // independent of x), so its periodic value at the first point is x_0 = (x_end - P x_start) /
+  // (1 - P), P the product of the decays around the revolution, and at point k the marched value
+  // plus P_k (x_0 - x_start), P_k the product up to k. The separation point then lags its target
+  // f(alpha_e) of the periodic X and Y over the sub-steps (samples, [(k S + i) stations + j] for
+  // sub-step i of the step into point k), closed the same way.
+  void closeRevolution(const std::vector<aero::IndicialState>& start,
+                       const std::vector<SeparationSample>& samples);
   structure::BladeKinematics kinematics(double psi) const;
   // Every station's motion at the modal state (p, p'): station j's s and sd are rows
   // 6 j .. 6 j + 5 (ModalBlade's stacking).
