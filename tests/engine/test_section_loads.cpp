@@ -257,6 +257,7 @@ TEST(SectionLoads, MemoryOnlyAdvanceMatchesTheLoadsUpdate) {
   aero::IndicialState with_loads = model.steadyState({0.1, 0.0, 0.2});
   aero::IndicialState memory_only = with_loads;
   aero::IndicialState deferred = with_loads;  // the separation point lagged by the caller
+  int resets = 0;
   const auto target = [&](const aero::IndicialState& s) {
     return aero::separationPoint(s.input.alphaThreeQuarter() - s.x - s.y, model.airfoil());
   };
@@ -266,10 +267,9 @@ TEST(SectionLoads, MemoryOnlyAdvanceMatchesTheLoadsUpdate) {
     const aero::SectionFlow flow{0.25 + 0.4 * std::sin(psi), 0.04, 0.15 - 0.1 * std::sin(psi)};
     const double pitch_rate = -0.1 * std::cos(psi);
     aero::MemoryStep step;
-    const bool reverse =
+    reversed +=
         aero::unsteadySectionLoads(model, scaling, flow, pitch_rate, dpsi, with_loads, &step)
             .reversed;
-    reversed += reverse;
     const aero::MemoryStep same = aero::advanceSectionMemory(
         model, scaling, flow, aero::flowAngles(flow), pitch_rate, dpsi, memory_only);
     ASSERT_EQ(memory_only.x, with_loads.x) << n;
@@ -283,13 +283,16 @@ TEST(SectionLoads, MemoryOnlyAdvanceMatchesTheLoadsUpdate) {
     const aero::MemoryStep linear =
         aero::advanceSectionMemory(model, scaling, flow, aero::flowAngles(flow), pitch_rate, dpsi,
                                    deferred, aero::SeparationLag::kDeferred);
-    ASSERT_EQ(linear.reset, reverse) << n;
+    ASSERT_EQ(linear.reset, step.reset) << n;
+    ASSERT_EQ(same.reset, step.reset) << n;
+    resets += step.reset;
     if (!linear.reset)
       deferred.f = model.lagSeparation(deferred.f, from, target(deferred), linear.ds).f;
     ASSERT_EQ(deferred.x, with_loads.x) << n;
     ASSERT_EQ(deferred.f, with_loads.f) << n;
   }
   EXPECT_GT(reversed, 20);
+  EXPECT_GE(resets, reversed);   // every reversed step resets the memory
   EXPECT_NE(with_loads.x, 0.0);  // ends in forward flow with memory
 }
 
