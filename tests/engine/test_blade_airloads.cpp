@@ -35,7 +35,7 @@ TEST(BladeAirloads, CompositeRuleHasARootSegmentAndIntegratesPolynomialsExactly)
   const auto rotor = test::baselineRotor();
   ASSERT_EQ(rotor.analysis.aero_root_stations, 8);
   ASSERT_EQ(rotor.analysis.aero_stations, 15);
-  ASSERT_DOUBLE_EQ(rotor.analysis.aero_root_segment_end, 0.4);
+  ASSERT_DOUBLE_EQ(rotor.analysis.aero_root_segment_end, 0.3);  // at mu: the reverse-flow circle
   const aeroelastic::BladeAirloads airloads(rotor);
   const auto& x = airloads.stations();
   ASSERT_EQ(x.size(), 23u);
@@ -46,7 +46,7 @@ TEST(BladeAirloads, CompositeRuleHasARootSegmentAndIntegratesPolynomialsExactly)
     if (j > 0) {
       EXPECT_GT(x[j], x[j - 1]);
     }
-    inner += x[j] < 0.4 ? 1 : 0;
+    inner += x[j] < 0.3 ? 1 : 0;
   }
   EXPECT_EQ(inner, 8);
   // Gauss-Legendre with 8 and 15 points is exact to degree 15 on each segment.
@@ -55,8 +55,8 @@ TEST(BladeAirloads, CompositeRuleHasARootSegmentAndIntegratesPolynomialsExactly)
   EXPECT_NEAR(integrate(airloads, [](double r) { return std::pow(r, 15); }),
               (1.0 - std::pow(a, 16)) / 16.0, 1e-14);
   // A kink at the segment boundary is integrated exactly too (piecewise polynomial).
-  const auto kink = [](double r) { return std::abs(r - 0.4); };
-  EXPECT_NEAR(integrate(airloads, kink), 0.5 * (0.2 * 0.2 + 0.6 * 0.6), 1e-14);
+  const auto kink = [](double r) { return std::abs(r - 0.3); };
+  EXPECT_NEAR(integrate(airloads, kink), 0.5 * (0.1 * 0.1 + 0.7 * 0.7), 1e-14);
 }
 
 TEST(BladeAirloads, NoRootSegmentWhenItIsSwitchedOffOrInsideTheCutOut) {
@@ -67,7 +67,7 @@ TEST(BladeAirloads, NoRootSegmentWhenItIsSwitchedOffOrInsideTheCutOut) {
   EXPECT_NEAR(integrate(single, [](double) { return 1.0; }), 1.0 - rotor.root_cutout, 1e-14);
 
   rotor = test::baselineRotor();
-  rotor.root_cutout = 0.45;  // outboard of aero_root_segment_end = 0.4
+  rotor.root_cutout = 0.45;  // outboard of aero_root_segment_end = 0.3
   const aeroelastic::BladeAirloads outboard(rotor);
   EXPECT_EQ(outboard.stations().size(), 15u);
   EXPECT_GT(outboard.stations().front(), 0.45);

@@ -67,21 +67,32 @@ TEST(FreeWakeEvaluation, CaseTwoOptimumConvergesWithTheWake) {
   EXPECT_LE(e.wake.couplings, 8);
 }
 
-// Two corners of the paper's design space where the plain trim-wake coupling ends in a cycle (a
-// close vortex passage at x = 0.53, psi = 90 deg jumps between two states, docs/free_wake.md):
-// the second attempt, from the same trim with the circulation under-relaxed, converges, and to
-// the coupling's tolerance of the unrelaxed step.
-TEST(FreeWakeEvaluation, CyclingCornersConvergeWithTheRelaxedCoupling) {
-  for (const model::DesignVector& design : {model::DesignVector{0.00756, 0.03484, 0.007995, 1.2},
-                                            model::DesignVector{0.01404, 0.03484, 0.004305, 0.8}}) {
-    auto rotor = model::applyDesign(test::baselineRotor(), design, "test");
-    rotor.analysis.inflow = model::InflowKind::FreeWake;
-    const aeroelastic::Evaluation e = aeroelastic::evaluateRotor(rotor);
-    ASSERT_TRUE(e.converged) << e.failure;
-    EXPECT_GT(e.wake.couplings, 10);  // the plain attempt's 10, then the relaxed ones
-    EXPECT_LT(e.wake.inflow_change, 2e-3);
-    for (const double r : e.trim.residual)
-      EXPECT_LT(std::abs(r), 1e-8);
+// The second attempt of the trim-wake coupling, from the same trim with the circulation
+// under-relaxed, converges where the plain one stops, and to the result of the plain one within
+// the coupling's tolerance. Up to engine 0.3.5 two corners of the paper's design space, (EIy, EIz,
+// GJ, m) = (0.00756, 0.03484, 0.007995, 1.2) and (0.01404, 0.03484, 0.004305, 0.8), ended the
+// plain coupling in a cycle (a close vortex passage at x = 0.53, psi = 90 deg jumping between two
+// states, docs/free_wake.md); with the root segment of stations ending at mu (engine 0.3.6) all 16
+// corners converge in 5-9 plain couplings, so the plain attempt is cut to 3 here.
+TEST(FreeWakeEvaluation, TheRelaxedCouplingConvergesWhereThePlainOneStops) {
+  auto rotor = model::applyDesign(test::baselineRotor(),
+                                  model::DesignVector{0.00756, 0.03484, 0.007995, 1.2}, "test");
+  rotor.analysis.inflow = model::InflowKind::FreeWake;
+  const aeroelastic::Evaluation plain = aeroelastic::evaluateRotor(rotor);
+  ASSERT_TRUE(plain.converged) << plain.failure;
+  ASSERT_GT(plain.wake.couplings, 3);
+  aeroelastic::EvaluationOptions options;
+  options.plain_wake_couplings = 3;
+  const aeroelastic::Evaluation e = aeroelastic::evaluateRotor(rotor, options);
+  ASSERT_TRUE(e.converged) << e.failure;
+  EXPECT_GT(e.wake.couplings, 3);  // the plain attempt's 3, then the relaxed ones
+  EXPECT_LT(e.wake.inflow_change, 2e-3);
+  for (const double r : e.trim.residual)
+    EXPECT_LT(std::abs(r), 1e-8);
+  for (std::size_t c = 0; c < 6; ++c) {
+    EXPECT_NEAR(e.vibratory.normalized[c], plain.vibratory.normalized[c],
+                0.01 * plain.vibratory.normalized[c])
+        << c;
   }
 }
 

@@ -174,9 +174,21 @@ void moreTimeElements(model::AnalysisSettings& a) {
   a.time_elements = 24;
 }
 
+void twiceTheTimeElements(model::AnalysisSettings& a) {
+  ASSERT_EQ(a.time_elements, 16);
+  a.time_elements = 32;
+}
+
 void moreModes(model::AnalysisSettings& a) {
   ASSERT_EQ(a.modes, 9);
   a.modes = 12;
+}
+
+// An odd count puts a station at the segment's middle, x = 0.25, and with the segment ending at
+// 0.4 (engine 0.3.5) at x = mu = 0.3, where the reverse-flow circle touches the span.
+void oddRootStations(model::AnalysisSettings& a) {
+  ASSERT_EQ(a.aero_root_stations, 8);
+  a.aero_root_stations = 9;
 }
 
 void moreStations(model::AnalysisSettings& a) {
@@ -188,9 +200,13 @@ void moreStations(model::AnalysisSettings& a) {
 
 }  // namespace
 
+// 16 -> 32 as well: with the root segment ending at 0.4 (engine 0.3.5), 16 and 24 elements gave the
+// same unsteady 4/rev Mz and 32 one 1.8 % higher (docs/aerodynamics.md, "The root segment ends at
+// mu").
 TEST(BaselineEvaluation, TimeMeshRefinementChangesVibratoryLoadsBelowOnePercent) {
   expectRefinementBelowOnePercent(model::Aerodynamics::QuasiSteady, moreTimeElements);
   expectRefinementBelowOnePercent(model::Aerodynamics::Unsteady, moreTimeElements);
+  expectRefinementBelowOnePercent(model::Aerodynamics::Unsteady, twiceTheTimeElements);
 }
 
 TEST(BaselineEvaluation, ModeRefinementChangesVibratoryLoadsBelowOnePercent) {
@@ -204,4 +220,11 @@ TEST(BaselineEvaluation, ModeRefinementChangesVibratoryLoadsBelowOnePercent) {
 TEST(BaselineEvaluation, StationRefinementChangesVibratoryLoadsBelowOnePercent) {
   expectRefinementBelowOnePercent(model::Aerodynamics::QuasiSteady, moreStations);
   expectRefinementBelowOnePercent(model::Aerodynamics::Unsteady, moreStations);
+}
+
+// With the root segment ending at 0.4 (engine 0.3.5), 8 -> 9 root stations moved the unsteady 4/rev
+// Fz by 5.5 % and Mx by 4.9 %, the quasi-steady Mz by 1.8 %: the station at x = mu.
+TEST(BaselineEvaluation, AnOddRootStationCountChangesVibratoryLoadsBelowOnePercent) {
+  expectRefinementBelowOnePercent(model::Aerodynamics::QuasiSteady, oddRootStations);
+  expectRefinementBelowOnePercent(model::Aerodynamics::Unsteady, oddRootStations);
 }

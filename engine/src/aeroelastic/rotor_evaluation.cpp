@@ -41,7 +41,6 @@ constexpr int kAccelerationPasses = 3;      // equilibrium recovery of p'' for t
 // The trim's steady hub loads take fewer: each pass cuts the error of p'' about 1000 times, and
 // the trimmed baseline with 2 instead of 3 moves by 1e-9 deg, its 4/rev loads by 2.5e-10.
 constexpr int kSteadyAccelerationPasses = 2;
-constexpr int kMaxWakeCouplings = 10;            // free wake: plain couplings at most
 constexpr double kWakeInflowTolerance = 2e-3;    // change of lambda_i between couplings / peak
 constexpr double kCouplingTrimTolerance = 1e-5;  // trims inside the wake coupling (/ weight)
 constexpr double kCouplingRelaxation = 0.4;      // free wake: the second attempt's relaxation
@@ -173,7 +172,8 @@ class Evaluator {
       const TrimVector trimmed = x;
       const Solve untrimmed_wake = current;
       const Eigen::MatrixXd start_jacobian = jacobian;
-      if (coupleWake(x, current, jacobian, out, 1.0, kMaxWakeCouplings) == CouplingEnd::Cycled) {
+      if (coupleWake(x, current, jacobian, out, 1.0, options_.plain_wake_couplings) ==
+          CouplingEnd::Cycled) {
         x = trimmed;
         current = untrimmed_wake;
         jacobian = start_jacobian;
@@ -301,7 +301,7 @@ class Evaluator {
     }
     out.converged = false;
     failure_ = "the free wake and the trim did not converge together in " +
-               std::to_string(kMaxWakeCouplings) + " plain and " +
+               std::to_string(options_.plain_wake_couplings) + " plain and " +
                std::to_string(kMaxRelaxedCouplings) + " relaxed couplings (inflow change " +
                std::to_string(out.wake.inflow_change) + ")";
     return CouplingEnd::Cycled;

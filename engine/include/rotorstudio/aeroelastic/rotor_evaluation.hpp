@@ -50,6 +50,10 @@ struct EvaluationOptions {
   // calling thread). Results do not depend on it. The study runner leaves it null and evaluates
   // candidates in parallel instead.
   numerics::ThreadPool* pool = nullptr;
+  // Free wake: the plain trim-wake couplings at most before the second attempt, with the
+  // circulation under-relaxed (rotor_evaluation.cpp, coupleWake). The first plain coupling cannot
+  // converge (the change is measured from the second), so below 2 the second attempt always runs.
+  int plain_wake_couplings = 10;
 };
 
 struct TrimSummary {
