@@ -158,7 +158,56 @@ class WithoutMemoryTangents final : public response::ModalSystem {
   aeroelastic::BladeResponseSystem& system_;
 };
 
+// The blade system, counting the memory-tangent builds the solver asks for.
+class CountingMemoryTangents final : public response::ModalSystem {
+ public:
+  explicit CountingMemoryTangents(aeroelastic::BladeResponseSystem& system) : system_(system) {}
+  Eigen::Index size() const override { return system_.size(); }
+  const Eigen::MatrixXd& mass() const override { return system_.mass(); }
+  const Eigen::MatrixXd& damping() const override { return system_.damping(); }
+  const Eigen::MatrixXd& stiffness() const override { return system_.stiffness(); }
+  response::ModalResidual residual(const response::ModalPoint& point,
+                                   bool tangents) const override {
+    return system_.residual(point, tangents);
+  }
+  void beginIteration(const std::vector<response::ModalPoint>& trajectory) override {
+    system_.beginIteration(trajectory);
+  }
+  void memoryTangents(const std::vector<response::ModalPoint>& trajectory,
+                      const response::MemoryTangentSink& add) const override {
+    ++builds;
+    system_.memoryTangents(trajectory, add);
+  }
+  mutable int builds = 0;
+
+ private:
+  aeroelastic::BladeResponseSystem& system_;
+};
+
 }  // namespace
+
+// FetOptions::first_jacobian_memory_tangents = false leaves the memory tangents out of the first
+// Jacobian of a solve from rest only: the solver asks for them once fewer, and the solution is
+// the same to the solver's tolerance.
+TEST(MemoryTangents, TheFirstJacobianFromRestCanLeaveThemOut) {
+  const UnsteadyBlade setup;
+  response::FetOptions options;
+  options.elements = 16;
+  options.jacobian_interval = 3;
+  auto with_system = setup.system();
+  CountingMemoryTangents with(with_system);
+  const auto all = response::FetSolver(options).solve(with, nullptr);
+  options.first_jacobian_memory_tangents = false;
+  auto later_system = setup.system();
+  CountingMemoryTangents later(later_system);
+  const auto skipped = response::FetSolver(options).solve(later, nullptr);
+  ASSERT_TRUE(all.report().converged) << all.report().summary();
+  ASSERT_TRUE(skipped.report().converged) << skipped.report().summary();
+  ASSERT_GE(with.builds, 2);
+  EXPECT_EQ(later.builds, with.builds - 1);
+  const double scale = all.nodalValues().cwiseAbs().maxCoeff();
+  EXPECT_LT((skipped.nodalValues() - all.nodalValues()).cwiseAbs().maxCoeff(), 1e-7 * scale);
+}
 
 // The FET solver puts the memory blocks where they belong in its Jacobian: full Newton with them
 // converges from rest in a few iterations, as with a consistent Jacobian, and in fewer than

@@ -390,6 +390,9 @@ class Evaluator {
     // memory one correction behind (the stop put it below (1 - theta) / theta times the
     // solve's tolerance); the baseline's loads move by about 1e-9 (docs/performance.md).
     o.march_returned_solution = false;
+    // From rest: the first Jacobian without the memory tangents (the cold baseline solve takes
+    // its 6 corrections either way; docs/performance.md).
+    o.first_jacobian_memory_tangents = warm;
     o.elements = rotor.analysis.time_elements;
     o.order = rotor.analysis.time_order;
     return o;

@@ -124,7 +124,8 @@ std::vector<ModalResidual> FetSolver::localResiduals(const ModalSystem& system,
 
 FetSolver::WeakForm FetSolver::assemble(const ModalSystem& system,
                                         const std::vector<ModalPoint>& points,
-                                        bool tangents) const {
+                                        Tangents wanted) const {
+  const bool tangents = wanted != Tangents::kNone;
   const Eigen::Index n = system.size();
   const Eigen::Index unknowns = n * mesh_.nodeCount();
   const Eigen::MatrixXd& mass = system.mass();
@@ -167,7 +168,7 @@ FetSolver::WeakForm FetSolver::assemble(const ModalSystem& system,
       }
     }
   }
-  if (tangents)
+  if (wanted == Tangents::kWithMemory)
     addMemoryTangents(system, points, w.jacobian);
   return w;
 }
@@ -260,7 +261,12 @@ PeriodicSolution FetSolver::solve(ModalSystem& system, const PeriodicResponse* i
     try {
       const std::vector<ModalPoint> points = trajectory(nodal);
       system.beginIteration(points);
-      w = assemble(system, points, rebuild);
+      const bool from_rest_build = k == 0 && !cached;
+      w = assemble(system, points,
+                   !rebuild ? Tangents::kNone
+                   : from_rest_build && !options_.first_jacobian_memory_tangents
+                       ? Tangents::kLocal
+                       : Tangents::kWithMemory);
     } catch (const InputError&) {
       throw;
     } catch (const std::runtime_error& error) {

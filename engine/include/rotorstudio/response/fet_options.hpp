@@ -39,6 +39,12 @@ struct FetOptions {
   // slow_convergence_ratio times the one before it. 1 (the default) rebuilds every iteration.
   int jacobian_interval = 1;
   double slow_convergence_ratio = 0.5;
+  // Whether the Jacobian built at the first iteration of a solve without a cached one includes
+  // the system's memory tangents (ModalSystem::memoryTangents). False leaves them out of that
+  // build only: from rest the iterate is far from the solution, the next build (at the latest
+  // after jacobian_interval iterations) has them, and they are the costliest part of a build.
+  // A solve that converges before that next build leaves a Jacobian without them in the cache.
+  bool first_jacobian_memory_tangents = true;
 
   // Tangent sampling: a rebuilt Jacobian asks residual() for tangents at every
   // tangent_stride-th quadrature point only (psi ascending, the first point included) and

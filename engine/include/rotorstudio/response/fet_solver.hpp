@@ -89,9 +89,12 @@ class FetSolver {
   // The system's non-local memory tangents (ModalSystem::memoryTangents) added to the Jacobian.
   void addMemoryTangents(const ModalSystem& system, const std::vector<ModalPoint>& points,
                          Eigen::MatrixXd& jacobian) const;
-  // R, R_lin and, if tangents, the Jacobian, from the local residuals.
+  // What a call of assemble() computes besides the residuals.
+  enum class Tangents { kNone, kLocal, kWithMemory };
+  // R, R_lin and the Jacobian as `tangents` says (kLocal: without the memory tangents), from the
+  // local residuals.
   WeakForm assemble(const ModalSystem& system, const std::vector<ModalPoint>& points,
-                    bool tangents) const;
+                    Tangents tangents) const;
 
   FetOptions options_;
   PeriodicSolution mesh_;         // the node numbering and azimuths (no values)
