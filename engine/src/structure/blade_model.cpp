@@ -20,14 +20,17 @@ using detail::Jet;
 constexpr int kNodeDofs = 6;      // u, v, v', w, w', phi at each element end
 constexpr int kInteriorDofs = 3;  // u(1/3), u(2/3), phi(1/2) inside each element
 
-// Six-point Gauss-Legendre on [0, 1]: exact for the polynomial mass and stiffness integrands
-// (degree <= 10) and ample for the pretwisted, linearly varying properties.
-constexpr std::array<double, 6> kGaussXi = {0.033765242898423975, 0.16939530676686776,
-                                            0.38069040695840156,  0.61930959304159844,
-                                            0.83060469323313224,  0.96623475710157603};
-constexpr std::array<double, 6> kGaussW = {0.085662246189585178, 0.18038078652406930,
-                                           0.23395696728634552,  0.23395696728634552,
-                                           0.18038078652406930,  0.085662246189585178};
+// Four-point Gauss-Legendre on [0, 1], exact to degree 7: for sections varying linearly along
+// an element, the mass (cubic u, v, w and quadratic phi: degree 6, 7 with m(x)), the elastic
+// stiffness (degree <= 5) and the centrifugal stiffening (tension cubic in x times w'^2: degree
+// 7), so the modes are exact. Only the quartic membrane terms of the moderate-deflection strain
+// (EA w'^4, degree 8-9) and the pretwist's trigonometry are not integrated exactly. The baseline's
+// 4/rev loads differ from the six-point rule's (engine 0.3.6 and before) by at most 1.2e-8,
+// its frequencies by less than 1e-4 /rev (docs/structure.md).
+constexpr std::array<double, 4> kGaussXi = {0.069431844202973712, 0.33000947820757187,
+                                            0.66999052179242813, 0.93056815579702629};
+constexpr std::array<double, 4> kGaussW = {0.17392742256872693, 0.32607257743127307,
+                                           0.32607257743127307, 0.17392742256872693};
 
 // Root DOFs in node order: u, v, v', w, w', phi.
 enum RootDof { kU = 0, kV = 1, kVSlope = 2, kW = 3, kWSlope = 4, kPhi = 5 };
