@@ -195,6 +195,34 @@ void expectAllBelow(const std::vector<double>& v, double limit, const char* what
     EXPECT_LT(v[k], limit) << what << ", seed " << k + 1;
 }
 
+// GaSettings::initial_genomes: placed first in generation 0, the rest of it the same random
+// individuals as without them; with elitism the run's best is never worse than theirs; a genome
+// outside the bounds, or as many as the population, is refused.
+TEST(GeneticAlgorithm, InitialGenomesStartThePopulation) {
+  GaSettings s;
+  s.population = 6;
+  s.generations = 2;
+  s.seed = 7;
+  const Bounds bounds = box(-3.0, 7.0);
+  const GaResult plain = GeneticAlgorithm(bounds, s).run(inOrder(sphere));
+  s.initial_genomes = {Genome{0.5, 0.5, 0.5, 0.5}};
+  const GaResult seeded = GeneticAlgorithm(bounds, s).run(inOrder(sphere));
+  const std::vector<Genome>& first = seeded.history.front().population;
+  EXPECT_NE(std::find(first.begin(), first.end(), s.initial_genomes.front()), first.end());
+  for (std::size_t j = 1; j < plain.history.front().population.size(); ++j) {
+    const Genome& random = plain.history.front().population[j];
+    EXPECT_NE(std::find(first.begin(), first.end(), random), first.end()) << j;
+  }
+  EXPECT_LE(seeded.best_fitness, sphere(s.initial_genomes.front()));
+
+  GaSettings outside = s;
+  outside.initial_genomes = {Genome{0.5, 0.5, 0.5, 8.0}};
+  EXPECT_THROW(GeneticAlgorithm(bounds, outside), std::invalid_argument);
+  GaSettings too_many = s;
+  too_many.initial_genomes.assign(6, Genome(4, 0.0));
+  EXPECT_THROW(GeneticAlgorithm(bounds, too_many), std::invalid_argument);
+}
+
 // ---- validation.md item 19: known optima, 24020 evaluations (400 generations) ----
 
 TEST(GeneticAlgorithm, SphereReachesItsOptimum) {

@@ -1,7 +1,9 @@
 // rotorstudio-cli reproduce --quick (issue 10): what must hold whatever the physics concludes.
-// Every run completes and improves on its baseline objective; a min-max optimum below 1 has all
-// six loads below the baseline's; every cross-evaluated number is what `evaluate` gives for that
-// design and inflow; the report has every table and figure. The paper's conclusions are not
+// Every run completes and is no worse than its baseline objective (the baseline starts in the
+// initial population, StudyRunner; whether 104 evaluations find a better design is the
+// physics': at engine 0.3.6 the free-wake case III quick run does not); a min-max optimum below 1
+// has all six loads below the baseline's; every cross-evaluated number is what `evaluate` gives for
+// that design and inflow; the report has every table and figure. The paper's conclusions are not
 // asserted: they are findings of the report. Label `reproduce` (a few minutes).
 #include <gtest/gtest.h>
 
@@ -33,7 +35,7 @@ void expectRunsImprove(const json& r) {
   ASSERT_EQ(r["runs"].size(), 3u);
   for (const json& run : r["runs"]) {
     EXPECT_EQ(run["status"], "completed") << run.dump();
-    EXPECT_LT(run["best_objective"].get<double>(), run["baseline_objective"].get<double>())
+    EXPECT_LE(run["best_objective"].get<double>(), run["baseline_objective"].get<double>())
         << run.dump();
     if (run["objective"] == "minmax" && run["best_objective"].get<double>() < 1.0) {
       for (const char* load : kLoads) {

@@ -97,6 +97,11 @@ void GaSettings::validate() const {
                std::to_string(elitism));
   }
   requireAtLeast("stall_generations", stall_generations, 0);
+  if (initial_genomes.size() >= static_cast<std::size_t>(population)) {
+    badSetting("initial_genomes",
+               "must be fewer than the population of " + std::to_string(population),
+               std::to_string(initial_genomes.size()));
+  }
 }
 
 int GaSettings::offspringPerPair() const {
@@ -122,9 +127,13 @@ const char* toString(GaStatus status) {
 }
 
 GeneticAlgorithm::GeneticAlgorithm(Bounds bounds, GaSettings settings)
-    : bounds_(std::move(bounds)), settings_(settings) {
+    : bounds_(std::move(bounds)), settings_(std::move(settings)) {
   bounds_.validate();
   settings_.validate();
+  for (const Genome& g : settings_.initial_genomes) {
+    if (!bounds_.contains(g))
+      throw std::invalid_argument("GA settings: initial_genomes: a genome outside the bounds");
+  }
 }
 
 GaResult GeneticAlgorithm::run(const BatchEvaluator& evaluate, const GenerationObserver& observe,
@@ -170,9 +179,10 @@ class Run {
     if (stop_.stop_requested())
       return false;
     std::vector<Genome> population(toIndex(settings_.population));
+    const std::vector<Genome>& given = settings_.initial_genomes;
     for (std::size_t j = 0; j < population.size(); ++j) {
       Rng rng = Rng::stream(settings_.seed, 0, j);
-      population[j] = randomGenome(bounds_, rng);
+      population[j] = j < given.size() ? given[j] : randomGenome(bounds_, rng);
     }
     auto fitness = evaluateBatch(population);
     if (stop_.stop_requested())

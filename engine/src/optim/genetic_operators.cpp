@@ -25,6 +25,16 @@ Genome perturbEveryGene(const Genome& x, const Bounds& bounds, double rate, Rng&
 }
 }  // namespace
 
+bool Bounds::contains(const Genome& g) const {
+  if (g.size() != size())
+    return false;
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    if (!(g[i] >= lower[i] && g[i] <= upper[i]))
+      return false;
+  }
+  return true;
+}
+
 void Bounds::validate() const {
   if (lower.empty())
     throw std::invalid_argument("GA bounds: there must be at least one variable");

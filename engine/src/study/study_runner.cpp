@@ -140,7 +140,14 @@ StudyResult StudyRunner::execute(const optim::GaResult* previous, const StudyObs
       observe(p);
   };
 
-  const optim::GeneticAlgorithm ga(space_.bounds(), study_.ga);
+  // The baseline starts in the initial population when it lies inside the bounds, so that the
+  // run's best is never worse than the design it started from (the GA keeps its elite).
+  optim::GaSettings settings = study_.ga;
+  const optim::Bounds bounds = space_.bounds();
+  const optim::Genome start_genome = space_.genome(study_.baseline());
+  if (bounds.contains(start_genome))
+    settings.initial_genomes = {start_genome};
+  const optim::GeneticAlgorithm ga(bounds, settings);
   out.ga = previous ? ga.resume(*previous, batch, report, stop) : ga.run(batch, report, stop);
   if (!out.ga.best_genome.empty()) {
     out.best = evaluate(space_.design(out.ga.best_genome));

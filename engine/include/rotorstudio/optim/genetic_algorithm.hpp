@@ -55,11 +55,17 @@ struct GaSettings {
   int elitism = 1;            // fittest individuals copied to the next generation
   int stall_generations = 0;  // 0: no stall termination
   std::uint64_t seed = 0;
+  // Individuals placed first in the initial population (a known design, such as a study's
+  // baseline); the others are random as without them. Each must lie inside the bounds, and
+  // there must be fewer than `population` (GeneticAlgorithm's constructor checks both). With
+  // elitism, the best of a run is then never worse than the best of them. Not part of a study
+  // file: the study runner sets it.
+  std::vector<Genome> initial_genomes;
 
   // Throws std::invalid_argument ("GA settings: FIELD: PROBLEM (got VALUE)") unless
   // population >= 2, generations >= 0, both rates finite and positive, at least one operator,
   // 1 <= tournament_size <= population (draws are with replacement), 0 <= elitism <=
-  // population - 1, stall_generations >= 0.
+  // population - 1, stall_generations >= 0, fewer initial_genomes than population.
   void validate() const;
   // Offspring made by one pair: 2 per enabled operator.
   int offspringPerPair() const;

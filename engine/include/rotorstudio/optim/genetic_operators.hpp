@@ -37,6 +37,8 @@ struct Bounds {
   // Throws std::invalid_argument unless lower and upper have the same, positive size and every
   // pair is finite with lower_i <= upper_i (lower_i == upper_i fixes variable i).
   void validate() const;
+  // Whether g has this size and lower_i <= g_i <= upper_i for every i.
+  bool contains(const Genome& g) const;
 };
 
 // Fitness order of the optimizer: lower is better, NaN is treated as +infinity.
