@@ -138,30 +138,12 @@ TEST(PeriodicMemory, DoesNotDependOnWhereTheRevolutionStarts) {
 
 namespace {
 
-// The blade system with its memory tangents withheld from the solver (ModalSystem's default).
-class WithoutMemoryTangents final : public response::ModalSystem {
+// The blade system as the solver sees it, with its memory tangents withheld (ModalSystem's
+// default: none) or passed on and counted.
+class Forwarding final : public response::ModalSystem {
  public:
-  explicit WithoutMemoryTangents(aeroelastic::BladeResponseSystem& system) : system_(system) {}
-  Eigen::Index size() const override { return system_.size(); }
-  const Eigen::MatrixXd& mass() const override { return system_.mass(); }
-  const Eigen::MatrixXd& damping() const override { return system_.damping(); }
-  const Eigen::MatrixXd& stiffness() const override { return system_.stiffness(); }
-  response::ModalResidual residual(const response::ModalPoint& point,
-                                   bool tangents) const override {
-    return system_.residual(point, tangents);
-  }
-  void beginIteration(const std::vector<response::ModalPoint>& trajectory) override {
-    system_.beginIteration(trajectory);
-  }
-
- private:
-  aeroelastic::BladeResponseSystem& system_;
-};
-
-// The blade system, counting the memory-tangent builds the solver asks for.
-class CountingMemoryTangents final : public response::ModalSystem {
- public:
-  explicit CountingMemoryTangents(aeroelastic::BladeResponseSystem& system) : system_(system) {}
+  Forwarding(aeroelastic::BladeResponseSystem& system, bool memory_tangents)
+      : system_(system), memory_tangents_(memory_tangents) {}
   Eigen::Index size() const override { return system_.size(); }
   const Eigen::MatrixXd& mass() const override { return system_.mass(); }
   const Eigen::MatrixXd& damping() const override { return system_.damping(); }
@@ -176,12 +158,14 @@ class CountingMemoryTangents final : public response::ModalSystem {
   void memoryTangents(const std::vector<response::ModalPoint>& trajectory,
                       const response::MemoryTangentSink& add) const override {
     ++builds;
-    system_.memoryTangents(trajectory, add);
+    if (memory_tangents_)
+      system_.memoryTangents(trajectory, add);
   }
-  mutable int builds = 0;
+  mutable int builds = 0;  // memory-tangent builds asked for
 
  private:
   aeroelastic::BladeResponseSystem& system_;
+  bool memory_tangents_;
 };
 
 }  // namespace
@@ -195,11 +179,11 @@ TEST(MemoryTangents, TheFirstJacobianFromRestCanLeaveThemOut) {
   options.elements = 16;
   options.jacobian_interval = 3;
   auto with_system = setup.system();
-  CountingMemoryTangents with(with_system);
+  Forwarding with(with_system, true);
   const auto all = response::FetSolver(options).solve(with, nullptr);
   options.first_jacobian_memory_tangents = false;
   auto later_system = setup.system();
-  CountingMemoryTangents later(later_system);
+  Forwarding later(later_system, true);
   const auto skipped = response::FetSolver(options).solve(later, nullptr);
   ASSERT_TRUE(all.report().converged) << all.report().summary();
   ASSERT_TRUE(skipped.report().converged) << skipped.report().summary();
@@ -207,6 +191,32 @@ TEST(MemoryTangents, TheFirstJacobianFromRestCanLeaveThemOut) {
   EXPECT_EQ(later.builds, with.builds - 1);
   const double scale = all.nodalValues().cwiseAbs().maxCoeff();
   EXPECT_LT((skipped.nodalValues() - all.nodalValues()).cwiseAbs().maxCoeff(), 1e-7 * scale);
+}
+
+// A solve from rest that converges before its Jacobian is rebuilt leaves one without the memory
+// tangents in the cache; the next solve does not reuse it but builds its own, with them.
+TEST(MemoryTangents, ACachedJacobianWithoutThemIsNotReused) {
+  const UnsteadyBlade setup;
+  response::FetOptions cold;
+  cold.elements = 16;
+  cold.jacobian_interval = 50;  // no rebuild before convergence
+  cold.first_jacobian_memory_tangents = false;
+  response::FetJacobianCache cache;
+  auto first_system = setup.system();
+  Forwarding first(first_system, true);
+  const auto rest = response::FetSolver(cold).solve(first, nullptr, &cache);
+  ASSERT_TRUE(rest.report().converged) << rest.report().summary();
+  ASSERT_EQ(first.builds, 0);
+  ASSERT_TRUE(cache.valid);
+  EXPECT_FALSE(cache.memory_tangents);
+  response::FetOptions warm = cold;
+  warm.first_jacobian_memory_tangents = true;
+  auto second_system = setup.system();
+  Forwarding second(second_system, true);
+  const auto again = response::FetSolver(warm).solve(second, &rest, &cache);
+  ASSERT_TRUE(again.report().converged) << again.report().summary();
+  EXPECT_EQ(second.builds, 1);
+  EXPECT_TRUE(cache.memory_tangents);
 }
 
 // The FET solver puts the memory blocks where they belong in its Jacobian: full Newton with them
@@ -220,7 +230,7 @@ TEST(MemoryTangents, FetNewtonWithThemConvergesFast) {
   auto with = setup.system();
   const auto consistent = solver.solve(with, nullptr);
   auto plain = setup.system();
-  WithoutMemoryTangents without(plain);
+  Forwarding without(plain, false);
   const auto lagged = solver.solve(without, nullptr);
   ASSERT_TRUE(consistent.report().converged) << consistent.report().summary();
   EXPECT_LE(consistent.report().iterations, 6) << consistent.report().summary();

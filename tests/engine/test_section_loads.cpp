@@ -259,7 +259,7 @@ TEST(SectionLoads, MemoryOnlyAdvanceMatchesTheLoadsUpdate) {
   aero::IndicialState deferred = with_loads;  // the separation point lagged by the caller
   int resets = 0;
   const auto target = [&](const aero::IndicialState& s) {
-    return aero::separationPoint(s.input.alphaThreeQuarter() - s.x - s.y, model.airfoil());
+    return aero::separationPoint(s.effectiveAngle(), model.airfoil());
   };
   int reversed = 0;
   for (int n = 1; n <= 360; ++n) {
@@ -288,7 +288,13 @@ TEST(SectionLoads, MemoryOnlyAdvanceMatchesTheLoadsUpdate) {
     resets += step.reset;
     if (!linear.reset)
       deferred.f = model.lagSeparation(deferred.f, from, target(deferred), linear.ds).f;
+    ASSERT_EQ(linear.decay, step.decay) << n;
+    ASSERT_EQ(linear.gain, step.gain) << n;
     ASSERT_EQ(deferred.x, with_loads.x) << n;
+    ASSERT_EQ(deferred.y, with_loads.y) << n;
+    ASSERT_EQ(deferred.cn_alpha, with_loads.cn_alpha) << n;
+    ASSERT_EQ(deferred.cn_q, with_loads.cn_q) << n;
+    ASSERT_EQ(deferred.input.alpha, with_loads.input.alpha) << n;
     ASSERT_EQ(deferred.f, with_loads.f) << n;
   }
   EXPECT_GT(reversed, 20);

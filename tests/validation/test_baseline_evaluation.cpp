@@ -223,7 +223,7 @@ TEST(BaselineEvaluation, StationRefinementChangesVibratoryLoadsBelowOnePercent) 
 }
 
 // With the root segment ending at 0.4 (engine 0.3.5), 8 -> 9 root stations moved the unsteady 4/rev
-// Fz by 5.5 % and Mx by 4.9 %, the quasi-steady Mz by 1.8 %: the station at x = mu.
+// Fz by 5 % (0.00575 -> 0.00604) and Mx by 4 % (0.0270 -> 0.0259): the station at x = mu.
 TEST(BaselineEvaluation, AnOddRootStationCountChangesVibratoryLoadsBelowOnePercent) {
   expectRefinementBelowOnePercent(model::Aerodynamics::QuasiSteady, oddRootStations);
   expectRefinementBelowOnePercent(model::Aerodynamics::Unsteady, oddRootStations);

@@ -58,7 +58,7 @@ IndicialState IndicialModel::steadyState(const IndicialInput& input) const {
 UnsteadyCoefficients IndicialModel::coefficients(const IndicialState& state) const {
   const MachTerms t = machTerms(state.input.mach);
   UnsteadyCoefficients c;
-  c.alpha_effective = state.input.alphaThreeQuarter() - state.x - state.y;
+  c.alpha_effective = state.effectiveAngle();
   c.separation_point = state.f;
   c.cn_circulatory = t.cn_alpha * c.alpha_effective * kirchhoffFactor(state.f);
   c.cn_noncirculatory = state.cn_alpha + state.cn_q;
@@ -98,9 +98,7 @@ UnsteadyCoefficients IndicialModel::advance(IndicialState& state, const Indicial
 
 MemoryStep IndicialModel::advanceState(IndicialState& state, const IndicialInput& next,
                                        double ds) const {
-  const auto target = [&] {
-    return separationPoint(state.input.alphaThreeQuarter() - state.x - state.y, airfoil_);
-  };
+  const auto target = [&] { return separationPoint(state.effectiveAngle(), airfoil_); };
   const double target_from = target();
   const MemoryStep m = advanceLinear(state, next, ds);
   state.f = lagSeparation(state.f, target_from, target(), ds).f;
@@ -135,7 +133,7 @@ IndicialDerivative IndicialModel::derivative(const IndicialState& state,
                                              const IndicialInputRate& rate) const {
   const MachTerms t = machTerms(state.input.mach);
   const double alpha34_rate = rate.alpha + rate.pitch_rate;
-  const double alpha_e = state.input.alphaThreeQuarter() - state.x - state.y;
+  const double alpha_e = state.effectiveAngle();
   IndicialDerivative d;
   d.x = options_.a1 * alpha34_rate - t.decay1 * state.x;
   d.y = options_.a2 * alpha34_rate - t.decay2 * state.y;

@@ -88,7 +88,7 @@ void BladeResponseSystem::beginIteration(const std::vector<response::ModalPoint>
   memory_psi_.resize(n);
   memory_.assign(n, std::vector<aero::IndicialState>(stations));
   memory_steps_.assign(n, std::vector<MarchStep>(stations));
-  std::vector<SeparationSample> samples(n * kMemorySubsteps * stations);
+  separation_samples_.resize(n * kMemorySubsteps * stations);  // every entry is written below
   // Once around the revolution from a step change at the first point (its start is forgotten by
   // closeRevolution), ending with the step from the last point back to the first.
   std::vector<aero::IndicialState> state(stations);
@@ -105,11 +105,11 @@ void BladeResponseSystem::beginIteration(const std::vector<response::ModalPoint>
     const double previous =
         k == 0 ? trajectory[n - 1].psi - 2.0 * std::numbers::pi : trajectory[k - 1].psi;
     marchMemory(&motion[(step - 1) * stations], &motion[k * stations], previous, psi - previous,
-                state, memory_steps_[k], &samples[k * kMemorySubsteps * stations]);
+                state, memory_steps_[k], &separation_samples_[k * kMemorySubsteps * stations]);
     memory_psi_[k] = psi;
     memory_[k] = state;
   }
-  closeRevolution(start, samples);
+  closeRevolution(start);
 }
 
 void BladeResponseSystem::marchMemory(const StationMotion* from, const StationMotion* to,
@@ -121,8 +121,8 @@ void BladeResponseSystem::marchMemory(const StationMotion* from, const StationMo
   // whole step is x = D x_0 + G du with D = prod d_i and G <- d_i G + g_i / S; for u_i = b(t_i) du,
   // x = D x_0 + B du with B <- d_i B + g_i (b(t_i) - b(t_(i-1))).
   for (MarchStep& step : steps) {
+    step.step = aero::MemoryStep{};
     step.step.decay.fill(1.0);
-    step.step.gain.fill(0.0);
     step.bump.fill(0.0);
   }
   const double count = static_cast<double>(kMemorySubsteps);
@@ -143,16 +143,29 @@ void BladeResponseSystem::marchMemory(const StationMotion* from, const StationMo
         steps[j].bump[v] = sub.decay[v] * steps[j].bump[v] + sub.gain[v] * (b(t) - b(t_before));
         total.decay[v] *= sub.decay[v];
       }
+      total.ds += sub.ds;
+      total.reset = total.reset || sub.reset;
       const aero::IndicialState& x = state[j];
       samples[static_cast<std::size_t>(i - 1) * steps.size() + j] = {
-          x.input.alphaThreeQuarter() - x.x - x.y, sub.decay[V::kX], sub.decay[V::kY], sub.ds,
-          sub.reset};
+          x.effectiveAngle(), sub.decay[V::kX], sub.decay[V::kY], sub.ds, sub.reset};
     }
   }
 }
 
-void BladeResponseSystem::closeRevolution(const std::vector<aero::IndicialState>& start,
-                                          const std::vector<SeparationSample>& samples) {
+namespace {
+
+// x_0 - x_start for the periodic state x_0 = (x_end - P x_start) / (1 - P) of a linear recursion
+// whose decays multiply to P around the revolution; zero (the march left as it is) when the
+// revolution forgets almost nothing (1 - P at rounding level: a section that barely moves).
+double periodicShift(double end, double start, double around) {
+  constexpr double kForgetsNothing = 1e-12;
+  return 1.0 - around > kForgetsNothing ? (end - start) / (1.0 - around) : 0.0;
+}
+
+}  // namespace
+
+void BladeResponseSystem::closeRevolution(const std::vector<aero::IndicialState>& start) {
+  const std::vector<SeparationSample>& samples = separation_samples_;
   const std::size_t n = memory_.size(), stations = start.size();
   const aero::IndicialModel& model = *airloads_.indicial();
   using V = aero::MemoryStep::Variable;
@@ -169,10 +182,8 @@ void BladeResponseSystem::closeRevolution(const std::vector<aero::IndicialState>
         around[v] *= memory_steps_[k][j].step.decay[v];
     }
     aero::IndicialState begin = start[j];
-    for (std::size_t v = 0; v < 4; ++v) {
-      if (around[v] < 1.0)
-        shift[v] = (value(memory_[0][j], v) - value(begin, v)) / (1.0 - around[v]);
-    }
+    for (std::size_t v = 0; v < 4; ++v)
+      shift[v] = periodicShift(value(memory_[0][j], v), value(begin, v), around[v]);
     std::array<double, 4> product{1.0, 1.0, 1.0, 1.0};
     for (std::size_t step = 1; step <= n; ++step) {
       const std::size_t k = step % n;
@@ -187,7 +198,7 @@ void BladeResponseSystem::closeRevolution(const std::vector<aero::IndicialState>
       return aero::separationPoint(alpha_e - decay_x * shift[V::kX] - decay_y * shift[V::kY],
                                    model.airfoil());
     };
-    double from = target(begin.input.alphaThreeQuarter() - begin.x - begin.y);
+    double from = target(begin.effectiveAngle());
     double f = begin.f, lag = 1.0;
     for (std::size_t step = 1; step <= n; ++step) {
       const std::size_t k = step % n;
@@ -209,7 +220,7 @@ void BladeResponseSystem::closeRevolution(const std::vector<aero::IndicialState>
       memory_[k][j].f = f;
       lag_product[k] = lag;
     }
-    const double shift_f = lag < 1.0 ? (f - begin.f) / (1.0 - lag) : 0.0;
+    const double shift_f = periodicShift(f, begin.f, lag);
     for (std::size_t k = 0; k < n; ++k)
       memory_[k][j].f += lag_product[k] * shift_f;
   }

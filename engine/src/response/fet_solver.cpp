@@ -241,7 +241,8 @@ PeriodicSolution FetSolver::solve(ModalSystem& system, const PeriodicResponse* i
 
   SolverReport report;
   const Eigen::Index unknowns = n * mesh_.nodeCount();
-  const bool cached = cache != nullptr && cache->valid && cache->lu.rows() == unknowns;
+  const bool cached =
+      cache != nullptr && cache->valid && cache->memory_tangents && cache->lu.rows() == unknowns;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;
   // The contraction rate with the current Jacobian: measured from the second correction on;
   // for the first, the rate the cached Jacobian last had (FetJacobianCache::rate).
@@ -253,20 +254,20 @@ PeriodicSolution FetSolver::solve(ModalSystem& system, const PeriodicResponse* i
   int last_build = 0;
   double previous_change = 0.0, earlier_change = 0.0, previous_correction = 0.0;
   for (int k = 0;; ++k) {
+    const bool first_build = k == 0 && !cached;
     const bool rebuild =
-        (k == 0 && !cached) || k - last_build >= options_.jacobian_interval ||
+        first_build || k - last_build >= options_.jacobian_interval ||
         (k >= 2 && previous_change > options_.slow_convergence_ratio * earlier_change);
+    const Tangents tangents = !rebuild ? Tangents::kNone
+                              : first_build && !options_.first_jacobian_memory_tangents
+                                  ? Tangents::kLocal
+                                  : Tangents::kWithMemory;
     const std::string at_iteration = " at iteration " + std::to_string(k);
     WeakForm w;
     try {
       const std::vector<ModalPoint> points = trajectory(nodal);
       system.beginIteration(points);
-      const bool from_rest_build = k == 0 && !cached;
-      w = assemble(system, points,
-                   !rebuild ? Tangents::kNone
-                   : from_rest_build && !options_.first_jacobian_memory_tangents
-                       ? Tangents::kLocal
-                       : Tangents::kWithMemory);
+      w = assemble(system, points, tangents);
     } catch (const InputError&) {
       throw;
     } catch (const std::runtime_error& error) {
@@ -286,6 +287,7 @@ PeriodicSolution FetSolver::solve(ModalSystem& system, const PeriodicResponse* i
       if (cache != nullptr) {
         cache->lu = lu;
         cache->valid = true;
+        cache->memory_tangents = tangents == Tangents::kWithMemory;
         cache->rate = 1.0;
       }
     }

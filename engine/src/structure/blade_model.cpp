@@ -20,13 +20,15 @@ using detail::Jet;
 constexpr int kNodeDofs = 6;      // u, v, v', w, w', phi at each element end
 constexpr int kInteriorDofs = 3;  // u(1/3), u(2/3), phi(1/2) inside each element
 
-// Four-point Gauss-Legendre on [0, 1], exact to degree 7: for sections varying linearly along
-// an element, the mass (cubic u, v, w and quadratic phi: degree 6, 7 with m(x)), the elastic
-// stiffness (degree <= 5) and the centrifugal stiffening (tension cubic in x times w'^2: degree
-// 7), so the modes are exact. Only the quartic membrane terms of the moderate-deflection strain
-// (EA w'^4, degree 8-9) and the pretwist's trigonometry are not integrated exactly. The baseline's
-// 4/rev loads differ from the six-point rule's (engine 0.3.6 and before) by at most 1.2e-8,
-// its frequencies by less than 1e-4 /rev (docs/structure.md).
+// Four-point Gauss-Legendre on [0, 1], exact to degree 7. Within an element where the section
+// properties are linear (they are piecewise linear between the rotor file's stations), that
+// covers the polynomial parts of the mass (cubic u, v, w and quadratic phi: degree 6, 7 with
+// m(x)), of the elastic stiffness (degree <= 5) and of the centrifugal stiffening (tension cubic
+// in x times w'^2: degree 7). Not integrated exactly: the trigonometry of the section angle
+// (pretwist + pitch) that resolves EIy and EIz, products of properties (mass times offsets or
+// k_m^2) and the quartic membrane terms of the moderate-deflection strain (EA w'^4, degree 8-9).
+// The baseline's 4/rev loads differ from the six-point rule's (engine 0.3.5 and before) by at
+// most 1.2e-8, its frequencies by less than 1e-4 /rev (docs/structure.md).
 constexpr std::array<double, 4> kGaussXi = {0.069431844202973712, 0.33000947820757187,
                                             0.66999052179242813, 0.93056815579702629};
 constexpr std::array<double, 4> kGaussW = {0.17392742256872693, 0.32607257743127307,
@@ -93,7 +95,7 @@ struct GaussPoint {
 };
 
 struct BladeQuadrature {
-  std::vector<GaussPoint> points;  // element-major: element e holds points [6 e, 6 e + 6)
+  std::vector<GaussPoint> points;  // element-major: element e holds points [4 e, 4 e + 4)
 };
 
 }  // namespace detail

@@ -30,6 +30,9 @@ struct IndicialState {
   double cn_q = 0.0;      // non-circulatory normal force from pitch acceleration
   double f = 1.0;         // lagged trailing-edge separation point f'' in [0.04, 1]
   IndicialInput input;
+
+  // The effective angle of the circulatory response, alpha_e = alpha_3/4 - X - Y, rad.
+  double effectiveAngle() const { return input.alphaThreeQuarter() - x - y; }
 };
 
 // d/ds of the dynamic variables of IndicialState, same units per semi-chord.

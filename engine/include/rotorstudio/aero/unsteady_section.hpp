@@ -22,8 +22,8 @@ double semiChordsTravelled(double speed, double dpsi, double chord);
 // the new azimuth, `angles` = flowAngles(flow)), with pitch_rate = d theta / d psi there, and
 // returns the step's gains (IndicialModel::memoryStep). In reverse flow, where the state is reset,
 // all its decays and gains are zero and `reset` is set (the memory forgets the past there). With
-// SeparationLag::kDeferred the separation point is left to the caller (IndicialModel::advanceLinear;
-// a reset still sets it to its steady value).
+// SeparationLag::kDeferred the separation point is left to the caller
+// (IndicialModel::advanceLinear; a reset still sets it to its steady value).
 enum class SeparationLag { kAdvance, kDeferred };
 MemoryStep advanceSectionMemory(const IndicialModel& model, const SectionScaling& scaling,
                                 const SectionFlow& flow, const FlowAngles& angles,

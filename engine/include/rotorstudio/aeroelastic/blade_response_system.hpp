@@ -95,12 +95,14 @@ class BladeResponseSystem final : public response::ModalSystem {
   // Sub-steps of the memory march between two trajectory points: the section flow (free stream,
   // pitch, inflow) is evaluated exactly at each sub-step's azimuth and the station motion
   // interpolated linearly. One step per point left the periodic solution dependent on the time
-  // mesh (16 -> 24 time elements moved the 4/rev Mz by 1.9 %; with 4 sub-steps 0.1 %, and 8
-  // sub-steps agree with 4 to 0.3 %; docs/aerodynamics.md).
+  // mesh (engine 0.3.0: 16 -> 24 time elements moved the 4/rev Mz by 1.9 %, with 4 sub-steps by
+  // 0.1 %; 8 sub-steps agreed with 4 to 0.3 %; docs/aerodynamics.md). At engine 0.3.6, 4
+  // sub-steps differ from 8 by 0.33 % in the 4/rev Fz, 2 by 0.66 %.
   static constexpr int kMemorySubsteps = 4;
 
   // The linear part of one step of the march between trajectory points: `step` as in
-  // aero::MemoryStep for an input that changes evenly over the sub-steps, and `bump`, the change
+  // aero::MemoryStep for an input that changes evenly over the sub-steps (its ds the sub-steps'
+  // sum, reset if any sub-step reset), and `bump`, the change
   // of each memory variable for an input b(t) du with b = t (1 - t), zero at both ends (what a
   // sensitivity of the input to the state that varies over the step adds; memoryTangents).
   struct MarchStep {
@@ -130,9 +132,8 @@ class BladeResponseSystem final : public response::ModalSystem {
   // (1 - P), P the product of the decays around the revolution, and at point k the marched value
   // plus P_k (x_0 - x_start), P_k the product up to k. The separation point then lags its target
   // f(alpha_e) of the periodic X and Y over the sub-steps (samples, [(k S + i) stations + j] for
-  // sub-step i of the step into point k), closed the same way.
-  void closeRevolution(const std::vector<aero::IndicialState>& start,
-                       const std::vector<SeparationSample>& samples);
+  // sub-step i of the step into point k, separation_samples_), closed the same way.
+  void closeRevolution(const std::vector<aero::IndicialState>& start);
   structure::BladeKinematics kinematics(double psi) const;
   // Every station's motion at the modal state (p, p'): station j's s and sd are rows
   // 6 j .. 6 j + 5 (ModalBlade's stacking).
@@ -183,6 +184,7 @@ class BladeResponseSystem final : public response::ModalSystem {
   std::vector<double> memory_psi_;                        // trajectory azimuths, ascending
   std::vector<std::vector<aero::IndicialState>> memory_;  // [azimuth][station]
   std::vector<std::vector<MarchStep>> memory_steps_;      // the step into each azimuth
+  std::vector<SeparationSample> separation_samples_;      // the last march's, reused
 };
 
 }  // namespace rotorstudio::aeroelastic

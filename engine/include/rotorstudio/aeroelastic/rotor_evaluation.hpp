@@ -44,7 +44,9 @@ struct EvaluationWarmStart {
 struct EvaluationOptions {
   int max_trim_iterations = 40;
   double trim_tolerance = 1e-8;  // max |trim residual| / weight
-  response::FetOptions fet;      // elements and order default to the rotor's analysis settings
+  // Elements and order come from the rotor's analysis settings; the evaluation also sets the
+  // modified-Newton and stopping options of its solves (rotor_evaluation.cpp, fetOptions).
+  response::FetOptions fet;
   std::shared_ptr<const EvaluationWarmStart> warm_start;  // optional
   // Threads for the free wake's Biot-Savart sums (not owned, must outlive the call; null: the
   // calling thread). Results do not depend on it. The study runner leaves it null and evaluates

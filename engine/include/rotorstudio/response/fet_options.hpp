@@ -43,7 +43,8 @@ struct FetOptions {
   // the system's memory tangents (ModalSystem::memoryTangents). False leaves them out of that
   // build only: from rest the iterate is far from the solution, the next build (at the latest
   // after jacobian_interval iterations) has them, and they are the costliest part of a build.
-  // A solve that converges before that next build leaves a Jacobian without them in the cache.
+  // A solve that converges before that next build leaves a Jacobian without them in the cache,
+  // which the next solve then does not reuse (FetJacobianCache::memory_tangents).
   bool first_jacobian_memory_tangents = true;
 
   // Tangent sampling: a rebuilt Jacobian asks residual() for tangents at every

@@ -55,6 +55,9 @@ namespace rotorstudio::response {
 struct FetJacobianCache {
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;
   bool valid = false;
+  // Whether lu includes the system's memory tangents; a solve does not reuse one that does not
+  // (FetOptions::first_jacobian_memory_tangents) and builds its own at its first iteration.
+  bool memory_tangents = true;
   // The contraction rate of the Newton iteration last measured with lu (1: none yet), a guide to
   // the first correction's error in the next solve (FetOptions::estimated_stop).
   double rate = 1.0;
