@@ -246,6 +246,17 @@ TEST(SectionLoads, UnsteadySectionThroughReverseFlowIsFinite) {
   expectFinite(aero::unsteadySectionLoads(model, scaling, still, 0.3, dpsi, state));
 }
 
+// Bit-identical memories (every dynamic variable and the input they hold at) and steps.
+bool sameMemory(const aero::IndicialState& a, const aero::IndicialState& b) {
+  return a.x == b.x && a.y == b.y && a.cn_alpha == b.cn_alpha && a.cn_q == b.cn_q && a.f == b.f &&
+         a.input.alpha == b.input.alpha && a.input.pitch_rate == b.input.pitch_rate &&
+         a.input.mach == b.input.mach;
+}
+
+bool sameStep(const aero::MemoryStep& a, const aero::MemoryStep& b) {
+  return a.decay == b.decay && a.gain == b.gain && a.reset == b.reset;
+}
+
 // The memory-only update (what the periodic response's march uses) leaves the same state and
 // reports the same step gains as the update that also computes the loads, in forward and reverse
 // flow alike; so does the update that leaves the separation point to the caller, with it lagged by
@@ -272,30 +283,17 @@ TEST(SectionLoads, MemoryOnlyAdvanceMatchesTheLoadsUpdate) {
             .reversed;
     const aero::MemoryStep same = aero::advanceSectionMemory(
         model, scaling, flow, aero::flowAngles(flow), pitch_rate, dpsi, memory_only);
-    ASSERT_EQ(memory_only.x, with_loads.x) << n;
-    ASSERT_EQ(memory_only.y, with_loads.y) << n;
-    ASSERT_EQ(memory_only.cn_alpha, with_loads.cn_alpha) << n;
-    ASSERT_EQ(memory_only.cn_q, with_loads.cn_q) << n;
-    ASSERT_EQ(memory_only.f, with_loads.f) << n;
-    ASSERT_EQ(same.decay, step.decay) << n;
-    ASSERT_EQ(same.gain, step.gain) << n;
+    ASSERT_TRUE(sameMemory(memory_only, with_loads)) << n;
+    ASSERT_TRUE(sameStep(same, step)) << n;
     const double from = target(deferred);
     const aero::MemoryStep linear =
         aero::advanceSectionMemory(model, scaling, flow, aero::flowAngles(flow), pitch_rate, dpsi,
                                    deferred, aero::SeparationLag::kDeferred);
-    ASSERT_EQ(linear.reset, step.reset) << n;
-    ASSERT_EQ(same.reset, step.reset) << n;
     resets += step.reset;
     if (!linear.reset)
       deferred.f = model.lagSeparation(deferred.f, from, target(deferred), linear.ds).f;
-    ASSERT_EQ(linear.decay, step.decay) << n;
-    ASSERT_EQ(linear.gain, step.gain) << n;
-    ASSERT_EQ(deferred.x, with_loads.x) << n;
-    ASSERT_EQ(deferred.y, with_loads.y) << n;
-    ASSERT_EQ(deferred.cn_alpha, with_loads.cn_alpha) << n;
-    ASSERT_EQ(deferred.cn_q, with_loads.cn_q) << n;
-    ASSERT_EQ(deferred.input.alpha, with_loads.input.alpha) << n;
-    ASSERT_EQ(deferred.f, with_loads.f) << n;
+    ASSERT_TRUE(sameStep(linear, step)) << n;
+    ASSERT_TRUE(sameMemory(deferred, with_loads)) << n;
   }
   EXPECT_GT(reversed, 20);
   EXPECT_GE(resets, reversed);   // every reversed step resets the memory
