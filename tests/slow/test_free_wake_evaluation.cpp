@@ -14,6 +14,17 @@
 
 using namespace rotorstudio;
 
+namespace {
+
+// The preset rotor at design x, with the free-wake inflow.
+model::RotorSpec freeWakeRotor(const model::DesignVector& x) {
+  auto rotor = model::applyDesign(test::baselineRotor(), x, "test");
+  rotor.analysis.inflow = model::InflowKind::FreeWake;
+  return rotor;
+}
+
+}  // namespace
+
 TEST(FreeWakeEvaluation, BaselineTrimsWithTheWakeCoupled) {
   auto rotor = test::baselineRotor();
   const aeroelastic::Evaluation linear = aeroelastic::evaluateRotor(rotor);
@@ -58,10 +69,8 @@ TEST(FreeWakeEvaluation, CaseTwoOptimumConvergesWithTheWake) {
   // The design the case-II run (min-max, linear inflow) found; the paper's Fig. 3 evaluates such
   // a design with the free wake. With the blades in the shaft plane and the own tip vortex kept
   // from age 0, the coupling oscillated here by 9-64 % between couplings (docs/free_wake.md).
-  auto rotor = model::applyDesign(test::baselineRotor(),
-                                  model::DesignVector{0.00825, 0.0305, 0.004305, 1.012}, "test");
-  rotor.analysis.inflow = model::InflowKind::FreeWake;
-  const aeroelastic::Evaluation e = aeroelastic::evaluateRotor(rotor);
+  const aeroelastic::Evaluation e =
+      aeroelastic::evaluateRotor(freeWakeRotor({0.00825, 0.0305, 0.004305, 1.012}));
   ASSERT_TRUE(e.converged) << e.failure;
   EXPECT_LT(e.wake.inflow_change, 2e-3);
   EXPECT_LE(e.wake.couplings, 8);
@@ -75,9 +84,7 @@ TEST(FreeWakeEvaluation, CaseTwoOptimumConvergesWithTheWake) {
 // states, docs/free_wake.md); with the root segment of stations ending at mu (engine 0.3.6) all 16
 // corners converge in 5-9 plain couplings, so the plain attempt is cut to 3 here.
 TEST(FreeWakeEvaluation, TheRelaxedCouplingConvergesWhereThePlainOneStops) {
-  auto rotor = model::applyDesign(test::baselineRotor(),
-                                  model::DesignVector{0.00756, 0.03484, 0.007995, 1.2}, "test");
-  rotor.analysis.inflow = model::InflowKind::FreeWake;
+  const auto rotor = freeWakeRotor({0.00756, 0.03484, 0.007995, 1.2});
   const aeroelastic::Evaluation plain = aeroelastic::evaluateRotor(rotor);
   ASSERT_TRUE(plain.converged) << plain.failure;
   ASSERT_GT(plain.wake.couplings, 3);
@@ -113,11 +120,8 @@ TEST(FreeWakeEvaluation, TwoThreadsGiveTheSameEvaluation) {
 TEST(FreeWakeEvaluation, ADivergingResponseIsAFailedEvaluationNotAnException) {
   // A light blade (mass 0.84) that a quick case-III run met: the periodic response diverges to a
   // non-finite state, which used to escape as an exception and end the whole GA run.
-  auto rotor = model::applyDesign(test::baselineRotor(),
-                                  model::DesignVector{0.011008056437617026, 0.03387540914675054,
-                                                      0.005954767708760834, 0.8440694623454227},
-                                  "test");
-  rotor.analysis.inflow = model::InflowKind::FreeWake;
+  const auto rotor = freeWakeRotor(
+      {0.011008056437617026, 0.03387540914675054, 0.005954767708760834, 0.8440694623454227});
   aeroelastic::Evaluation e;
   ASSERT_NO_THROW(e = aeroelastic::evaluateRotor(rotor));
   // Today it fails ("periodic response: non-finite residual ..."); a better solver may trim it.
