@@ -132,3 +132,57 @@ TEST(BladeAirloads, DynamicCoefficientsHandOverToStaticOnesAtLargeAngles) {
     EXPECT_NEAR(loads.coefficients.cd, w * dynamic.cd + (1 - w) * static_.cd, 1e-12) << alpha_deg;
   }
 }
+
+// With a memory the airloads stay continuous where u_t changes sign (the march resets the memory
+// there, unsteady_section.hpp) and where the flow reverses, at 90 deg (docs/aerodynamics.md,
+// "Continuous at u_t = 0"). Pitched nose up by 10 deg, a root station on the retreating blade
+// (psi = 270 deg) meets the wind leading edge first down to u_t = -u_p tan(10 deg); the advance
+// ratio moves u_t = x cos(beta_p) - mu through both points. Up to engine 0.3.6 the loads jumped at
+// u_t = 0 from the static Kirchhoff lift to the quasi-steady one, 2.8 times larger at the
+// station's -78 deg, which made the unsteady 4/rev loads depend on the time mesh; and at 90 deg a
+// pitch rate left a jump in the drag (the indicial polar at alpha_3/4, the quasi-steady at alpha).
+TEST(BladeAirloads, UnsteadyLoadsAreContinuousWhereUtChangesSignAndWhereTheFlowReverses) {
+  auto rotor = test::baselineRotor();
+  rotor.analysis.tip_loss = false;
+  const aeroelastic::BladeAirloads airloads(rotor);
+  ASSERT_TRUE(airloads.unsteady());
+  inflow::UniformInflow inflow;
+  inflow::InflowState state;
+  state.ct = 0.005;
+  inflow.update(state);
+  const std::size_t j = 3;  // in the root segment
+  const double x = airloads.stations()[j];
+  const aeroelastic::StationMotion still{Eigen::Matrix<double, 6, 1>::Zero(),
+                                         Eigen::Matrix<double, 6, 1>::Zero()};
+  aeroelastic::OperatingPoint op;
+  op.theta0 = 10.0 * kDeg - rotor.twistAt(x);
+  op.theta1c = 0.05;  // a pitch rate at 270 deg, 0.05 per rad: the static state's alpha_3/4 > alpha
+  const aeroelastic::Azimuth at(1.5 * std::numbers::pi, op);
+  const aeroelastic::StationInflow air = airloads.stationInflow(at, inflow);
+  const aero::IndicialModel model(rotor.airfoil, aero::IndicialOptions::beddoes());
+  // Any memory will do: its share of the loads is zero at these angles (beyond 50 deg).
+  aero::IndicialState memory = model.steadyState({});
+  memory.x = -0.1;
+  memory.cn_alpha = 0.3;
+  const auto loads = [&](double mu) {
+    return airloads.sectionLoads(j, still, at, mu, air, &memory);
+  };
+  const auto jump = [&](double mu_before, double mu_after) {
+    const auto a = loads(mu_before), b = loads(mu_after);
+    const Eigen::Vector3d before(a.lift, a.drag, a.moment), after(b.lift, b.drag, b.moment);
+    return (after - before).cwiseAbs().maxCoeff() / before.cwiseAbs().maxCoeff();
+  };
+  const double sign_change = x * std::cos(rotor.precone);  // the mu of u_t = 0
+  const double eps = 1e-10;
+  ASSERT_FALSE(loads(sign_change + eps).reversed);
+  EXPECT_LT(jump(sign_change - eps, sign_change + eps), 1e-6);
+  // The reversal, by bisection on mu beyond u_t = 0.
+  double forward = sign_change, reversed = sign_change + 0.05;
+  ASSERT_TRUE(loads(reversed).reversed);
+  while (reversed - forward > eps) {
+    const double mid = 0.5 * (forward + reversed);
+    (loads(mid).reversed ? reversed : forward) = mid;
+  }
+  EXPECT_GT(forward - sign_change, 1e-3);  // a forward-flow stretch with u_t < 0
+  EXPECT_LT(jump(forward, reversed), 1e-6);
+}

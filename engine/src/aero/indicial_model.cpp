@@ -63,13 +63,18 @@ UnsteadyCoefficients IndicialModel::coefficients(const IndicialState& state) con
   c.cn_circulatory = t.cn_alpha * c.alpha_effective * kirchhoffFactor(state.f);
   c.cn_noncirculatory = state.cn_alpha + state.cn_q;
   c.section.cl = c.cn_circulatory + c.cn_noncirculatory;
-  c.section.cd = airfoil_.cd0 + airfoil_.cd2 * c.alpha_effective * c.alpha_effective;
   c.section.cm = airfoil_.cm0 - 0.25 * state.cn_alpha;
   // Toward 90 deg the attached-flow loads fade out as in the quasi-steady model, so that forward
-  // and reverse flow meet continuously (quasi_steady.hpp).
+  // and reverse flow meet continuously (quasi_steady.hpp): the lift and the moment to zero, the
+  // drag polar from the effective angle to the quasi-steady model's geometric one (at 90 deg a
+  // pitch rate or a lag of the effective angle would otherwise leave a jump in the drag).
   const double fade = attachedFlowFade(state.input.alpha);
+  const double alpha = state.input.alpha;
   c.section.cl *= fade;
   c.section.cm *= fade;
+  const double alpha_squared =
+      alpha * alpha + fade * (c.alpha_effective * c.alpha_effective - alpha * alpha);
+  c.section.cd = airfoil_.cd0 + airfoil_.cd2 * alpha_squared;
   return c;
 }
 

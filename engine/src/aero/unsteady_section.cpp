@@ -14,7 +14,8 @@ double semiChordsTravelled(double speed, double dpsi, double chord) {
 
 namespace {
 
-bool isReversed(const SectionFlow& flow, const FlowAngles& angles) {
+// Reverse flow or u_t <= 0 (the header).
+bool bypassesMemory(const SectionFlow& flow, const FlowAngles& angles) {
   return angles.reversed || flow.u_t <= 0.0;
 }
 
@@ -27,7 +28,7 @@ MemoryStep advanceSectionMemory(const IndicialModel& model, const SectionScaling
   IndicialInput input;
   input.mach = localMach(scaling.tip_mach, angles.speed);
   input.pitch_rate = angles.speed > 0.0 ? pitch_rate * scaling.chord / (2.0 * angles.speed) : 0.0;
-  if (isReversed(flow, angles)) {
+  if (bypassesMemory(flow, angles)) {
     constexpr double kHalfPi = 0.5 * std::numbers::pi;
     input.alpha = std::clamp(angles.alpha, -kHalfPi, kHalfPi);
     state = model.steadyState(input);
@@ -48,9 +49,11 @@ SectionLoads unsteadySectionLoads(const IndicialModel& model, const SectionScali
   const MemoryStep m = advanceSectionMemory(model, scaling, flow, angles, pitch_rate, dpsi, state);
   if (step)
     *step = m;
+  // Where u_t <= 0 but the wind meets the leading edge first, the reset state is the steady one
+  // of the input: its coefficients meet the reverse-flow ones continuously at 90 deg.
   const SectionCoefficients c =
-      isReversed(flow, angles) ? quasiSteadyCoefficients(angles, state.input.mach, model.airfoil())
-                               : model.coefficients(state).section;
+      angles.reversed ? quasiSteadyCoefficients(angles, state.input.mach, model.airfoil())
+                      : model.coefficients(state).section;
   return resolveSectionLoads(flow, angles, c, scaling);
 }
 

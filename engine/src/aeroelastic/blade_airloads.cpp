@@ -76,10 +76,10 @@ double BladeAirloads::indicialWeight(const aero::FlowAngles& angles) const {
                           rotor_.analysis.indicial_fade_end);
 }
 
-std::optional<aero::IndicialInput> BladeAirloads::inputOf(const aero::SectionFlow& flow,
-                                                          const aero::FlowAngles& angles,
+std::optional<aero::IndicialInput> BladeAirloads::inputOf(const aero::FlowAngles& angles,
                                                           double pitch_rate) const {
-  if (!indicial_ || angles.reversed || flow.u_t <= 0.0)
+  // Not in reverse flow (quasi-steady loads there, unsteady_section.hpp), nor without any flow.
+  if (!indicial_ || angles.reversed || !(angles.speed > 0.0))
     return std::nullopt;
   aero::IndicialInput input;
   input.alpha = angles.alpha;
@@ -93,7 +93,9 @@ std::optional<aero::IndicialInput> BladeAirloads::indicialInput(std::size_t j,
                                                                 const Azimuth& at, double mu,
                                                                 const StationInflow& inflow) const {
   const aero::SectionFlow flow = sectionFlow(j, m, at, mu, inflow);
-  return inputOf(flow, aero::flowAngles(flow), at.pitch_rate + m.sd(5));
+  if (flow.u_t <= 0.0)
+    return std::nullopt;  // the memory is reset there (unsteady_section.hpp), its share zero
+  return inputOf(aero::flowAngles(flow), at.pitch_rate + m.sd(5));
 }
 
 aero::SectionLoads BladeAirloads::sectionLoads(std::size_t j, const StationMotion& m,
@@ -105,20 +107,25 @@ aero::SectionLoads BladeAirloads::sectionLoads(std::size_t j, const StationMotio
   const double mach = scaling_.tip_mach * angles.speed;
   aero::SectionCoefficients c = aero::quasiSteadyCoefficients(angles, mach, rotor_.airfoil);
   if (memory) {
-    if (const auto input = inputOf(flow, angles, at.pitch_rate + m.sd(5))) {
+    if (const auto input = inputOf(angles, at.pitch_rate + m.sd(5))) {
       aero::IndicialState state = *memory;
       state.input = *input;
       // The hand-over from the dynamic coefficients to the model's static ones (its steady state
-      // at this input: the Kirchhoff curve) at large angles (analysis_settings.hpp).
-      const double w = indicialWeight(angles);
-      const aero::SectionCoefficients dynamic = indicial_->coefficients(state).section;
+      // at this input: the Kirchhoff curve) at large angles (analysis_settings.hpp). Where
+      // u_t <= 0 the march resets the memory (unsteady_section.hpp) and the static coefficients
+      // apply alone: they, not the quasi-steady ones, meet the reverse-flow loads continuously
+      // at 90 deg, where both fade out (docs/aerodynamics.md, "Continuous at u_t = 0").
+      const double w = flow.u_t > 0.0 ? indicialWeight(angles) : 0.0;
       if (w == 1.0) {
-        c = dynamic;  // most sections: no hand-over, so no static coefficients to compute
+        c = indicial_->coefficients(state).section;  // most sections: no static ones to compute
       } else {
         c = indicial_->coefficients(indicial_->steadyState(*input)).section;
-        c.cl += w * (dynamic.cl - c.cl);
-        c.cd += w * (dynamic.cd - c.cd);
-        c.cm += w * (dynamic.cm - c.cm);
+        if (w > 0.0) {
+          const aero::SectionCoefficients dynamic = indicial_->coefficients(state).section;
+          c.cl += w * (dynamic.cl - c.cl);
+          c.cd += w * (dynamic.cd - c.cd);
+          c.cm += w * (dynamic.cm - c.cm);
+        }
       }
     }
   }

@@ -6,9 +6,12 @@
 // and a pitch rate d theta / d psi becomes d theta / ds = (d theta / d psi) (c/R) / (2 U).
 //
 // Reverse flow (FlowAngles::reversed, or u_t <= 0): the indicial model describes flow from the
-// leading edge, so it is bypassed; the loads are the quasi-steady reverse-flow loads
-// (quasi_steady.hpp) and the state is held at the steady state of the input with alpha clamped
-// to [-pi/2, pi/2], so leaving the reverse-flow region starts from rest without an impulse.
+// leading edge, so its memory is bypassed: the state is held at the steady state of the input with
+// alpha clamped to [-pi/2, pi/2], so leaving the region starts from rest without an impulse. The
+// loads are the quasi-steady reverse-flow loads (quasi_steady.hpp) where the wind meets the
+// trailing edge first (|alpha| > 90 deg), and the model's static ones (the steady state's) where
+// u_t <= 0 but, pitched nose up, the section still meets it leading edge first: both fade out at
+// 90 deg, so the loads are continuous there and at u_t = 0 (docs/aerodynamics.md).
 #include "rotorstudio/aero/indicial_model.hpp"
 #include "rotorstudio/aero/section_flow.hpp"
 #include "rotorstudio/aero/section_loads.hpp"

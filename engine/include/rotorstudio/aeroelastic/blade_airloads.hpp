@@ -112,8 +112,7 @@ class BladeAirloads {
   // analysis.indicial_fade_start, 0 beyond indicial_fade_end).
   double indicialWeight(const aero::FlowAngles& angles) const;
   // The indicial input of a flow with pitch rate d theta / d psi (nullopt as indicialInput).
-  std::optional<aero::IndicialInput> inputOf(const aero::SectionFlow& flow,
-                                             const aero::FlowAngles& angles,
+  std::optional<aero::IndicialInput> inputOf(const aero::FlowAngles& angles,
                                              double pitch_rate) const;
 
   model::RotorSpec rotor_;
