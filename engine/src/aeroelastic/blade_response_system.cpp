@@ -79,11 +79,13 @@ void BladeResponseSystem::beginIteration(const std::vector<response::ModalPoint>
   if (!airloads_.unsteady() || trajectory.empty())
     return;
   const std::size_t n = trajectory.size(), stations = modal_->stationCount();
-  std::vector<StationMotion> motion(n * stations);
+  std::vector<StationPoint> motion(n * stations);
+  Eigen::VectorXd sdd;
   for (std::size_t k = 0; k < n; ++k) {
     const StationMotions at = stationMotions(trajectory[k].p, trajectory[k].pd);
+    sdd.noalias() = modal_->station_map * trajectory[k].pdd;
     for (std::size_t j = 0; j < stations; ++j)
-      motion[k * stations + j] = at.at(j);
+      motion[k * stations + j] = {at.at(j), sdd.segment<6>(6 * static_cast<Eigen::Index>(j))};
   }
   memory_psi_.resize(n);
   memory_.assign(n, std::vector<aero::IndicialState>(stations));
@@ -96,7 +98,7 @@ void BladeResponseSystem::beginIteration(const std::vector<response::ModalPoint>
     const Azimuth at(trajectory[0].psi, op_);
     const StationInflow air = airloads_.stationInflow(at, inflow_, InflowUse::Memory);
     for (std::size_t j = 0; j < stations; ++j)
-      airloads_.advanceMemory(j, motion[j], at, mu_, air, 0.0, state[j]);
+      airloads_.advanceMemory(j, motion[j].motion, at, mu_, air, 0.0, state[j]);
   }
   const std::vector<aero::IndicialState> start = state;
   for (std::size_t step = 1; step <= n; ++step) {
@@ -112,43 +114,70 @@ void BladeResponseSystem::beginIteration(const std::vector<response::ModalPoint>
   closeRevolution(start);
 }
 
-void BladeResponseSystem::marchMemory(const StationMotion* from, const StationMotion* to,
+namespace {
+
+// The cubic Hermite basis on [0, 1]: p(t) = h00 p(0) + h10 d p'(0) + h01 p(1) + h11 d p'(1) over
+// a step of length d.
+struct HermiteBasis {
+  double h00, h10, h01, h11;
+  explicit HermiteBasis(double t)
+      : h00((2.0 * t - 3.0) * t * t + 1.0),
+        h10(((t - 2.0) * t + 1.0) * t),
+        h01((3.0 - 2.0 * t) * t * t),
+        h11((t - 1.0) * t * t) {}
+};
+
+}  // namespace
+
+void BladeResponseSystem::marchMemory(const StationPoint* from, const StationPoint* to,
                                       double psi_from, double dpsi,
                                       std::vector<aero::IndicialState>& state,
                                       std::vector<MarchStep>& steps,
                                       SeparationSample* samples) const {
-  // Over S equal sub-steps, x_i = d_i x_(i-1) + g_i (u_i - u_(i-1)): for inputs u_i = t_i du the
-  // whole step is x = D x_0 + G du with D = prod d_i and G <- d_i G + g_i / S; for u_i = b(t_i) du,
-  // x = D x_0 + B du with B <- d_i B + g_i (b(t_i) - b(t_(i-1))).
-  for (MarchStep& step : steps) {
-    step.step = aero::MemoryStep{};
-    step.step.decay.fill(1.0);
-    step.bump.fill(0.0);
-  }
+  // Over S equal sub-steps, x_i = d_i x_(i-1) + g_i (u_i - u_(i-1)): for inputs u_i = b(t_i) du
+  // (b a Shape) the whole step is x = D x_0 + G du with D = prod d_i and
+  // G <- d_i G + g_i (b(t_i) - b(t_(i-1))).
+  const auto shapes = [dpsi](double t) {
+    const HermiteBasis h(t);
+    std::array<double, kShapeCount> b{};
+    b[kRise] = h.h01;
+    b[kRiseBump] = h.h01 * (1.0 - t);
+    b[kFallBump] = h.h00 * t;
+    b[kSlopeIn] = dpsi * h.h11;
+    b[kSlopeOut] = dpsi * h.h10;
+    b[kSlopeInBump] = dpsi * h.h11 * (1.0 - t);
+    b[kSlopeOutBump] = dpsi * h.h10 * t;
+    return b;
+  };
+  std::fill(steps.begin(), steps.end(), MarchStep{});
   const double count = static_cast<double>(kMemorySubsteps);
-  const auto b = [](double t) { return t * (1.0 - t); };
   using V = aero::MemoryStep::Variable;
+  std::array<double, kShapeCount> before = shapes(0.0);
   for (int i = 1; i <= kMemorySubsteps; ++i) {
-    const double t = i / count, t_before = (i - 1) / count;
+    const double t = i / count;
+    const HermiteBasis h(t);
+    const std::array<double, kShapeCount> now = shapes(t);
     const Azimuth at(psi_from + t * dpsi, op_);
     const StationInflow air = airloads_.stationInflow(at, inflow_, InflowUse::Memory);
     for (std::size_t j = 0; j < steps.size(); ++j) {
-      const StationMotion m{from[j].s + t * (to[j].s - from[j].s),
-                            from[j].sd + t * (to[j].sd - from[j].sd)};
+      const StationMotion& a = from[j].motion;
+      const StationMotion& b = to[j].motion;
+      const StationMotion m{
+          h.h00 * a.s + h.h10 * dpsi * a.sd + h.h01 * b.s + h.h11 * dpsi * b.sd,
+          h.h00 * a.sd + h.h10 * dpsi * from[j].sdd + h.h01 * b.sd + h.h11 * dpsi * to[j].sdd};
       const aero::MemoryStep sub =
           airloads_.advanceMemory(j, m, at, mu_, air, dpsi / count, state[j]);
-      aero::MemoryStep& total = steps[j].step;
+      MarchStep& total = steps[j];
       for (std::size_t v = 0; v < 4; ++v) {
-        total.gain[v] = sub.decay[v] * total.gain[v] + sub.gain[v] / count;
-        steps[j].bump[v] = sub.decay[v] * steps[j].bump[v] + sub.gain[v] * (b(t) - b(t_before));
+        for (std::size_t s = 0; s < kShapeCount; ++s)
+          total.gain[s][v] = sub.decay[v] * total.gain[s][v] + sub.gain[v] * (now[s] - before[s]);
         total.decay[v] *= sub.decay[v];
       }
-      total.ds += sub.ds;
-      total.reset = total.reset || sub.reset;
       const aero::IndicialState& x = state[j];
       samples[static_cast<std::size_t>(i - 1) * steps.size() + j] = {
           x.effectiveAngle(), sub.decay[V::kX], sub.decay[V::kY], sub.ds, sub.reset};
     }
+    before = now;
   }
 }
 
@@ -179,7 +208,7 @@ void BladeResponseSystem::closeRevolution(const std::vector<aero::IndicialState>
     std::array<double, 4> around{1.0, 1.0, 1.0, 1.0}, shift{};
     for (std::size_t k = 0; k < n; ++k) {
       for (std::size_t v = 0; v < 4; ++v)
-        around[v] *= memory_steps_[k][j].step.decay[v];
+        around[v] *= memory_steps_[k][j].decay[v];
     }
     aero::IndicialState begin = start[j];
     for (std::size_t v = 0; v < 4; ++v)
@@ -188,7 +217,7 @@ void BladeResponseSystem::closeRevolution(const std::vector<aero::IndicialState>
     for (std::size_t step = 1; step <= n; ++step) {
       const std::size_t k = step % n;
       for (std::size_t v = 0; v < 4; ++v) {
-        product[v] *= memory_steps_[k][j].step.decay[v];
+        product[v] *= memory_steps_[k][j].decay[v];
         value(memory_[k][j], v) += product[v] * shift[v];
       }
     }
@@ -296,15 +325,22 @@ void BladeResponseSystem::memoryTangents(const std::vector<response::ModalPoint>
     l.residual_dx = l.residual_dm(Eigen::all, Eigen::seq(0, rows - 1, 3));
   }
   // From every source point k, follow each station's memory response forward around the
-  // revolution. A change of the state at k changes the march's inputs by J(psi) times a hat
-  // function (0 at k - 1, 1 at k, 0 at k + 1), J the input sensitivity, taken linear in psi over
-  // each step: J(t) = J_k + t-weighted differences to the neighbours. So three chains per station
-  // (MarchStep): the hat, H(k) = gain(k), H(k+1) = decay(k+1) H(k) - gain(k+1), then H *= decay,
-  // acting with J_k; the bump of the step into k, bump(k), then decaying, acting with
-  // J_(k-1) - J_k; and the bump of the step out of k, bump(k+1) at k + 1, then decaying, acting
-  // with J_(k+1) - J_k. The block of target i is then R_i (W_hat J_k + W_into (J_(k-1) - J_k)
-  // + W_out (J_(k+1) - J_k)), R_i the target's residual sensitivity and the W diagonal, with
-  // the chains' weights of every station.
+  // revolution. A change of the state at k changes the march's inputs over the steps into and
+  // out of k by J(t) times the Hermite shapes (MarchStep's Shape): dm h01 then h00 = 1 - h01 for
+  // the point's own motion change dm (displacement by dp, velocity by dp'), and also dpsi h11
+  // then dpsi h10 for the displacement's change by the velocity's, Phi dp'. J, the inputs'
+  // sensitivity to the motion, is taken linear in psi over each step: J(t) = J_k + (1 - t)
+  // (J_(k-1) - J_k) into k, J_k + t (J_(k+1) - J_k) out of it. So six chains per station and
+  // memory variable, each the change of the memory per unit of its input shape:
+  // - the hat, H(k) = G_rise(k), H(k+1) = decay(k+1) H(k) - G_rise(k+1) (h00 = 1 - h01), then
+  //   H *= decay; acting with J_k;
+  // - into, G_risebump(k) then decaying, acting with J_(k-1) - J_k; out, G_fallbump(k+1) at k + 1
+  //   then decaying, acting with J_(k+1) - J_k;
+  // - the same three for the slope shapes (G_slopein(k), then + G_slopeout(k + 1); the bumps),
+  //   acting with the displacement part of J (its p columns) on dp'.
+  // The acceleration's share of the velocity's interpolation (dpsi h11 s'') is left out: the
+  // sink takes p and p' only. The block of target i is then R_i times these, R_i the target's
+  // residual sensitivity to the memory.
   using V = aero::MemoryStep::Variable;
   constexpr double kCutoff = 1e-3;
   // The non-circulatory chains (cn_alpha, cn_q) decay within a few points (by about 0.13 per
@@ -312,9 +348,9 @@ void BladeResponseSystem::memoryTangents(const std::vector<response::ModalPoint>
   // source's are below this fraction of their values after its own step (from there on they
   // only decay), its chains go on with the X (= Y) rows alone: a third of the work.
   constexpr double kNegligible = 1e-12;
-  struct Chains {
-    std::array<double, 4> hat{}, into{}, out{};
-  };
+  constexpr std::size_t kChains = 6;
+  enum Chain : std::size_t { kHat, kInto, kOut, kSlope, kSlopeInto, kSlopeOutOf };
+  using Chains = std::array<std::array<double, 4>, kChains>;
   // J_neighbour - J_k for the stations with memory at both points, else zero.
   const auto difference = [&](const Local& neighbour, const Local& own, Eigen::MatrixXd& out) {
     out.setZero(rows, 2 * n);
@@ -328,52 +364,56 @@ void BladeResponseSystem::memoryTangents(const std::vector<response::ModalPoint>
   };
   const auto xRows = Eigen::seq(0, rows - 1, 3);
   const auto s_count = static_cast<Eigen::Index>(stations);
-  Eigen::MatrixXd into_inputs, out_inputs, combined, block(n, 2 * n);
-  Eigen::MatrixXd inputs_x, into_x, out_x;  // their X (= Y) rows
-  Eigen::VectorXd hat, into, out;
+  // Per chain its input sensitivity: J_k, J_(k-1) - J_k, J_(k+1) - J_k (all rows, or the X rows).
+  std::array<Eigen::MatrixXd, 3> sensitivity, sensitivity_x;
+  Eigen::MatrixXd combined, block(n, 2 * n);
+  std::array<Eigen::VectorXd, kChains> weight;
   std::vector<Chains> chains(stations);
   std::vector<std::array<double, 4>> scale(stations);
   std::vector<double> largest_cn(stations);
   for (std::size_t k = 0; k < count; ++k) {
     const Local& source = local[k];
-    difference(local[(k + count - 1) % count], source, into_inputs);
-    difference(local[(k + 1) % count], source, out_inputs);
-    inputs_x = source.inputs(xRows, Eigen::all);
-    into_x = into_inputs(xRows, Eigen::all);
-    out_x = out_inputs(xRows, Eigen::all);
+    sensitivity[0] = source.inputs;
+    difference(local[(k + count - 1) % count], source, sensitivity[1]);
+    difference(local[(k + 1) % count], source, sensitivity[2]);
+    for (std::size_t c = 0; c < 3; ++c)
+      sensitivity_x[c] = sensitivity[c](xRows, Eigen::all);
     bool x_only = false;
     bool any = false;
     for (std::size_t j = 0; j < stations; ++j) {
       chains[j] = Chains{};
       if (!source.memory[j])
         continue;  // no chain starts here: its weights stay zero
-      chains[j].hat = memory_steps_[k][j].step.gain;
-      chains[j].into = memory_steps_[k][j].bump;
+      const MarchStep& into = memory_steps_[k][j];
+      chains[j][kHat] = into.gain[kRise];
+      chains[j][kInto] = into.gain[kRiseBump];
+      chains[j][kSlope] = into.gain[kSlopeIn];
+      chains[j][kSlopeInto] = into.gain[kSlopeInBump];
       for (std::size_t v = 0; v < 4; ++v)
-        scale[j][v] = std::abs(chains[j].hat[v]);
+        scale[j][v] = std::abs(chains[j][kHat][v]);
       any = true;
     }
     for (std::size_t step = 0; any && step < count; ++step) {
       const std::size_t i = (k + step) % count;
       // The rows of the memory inputs, [X + Y, cn_alpha, cn_q] per station, or X + Y alone.
       const Eigen::Index vars = x_only ? 1 : 3;
-      const auto put = [&](Eigen::VectorXd& w, Eigen::Index j, const std::array<double, 4>& c) {
-        w(vars * j) = c[V::kX] + c[V::kY];
-        if (!x_only)
-          w.segment<2>(3 * j + 1) << c[V::kCnAlpha], c[V::kCnQ];
-      };
-      hat.resize(vars * s_count);
-      into.resize(vars * s_count);
-      out.resize(vars * s_count);
-      for (std::size_t j = 0; j < stations; ++j) {
-        const auto row = static_cast<Eigen::Index>(j);
-        put(hat, row, chains[j].hat);
-        put(into, row, chains[j].into);
-        put(out, row, chains[j].out);
+      for (std::size_t c = 0; c < kChains; ++c) {
+        weight[c].resize(vars * s_count);
+        for (std::size_t j = 0; j < stations; ++j) {
+          const std::array<double, 4>& w = chains[j][c];
+          const auto row = static_cast<Eigen::Index>(j);
+          weight[c](vars * row) = w[V::kX] + w[V::kY];
+          if (!x_only)
+            weight[c].segment<2>(3 * row + 1) << w[V::kCnAlpha], w[V::kCnQ];
+        }
       }
-      combined.noalias() = hat.asDiagonal() * (x_only ? inputs_x : source.inputs);
-      combined.noalias() += into.asDiagonal() * (x_only ? into_x : into_inputs);
-      combined.noalias() += out.asDiagonal() * (x_only ? out_x : out_inputs);
+      const std::array<Eigen::MatrixXd, 3>& inputs = x_only ? sensitivity_x : sensitivity;
+      combined.noalias() = weight[kHat].asDiagonal() * inputs[0];
+      combined.noalias() += weight[kInto].asDiagonal() * inputs[1];
+      combined.noalias() += weight[kOut].asDiagonal() * inputs[2];
+      combined.rightCols(n).noalias() += weight[kSlope].asDiagonal() * inputs[0].leftCols(n);
+      combined.rightCols(n).noalias() += weight[kSlopeInto].asDiagonal() * inputs[1].leftCols(n);
+      combined.rightCols(n).noalias() += weight[kSlopeOutOf].asDiagonal() * inputs[2].leftCols(n);
       block.noalias() = (x_only ? local[i].residual_dx : local[i].residual_dm) * combined;
       add(i, k, block.leftCols(n), block.rightCols(n));
       // The chains at the next point, and whether any is still significant.
@@ -385,11 +425,16 @@ void BladeResponseSystem::memoryTangents(const std::vector<response::ModalPoint>
         const MarchStep& s = memory_steps_[next][j];
         Chains& c = chains[j];
         for (std::size_t v = 0; v < 4; ++v) {
-          const double d = s.step.decay[v];
-          c.hat[v] = d * c.hat[v] - (step == 0 ? s.step.gain[v] : 0.0);
-          c.into[v] = d * c.into[v];
-          c.out[v] = d * c.out[v] + (step == 0 ? s.bump[v] : 0.0);
-          any = any || std::abs(c.hat[v]) > kCutoff * scale[j][v];
+          const double d = s.decay[v];
+          for (std::array<double, 4>& chain : c)
+            chain[v] *= d;
+          if (step == 0) {  // the step out of the source
+            c[kHat][v] -= s.gain[kRise][v];
+            c[kOut][v] += s.gain[kFallBump][v];
+            c[kSlope][v] += s.gain[kSlopeOut][v];
+            c[kSlopeOutOf][v] += s.gain[kSlopeOutBump][v];
+          }
+          any = any || std::abs(c[kHat][v]) > kCutoff * scale[j][v];
         }
       }
       // From the source's own step on the chains only decay (each step multiplies them by its
@@ -397,10 +442,9 @@ void BladeResponseSystem::memoryTangents(const std::vector<response::ModalPoint>
       if (!x_only) {
         x_only = step > 0;
         for (std::size_t j = 0; j < stations; ++j) {
-          const Chains& c = chains[j];
           double now = 0.0;
-          for (const std::size_t v : {std::size_t{V::kCnAlpha}, std::size_t{V::kCnQ}})
-            now = std::max({now, std::abs(c.hat[v]), std::abs(c.into[v]), std::abs(c.out[v])});
+          for (const std::array<double, 4>& chain : chains[j])
+            now = std::max({now, std::abs(chain[V::kCnAlpha]), std::abs(chain[V::kCnQ])});
           if (step == 0)
             largest_cn[j] = now;
           x_only = x_only && now <= kNegligible * largest_cn[j];

@@ -20,7 +20,8 @@
 // inertia of the correction and the Coriolis force on it are neglected (their ratio to the
 // centrifugal force is about 1 %). Unsteady aerodynamics: beginIteration() marches every station's
 // indicial state around the revolution along the solver's trajectory, in kMemorySubsteps
-// sub-steps between its points, once, and closes it into the periodic memory of that trajectory
+// sub-steps between its points with the station motion interpolated by cubic Hermite polynomials,
+// once, and closes it into the periodic memory of that trajectory
 // (closeRevolution: the memory variables are linear recursions, so the periodic state follows
 // from one revolution exactly) and keeps it at each trajectory azimuth; residual() then uses the
 // memory interpolated at its azimuth with the current angle of attack. At convergence the memory is
@@ -93,21 +94,46 @@ class BladeResponseSystem final : public response::ModalSystem {
 
  private:
   // Sub-steps of the memory march between two trajectory points: the section flow (free stream,
-  // pitch, inflow) is evaluated exactly at each sub-step's azimuth and the station motion
-  // interpolated linearly. One step per point left the periodic solution dependent on the time
-  // mesh (engine 0.3.0: 16 -> 24 time elements moved the 4/rev Mz by 1.9 %, with 4 sub-steps by
-  // 0.1 %; 8 sub-steps agreed with 4 to 0.3 %; docs/aerodynamics.md). At engine 0.3.6, 4
-  // sub-steps differ from 8 by 0.33 % in the 4/rev Fz, 2 by 0.66 %.
+  // pitch, inflow) is evaluated exactly at each sub-step's azimuth, the station motion by cubic
+  // Hermite interpolation (StationPoint). One step per point left the periodic solution dependent
+  // on the time mesh (engine 0.3.0: 16 -> 24 time elements moved the 4/rev Mz by 1.9 %, with 4
+  // sub-steps by 0.1 %; docs/aerodynamics.md). At engine 0.3.7 with 8 time elements, 4 sub-steps
+  // differ from 8 by 0.4 % in the 4/rev Fz (docs/evaluation.md).
   static constexpr int kMemorySubsteps = 4;
 
-  // The linear part of one step of the march between trajectory points: `step` as in
-  // aero::MemoryStep for an input that changes evenly over the sub-steps (its ds the sub-steps'
-  // sum, reset if any sub-step reset), and `bump`, the change
-  // of each memory variable for an input b(t) du with b = t (1 - t), zero at both ends (what a
-  // sensitivity of the input to the state that varies over the step adds; memoryTangents).
+  // A station's motion at a trajectory point and its acceleration s'' (the velocity's rate): the
+  // ends of one step of the march. Between them s is the cubic Hermite polynomial of s and s',
+  // s' that of s' and s''. Linear interpolation, up to engine 0.3.6, left an h^2 error that
+  // kept the paper's 8 time elements 3 % off the converged unsteady 4/rev loads.
+  struct StationPoint {
+    StationMotion motion;
+    Eigen::Matrix<double, 6, 1> sdd;
+  };
+
+  // The shapes over one step (t from 0 at its start to 1 at its end) of the march's inputs' change
+  // for a change of the state at one trajectory point (memoryTangents). The interpolated motion
+  // moves by h01(t) times the point's own change over the step into the point (the point its
+  // end), by h00(t) = 1 - h01(t) over the step out of it, and the displacement also by
+  // dpsi h11(t), resp. dpsi h10(t), times the change of the velocity (the Hermite basis). The
+  // inputs' sensitivity to the motion, linear in t over a step, adds each shape times (1 - t)
+  // (into the point: toward the previous point's sensitivity) or t (out of it).
+  enum Shape {
+    kRise,          // h01
+    kRiseBump,      // h01 (1 - t)
+    kFallBump,      // h00 t
+    kSlopeIn,       // dpsi h11
+    kSlopeOut,      // dpsi h10
+    kSlopeInBump,   // dpsi h11 (1 - t)
+    kSlopeOutBump,  // dpsi h10 t
+    kShapeCount
+  };
+
+  // The linear part of one step of the march between trajectory points, per memory variable
+  // (aero::MemoryStep::Variable): its decay over the step and, for each Shape, the change at the
+  // step's end for an input that changes as shape(t) du over it (its gain).
   struct MarchStep {
-    aero::MemoryStep step;
-    std::array<double, 4> bump{};
+    std::array<double, 4> decay{1.0, 1.0, 1.0, 1.0};
+    std::array<std::array<double, 4>, kShapeCount> gain{};
   };
 
   // What the separation point's lag needs of one sub-step of the march at one station: the
@@ -119,10 +145,10 @@ class BladeResponseSystem final : public response::ModalSystem {
   };
 
   // Advances every station's memory (state[j] of station j; the separation point is left as it
-  // is) from motions from[j] at psi_from over dpsi > 0 to motions to[j], in kMemorySubsteps
-  // sub-steps, and each station's whole step's linear part into steps[j]; sub-step i of station j
-  // into samples[i * stations + j].
-  void marchMemory(const StationMotion* from, const StationMotion* to, double psi_from, double dpsi,
+  // is) from from[j] at psi_from over dpsi > 0 to to[j], in kMemorySubsteps sub-steps, and each
+  // station's whole step's linear part into steps[j]; sub-step i of station j into
+  // samples[i * stations + j].
+  void marchMemory(const StationPoint* from, const StationPoint* to, double psi_from, double dpsi,
                    std::vector<aero::IndicialState>& state, std::vector<MarchStep>& steps,
                    SeparationSample* samples) const;
   // Turns memory_, marched once around the revolution from `start` at the first point (memory_[0]
