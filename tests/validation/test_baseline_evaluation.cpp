@@ -149,8 +149,9 @@ TEST(BaselineEvaluation, TheAcceptedTrimRestsOnAFullyConvergedResponse) {
 
 // Issue 5: refining the time mesh, the modes or the aerodynamic stations changes the 4/rev hub
 // loads by less than 1 %, with quasi-steady and with unsteady aerodynamics (docs/evaluation.md,
-// "Discretisation sensitivity"). The preset's 16 time elements (at the paper's 8 the 4/rev Mz is
-// 3.4 % off), 9 modes (the 9th, the fourth flap mode at 13.9/rev, moves the 4/rev Fz by 2.4 %)
+// "Discretisation sensitivity"). The preset's 8 time elements (the paper's; with the linear
+// memory march of engine 0.3.6 the unsteady loads were 2.8 % off there, so the preset had 16),
+// 9 modes (the 9th, the fourth flap mode at 13.9/rev, moves the 4/rev Fz by 2.4 %)
 // and 8 + 15 stations against finer ones.
 namespace {
 
@@ -169,13 +170,13 @@ void expectRefinementBelowOnePercent(model::Aerodynamics aerodynamics,
   }
 }
 
-void moreTimeElements(model::AnalysisSettings& a) {
-  ASSERT_EQ(a.time_elements, 16);
-  a.time_elements = 24;
+void twiceTheTimeElements(model::AnalysisSettings& a) {
+  ASSERT_EQ(a.time_elements, 8);
+  a.time_elements = 16;
 }
 
-void twiceTheTimeElements(model::AnalysisSettings& a) {
-  ASSERT_EQ(a.time_elements, 16);
+void fourTimesTheTimeElements(model::AnalysisSettings& a) {
+  ASSERT_EQ(a.time_elements, 8);
   a.time_elements = 32;
 }
 
@@ -200,13 +201,13 @@ void moreStations(model::AnalysisSettings& a) {
 
 }  // namespace
 
-// 16 -> 32 as well: with the root segment ending at 0.4 (engine 0.3.5), 16 and 24 elements gave the
-// same unsteady 4/rev Mz and 32 one 1.8 % higher (docs/aerodynamics.md, "The root segment ends at
-// mu").
+// 8 -> 32 as well: a jump in the airloads (at u_t = 0 up to engine 0.3.6) makes the loads' error
+// fall like h only, with a sign set by where the quadrature points fall, so two meshes can agree
+// by chance (docs/aerodynamics.md, "Continuous at u_t = 0").
 TEST(BaselineEvaluation, TimeMeshRefinementChangesVibratoryLoadsBelowOnePercent) {
-  expectRefinementBelowOnePercent(model::Aerodynamics::QuasiSteady, moreTimeElements);
-  expectRefinementBelowOnePercent(model::Aerodynamics::Unsteady, moreTimeElements);
+  expectRefinementBelowOnePercent(model::Aerodynamics::QuasiSteady, twiceTheTimeElements);
   expectRefinementBelowOnePercent(model::Aerodynamics::Unsteady, twiceTheTimeElements);
+  expectRefinementBelowOnePercent(model::Aerodynamics::Unsteady, fourTimesTheTimeElements);
 }
 
 TEST(BaselineEvaluation, ModeRefinementChangesVibratoryLoadsBelowOnePercent) {

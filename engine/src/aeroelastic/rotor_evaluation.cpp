@@ -30,14 +30,16 @@ namespace {
 // The trim state theta0, theta1c, theta1s, alpha_s, phi_s, T_tr. Propulsive trim solves for all
 // six; wind-tunnel trim for the first three at the rotor file's shaft tilt.
 using TrimVector = Eigen::Matrix<double, 6, 1>;
-constexpr double kMaxAngleStep = 0.035;     // rad (2 deg) per trim iteration
-constexpr int kWarmJacobianInterval = 20;   // FET Jacobian reuse from a warm start
-constexpr int kColdJacobianInterval = 3;    // and from rest (slow convergence rebuilds)
-constexpr int kTangentStride = 8;           // FET tangents at every 8th point (about 26 deg)
-constexpr int kTipFlapSamples = 36;         // for the wind-tunnel trim's flapping
-constexpr int kMemorySamplesPerOutput = 4;  // unsteady memory marching for the outputs
-constexpr int kSteadySamples = 9;           // per blade, for the trim's steady hub loads
-constexpr int kAccelerationPasses = 3;      // equilibrium recovery of p'' for the output loads
+constexpr double kMaxAngleStep = 0.035;    // rad (2 deg) per trim iteration
+constexpr int kWarmJacobianInterval = 20;  // FET Jacobian reuse from a warm start
+constexpr int kColdJacobianInterval = 3;   // and from rest (slow convergence rebuilds)
+// FET tangents at 14 points per revolution (about 26 deg apart; FetOptions::tangent_stride): at
+// the 8 x 7 quadrature points of 8 time elements every 4th. Every 8th there (7 points) left the
+// cold solve of a corner of the paper's bounds stalling (docs/performance.md).
+constexpr int kTangentSamples = 14;
+constexpr int kTipFlapSamples = 36;     // for the wind-tunnel trim's flapping
+constexpr int kSteadySamples = 9;       // per blade, for the trim's steady hub loads
+constexpr int kAccelerationPasses = 3;  // equilibrium recovery of p'' for the output loads
 // The trim's steady hub loads take fewer: each pass cuts the error of p'' about 1000 times, and
 // the trimmed baseline with 2 instead of 3 moves by 1e-9 deg, its 4/rev loads by 2.5e-10.
 constexpr int kSteadyAccelerationPasses = 2;
@@ -358,7 +360,7 @@ class Evaluator {
         wake_->wake().geometry.empty()
             ? static_cast<int>(std::lround(2.0 * std::numbers::pi / rotor_.analysis.free_wake.dpsi))
             : wake_->wake().geometry.azimuths;
-    system.beginIteration(solution.sample(kMemorySamplesPerOutput * steps));
+    system.beginIteration(solution.sample(memoryTrajectoryPoints(steps)));
     inflow::CirculationGrid grid;
     grid.x = airloads_.stations();
     grid.gamma.resize(static_cast<Eigen::Index>(grid.x.size()), steps);
@@ -379,12 +381,26 @@ class Evaluator {
     return grid;
   }
 
+  // The points of the trajectory on which the unsteady memory of a converged solution is marched
+  // for results at `steps` equal azimuth steps: a multiple of them (so that the results' azimuths
+  // are on it) and at least as many as the FET's quadrature points, on which the solution's own
+  // memory was marched. Four per output step (engine 0.3.6) moved the baseline's 4/rev loads by
+  // at most 0.04 % against this (docs/performance.md).
+  int memoryTrajectoryPoints(int steps) const {
+    const response::FetOptions& fet = fet_.options();
+    const int solver_points = fet.elements * fet.quadraturePoints();
+    return steps * std::max(1, (solver_points + steps - 1) / steps);
+  }
+
   static response::FetOptions fetOptions(const model::RotorSpec& rotor,
                                          const EvaluationOptions& options, bool warm) {
     response::FetOptions o = options.fet;
     o.jacobian_interval =
         std::max(o.jacobian_interval, warm ? kWarmJacobianInterval : kColdJacobianInterval);
-    o.tangent_stride = std::max(o.tangent_stride, kTangentStride);
+    o.elements = rotor.analysis.time_elements;
+    o.order = rotor.analysis.time_order;
+    o.tangent_stride =
+        std::max(o.tangent_stride, o.elements * o.quadraturePoints() / kTangentSamples);
     o.estimated_stop = true;  // saves most solves their last residual assembly
     // and the memory march on the returned iterate: the trim's steady hub loads then see the
     // memory one correction behind (the stop put it below (1 - theta) / theta times the
@@ -393,8 +409,6 @@ class Evaluator {
     // From rest: the first Jacobian without the memory tangents (the cold baseline solve takes
     // its 6 corrections either way; docs/performance.md).
     o.first_jacobian_memory_tangents = warm;
-    o.elements = rotor.analysis.time_elements;
-    o.order = rotor.analysis.time_order;
     return o;
   }
 
@@ -589,7 +603,7 @@ class Evaluator {
                                rotor_.flight.advance_ratio);
     const auto& solution = *s.solution;
     // The unsteady memory of the converged solution, on a trajectory finer than the output.
-    system.beginIteration(solution.sample(kMemorySamplesPerOutput * rotor_.analysis.azimuth_steps));
+    system.beginIteration(solution.sample(memoryTrajectoryPoints(rotor_.analysis.azimuth_steps)));
     const int n = rotor_.analysis.azimuth_steps;
     out.hub_loads = hubLoads(system, solution, n, kAccelerationPasses);
     try {
