@@ -342,7 +342,9 @@ void BladeResponseSystem::memoryTangents(const std::vector<response::ModalPoint>
   // sink takes p and p' only. The block of target i is then R_i times these, R_i the target's
   // residual sensitivity to the memory.
   using V = aero::MemoryStep::Variable;
-  constexpr double kCutoff = 1e-3;
+  // A source's chains end once every station's hat is below this fraction of its start (1e-3
+  // up to engine 0.3.6; 1e-2 leaves the baseline's Newton corrections unchanged, 1e-1 adds 5).
+  constexpr double kCutoff = 1e-2;
   // The non-circulatory chains (cn_alpha, cn_q) decay within a few points (by about 0.13 per
   // point on the baseline, against 0.92 for X and Y at the slowest station). Once all of a
   // source's are below this fraction of their values after its own step (from there on they

@@ -215,8 +215,11 @@ class Evaluator {
         failure_ = "the trim Jacobian is singular";
         return;
       }
-      // Limit an angle step to kMaxAngleStep; halve the step if the response fails there.
-      const double largest = dx.head<5>().cwiseAbs().maxCoeff();
+      // Limit the step of the controls and the shaft tilt to kMaxAngleStep; halve the step if the
+      // response fails there. Not the roll: it enters the trim equations alone, not the response
+      // (at the baseline its first step is 2.3 deg; limited with the others, the first step fell
+      // 14 % short and the trim residual after it was 0.029 of the weight instead of 0.0009).
+      const double largest = dx.head<4>().cwiseAbs().maxCoeff();
       if (largest > kMaxAngleStep)
         dx *= kMaxAngleStep / largest;
       const double looseness =
