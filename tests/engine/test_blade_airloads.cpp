@@ -29,6 +29,31 @@ double integrate(const aeroelastic::BladeAirloads& airloads, F f) {
   return sum;
 }
 
+model::RotorSpec withoutTipLoss() {
+  auto rotor = test::baselineRotor();
+  rotor.analysis.tip_loss = false;
+  return rotor;
+}
+
+inflow::UniformInflow uniformInflow(double ct) {
+  inflow::UniformInflow inflow;
+  inflow::InflowState state;
+  state.ct = ct;
+  inflow.update(state);
+  return inflow;
+}
+
+// The baseline's unsteady airloads without tip loss in a uniform inflow, and a station at rest.
+struct UnsteadySetup {
+  model::RotorSpec rotor = withoutTipLoss();
+  aeroelastic::BladeAirloads airloads{rotor};
+  inflow::UniformInflow inflow = uniformInflow(0.005);
+  // Eigen leaves a matrix uninitialised, so the motion is zeroed explicitly.
+  aeroelastic::StationMotion still{Eigen::Matrix<double, 6, 1>::Zero(),
+                                   Eigen::Matrix<double, 6, 1>::Zero()};
+  aero::IndicialModel model{rotor.airfoil, aero::IndicialOptions::beddoes()};
+};
+
 }  // namespace
 
 TEST(BladeAirloads, CompositeRuleHasARootSegmentAndIntegratesPolynomialsExactly) {
@@ -92,21 +117,12 @@ TEST(SmoothFade, IsOneThenASmoothStepThenZero) {
 // indicial_fade_start (30 deg), their mean with its static ones (the steady state at the same
 // input) half way (40 deg), the static ones beyond indicial_fade_end (50 deg).
 TEST(BladeAirloads, DynamicCoefficientsHandOverToStaticOnesAtLargeAngles) {
-  auto rotor = test::baselineRotor();
-  rotor.analysis.tip_loss = false;
+  const UnsteadySetup setup;
+  const auto& [rotor, airloads, inflow, still, model] = setup;
   ASSERT_NEAR(rotor.analysis.indicial_fade_start, 30.0 * kDeg, 1e-12);
   ASSERT_NEAR(rotor.analysis.indicial_fade_end, 50.0 * kDeg, 1e-12);
-  const aeroelastic::BladeAirloads airloads(rotor);
   ASSERT_TRUE(airloads.unsteady());
-  inflow::UniformInflow inflow;
-  inflow::InflowState state;
-  state.ct = 0.005;
-  inflow.update(state);
   const std::size_t j = 12;
-  // Eigen leaves a matrix uninitialised, so the motion is zeroed explicitly.
-  const aeroelastic::StationMotion still{Eigen::Matrix<double, 6, 1>::Zero(),
-                                         Eigen::Matrix<double, 6, 1>::Zero()};
-  const aero::IndicialModel model(rotor.airfoil, aero::IndicialOptions::beddoes());
   // The airfoil angle at zero collective fixes the collective for a wanted angle.
   const aeroelastic::StationInflow air =
       airloads.stationInflow({0.0, aeroelastic::OperatingPoint{}}, inflow);
@@ -139,27 +155,19 @@ TEST(BladeAirloads, DynamicCoefficientsHandOverToStaticOnesAtLargeAngles) {
 // (psi = 270 deg) meets the wind leading edge first down to u_t = -u_p tan(10 deg); the advance
 // ratio moves u_t = x cos(beta_p) - mu through both points. Up to engine 0.3.6 the loads jumped at
 // u_t = 0 from the static Kirchhoff lift to the quasi-steady one, 2.8 times larger at the
-// station's -78 deg, which made the unsteady 4/rev loads depend on the time mesh; and at 90 deg a
+// station's -80 deg, which made the unsteady 4/rev loads depend on the time mesh; and at 90 deg a
 // pitch rate left a jump in the drag (the indicial polar at alpha_3/4, the quasi-steady at alpha).
 TEST(BladeAirloads, UnsteadyLoadsAreContinuousWhereUtChangesSignAndWhereTheFlowReverses) {
-  auto rotor = test::baselineRotor();
-  rotor.analysis.tip_loss = false;
-  const aeroelastic::BladeAirloads airloads(rotor);
+  const UnsteadySetup setup;
+  const auto& [rotor, airloads, inflow, still, model] = setup;
   ASSERT_TRUE(airloads.unsteady());
-  inflow::UniformInflow inflow;
-  inflow::InflowState state;
-  state.ct = 0.005;
-  inflow.update(state);
   const std::size_t j = 3;  // in the root segment
   const double x = airloads.stations()[j];
-  const aeroelastic::StationMotion still{Eigen::Matrix<double, 6, 1>::Zero(),
-                                         Eigen::Matrix<double, 6, 1>::Zero()};
   aeroelastic::OperatingPoint op;
   op.theta0 = 10.0 * kDeg - rotor.twistAt(x);
   op.theta1c = 0.05;  // a pitch rate at 270 deg, 0.05 per rad: the static state's alpha_3/4 > alpha
   const aeroelastic::Azimuth at(1.5 * std::numbers::pi, op);
   const aeroelastic::StationInflow air = airloads.stationInflow(at, inflow);
-  const aero::IndicialModel model(rotor.airfoil, aero::IndicialOptions::beddoes());
   // Any memory will do: its share of the loads is zero at these angles (beyond 50 deg).
   aero::IndicialState memory = model.steadyState({});
   memory.x = -0.1;

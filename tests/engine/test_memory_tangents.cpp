@@ -100,7 +100,7 @@ TEST(MemoryTangents, MatchDifferencesOfTheRemarchedMemory) {
             (rate ? found->second.second : found->second.first).col(mode);
         const double scale = std::max(total.norm(), 1e-12);
         EXPECT_GT(scale, 1e-8) << "i " << i << " mode " << mode;  // a coupling, not zeros
-        EXPECT_LT((predicted - total).norm(), 0.02 * scale + 1e-9)
+        EXPECT_LT((predicted - total).norm(), 0.006 * scale + 1e-9)
             << "i " << i << " mode " << mode << (rate ? " p'" : " p") << "\npredicted "
             << predicted.transpose() << "\ndifference " << total.transpose();
       }

@@ -28,8 +28,8 @@ TEST(VibratoryLoads, NormalisesForcesByThrustAndMomentsByTorque) {
   std::vector<loads::LoadVector> fixed(72);
   for (std::size_t i = 0; i < fixed.size(); ++i) {
     const double psi = 2.0 * M_PI * static_cast<double>(i) / 72.0;
-    fixed[i] = {0.1 * std::cos(4 * psi), 0.0, 10.0 + 0.5 * std::sin(4 * psi),
-                0.0, 0.02 * std::cos(4 * psi + 1.0), -2.0};
+    fixed[i] = {0.1 * std::cos(4 * psi),        0.0, 10.0 + 0.5 * std::sin(4 * psi), 0.0,
+                0.02 * std::cos(4 * psi + 1.0), -2.0};
   }
   const auto v = loads::vibratoryLoads(fixed, 4);
   EXPECT_NEAR(v.thrust, 10.0, 1e-12);

@@ -227,21 +227,30 @@ TEST(SectionLoads, UnsteadySectionThroughReverseFlowIsFinite) {
   const aero::IndicialModel model(airfoil, aero::IndicialOptions::beddoes());
   const double dpsi = 2.0 * pi / 360.0;
   aero::IndicialState state = model.steadyState({0.1, 0.0, 0.2});
-  int reversed = 0;
+  int reversed = 0, leading_edge_first = 0;
   for (int n = 1; n <= 720; ++n) {
     const double psi = n * dpsi;
     const aero::SectionFlow flow{0.25 + 0.4 * std::sin(psi), 0.04, 0.15 - 0.1 * std::sin(psi)};
     const aero::SectionLoads l =
         aero::unsteadySectionLoads(model, scaling, flow, -0.1 * std::cos(psi), dpsi, state);
     expectFinite(l);
+    const aero::SectionLoads qs = aero::quasiSteadyLoads(flow, airfoil, scaling);
     if (l.reversed) {
       ++reversed;
-      const aero::SectionLoads qs = aero::quasiSteadyLoads(flow, airfoil, scaling);
       EXPECT_EQ(l.lift, qs.lift);
       EXPECT_EQ(state.x, 0.0);
+    } else if (flow.u_t <= 0.0) {
+      // Pitched nose up, the section still meets the wind leading edge first: the memory is
+      // reset and the loads are the model's static ones, not the quasi-steady ones (those meet
+      // the reverse-flow loads continuously only at 90 deg; unsteady_section.hpp).
+      ++leading_edge_first;
+      EXPECT_EQ(state.x, 0.0);
+      EXPECT_EQ(l.coefficients.cl, model.coefficients(model.steadyState(state.input)).section.cl);
+      EXPECT_GT(std::abs(l.lift - qs.lift), 0.1 * std::abs(qs.lift));
     }
   }
   EXPECT_GT(reversed, 50);
+  EXPECT_GE(leading_edge_first, 2);
   const aero::SectionFlow still{0.0, 0.0, 0.1};
   expectFinite(aero::unsteadySectionLoads(model, scaling, still, 0.3, dpsi, state));
 }

@@ -149,9 +149,9 @@ TEST(BaselineEvaluation, TheAcceptedTrimRestsOnAFullyConvergedResponse) {
 
 // Issue 5: refining the time mesh, the modes or the aerodynamic stations changes the 4/rev hub
 // loads by less than 1 %, with quasi-steady and with unsteady aerodynamics (docs/evaluation.md,
-// "Discretisation sensitivity"). The preset's 8 time elements (the paper's; with the linear
-// memory march of engine 0.3.6 the unsteady loads were 2.8 % off there, so the preset had 16),
-// 9 modes (the 9th, the fourth flap mode at 13.9/rev, moves the 4/rev Fz by 2.4 %)
+// "Discretisation sensitivity"). The preset's 12 time elements (at the paper's 8 some corners of
+// the design space do not converge with the free wake, and at 9 the unsteady Mz is 1.3 % off;
+// with the linear memory march of engine 0.3.6 the preset needed 16), 9 modes (the 9th, the fourth flap mode at 13.9/rev, moves the 4/rev Fz by 2.4 %)
 // and 8 + 15 stations against finer ones.
 namespace {
 
@@ -171,13 +171,13 @@ void expectRefinementBelowOnePercent(model::Aerodynamics aerodynamics,
 }
 
 void twiceTheTimeElements(model::AnalysisSettings& a) {
-  ASSERT_EQ(a.time_elements, 8);
-  a.time_elements = 16;
+  ASSERT_EQ(a.time_elements, 12);
+  a.time_elements = 24;
 }
 
 void fourTimesTheTimeElements(model::AnalysisSettings& a) {
-  ASSERT_EQ(a.time_elements, 8);
-  a.time_elements = 32;
+  ASSERT_EQ(a.time_elements, 12);
+  a.time_elements = 48;
 }
 
 void moreModes(model::AnalysisSettings& a) {
@@ -201,7 +201,7 @@ void moreStations(model::AnalysisSettings& a) {
 
 }  // namespace
 
-// 8 -> 32 as well: a jump in the airloads (at u_t = 0 up to engine 0.3.6) makes the loads' error
+// 12 -> 48 as well: a jump in the airloads (at u_t = 0 up to engine 0.3.6) makes the loads' error
 // fall like h only, with a sign set by where the quadrature points fall, so two meshes can agree
 // by chance (docs/aerodynamics.md, "Continuous at u_t = 0").
 TEST(BaselineEvaluation, TimeMeshRefinementChangesVibratoryLoadsBelowOnePercent) {

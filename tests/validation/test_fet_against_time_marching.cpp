@@ -57,13 +57,10 @@ TEST(FetAgainstTimeMarching, TipResponseAndVibratoryHubLoadsAgree) {
   op.shaft_tilt = 0.098;
   aeroelastic::BladeResponseSystem system = setup.system(op, mu);
 
-  // 16 time elements: the agreement of the two solvers is checked where the FET's own
-  // discretisation error is below the 1e-4 asked. At the preset's 8 the tip torsion differs from
-  // the march by 2.1e-4 of its peak (flap, lag and the 4/rev loads pass); the preset's mesh is
-  // checked against finer ones in test_baseline_evaluation.cpp.
+  // The preset's 12 time elements. At 8 the tip torsion differed from the march by 2.1e-4 of its
+  // peak (flap, lag and the 4/rev loads passed).
   response::FetOptions fet_options;
-  fet_options.elements = 2 * rotor.analysis.time_elements;
-  ASSERT_EQ(fet_options.elements, 16);
+  fet_options.elements = rotor.analysis.time_elements;
   const auto fet = response::FetSolver(fet_options).solve(system);
   ASSERT_TRUE(fet.report().converged) << fet.report().reason;
   response::TimeMarchingOptions tm_options;

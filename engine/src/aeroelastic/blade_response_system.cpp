@@ -338,9 +338,9 @@ void BladeResponseSystem::memoryTangents(const std::vector<response::ModalPoint>
   //   then decaying, acting with J_(k+1) - J_k;
   // - the same three for the slope shapes (G_slopein(k), then + G_slopeout(k + 1); the bumps),
   //   acting with the displacement part of J (its p columns) on dp'.
-  // The acceleration's share of the velocity's interpolation (dpsi h11 s'') is left out: the
-  // sink takes p and p' only. The block of target i is then R_i times these, R_i the target's
-  // residual sensitivity to the memory.
+  // The acceleration's share of the velocity's interpolation (dpsi h11 s'' into k, dpsi h10 s''
+  // out of it) is left out: the sink takes p and p' only. The block of target i is then R_i times
+  // these, R_i the target's residual sensitivity to the memory.
   using V = aero::MemoryStep::Variable;
   // A source's chains end once every station's hat is below this fraction of its start (1e-3
   // up to engine 0.3.6; 1e-2 leaves the baseline's Newton corrections unchanged, 1e-1 adds 5).

@@ -34,8 +34,8 @@ constexpr double kMaxAngleStep = 0.035;    // rad (2 deg) per trim iteration
 constexpr int kWarmJacobianInterval = 20;  // FET Jacobian reuse from a warm start
 constexpr int kColdJacobianInterval = 3;   // and from rest (slow convergence rebuilds)
 // FET tangents at 14 points per revolution (about 26 deg apart; FetOptions::tangent_stride): at
-// the 8 x 7 quadrature points of 8 time elements every 4th. Every 8th there (7 points) left the
-// cold solve of a corner of the paper's bounds stalling (docs/performance.md).
+// the preset's 12 x 7 quadrature points every 6th, at 16 x 7 every 8th. With 8 time elements
+// every 8th (7 points) left the cold solve of a corner of the paper's bounds stalling.
 constexpr int kTangentSamples = 14;
 constexpr int kTipFlapSamples = 36;     // for the wind-tunnel trim's flapping
 constexpr int kSteadySamples = 9;       // per blade, for the trim's steady hub loads

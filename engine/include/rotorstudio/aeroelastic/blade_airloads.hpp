@@ -96,8 +96,9 @@ class BladeAirloads {
   bool unsteady() const { return indicial_.has_value(); }
   // The indicial model of unsteady aerodynamics, or null.
   const aero::IndicialModel* indicial() const { return indicial_ ? &*indicial_ : nullptr; }
-  // The input sectionLoads gives the indicial model with a memory at station j, or nullopt where
-  // no memory is used (quasi-steady aerodynamics, reverse flow).
+  // The input sectionLoads gives the indicial model's memory at station j, or nullopt where the
+  // memory has no share (quasi-steady aerodynamics, reverse flow, u_t <= 0: the march resets it
+  // there and the loads are the static ones).
   std::optional<aero::IndicialInput> indicialInput(std::size_t j, const StationMotion& m,
                                                    const Azimuth& at, double mu,
                                                    const StationInflow& inflow) const;
@@ -111,7 +112,9 @@ class BladeAirloads {
   // The dynamic (memory) part's share of the unsteady coefficients at these flow angles (1 below
   // analysis.indicial_fade_start, 0 beyond indicial_fade_end).
   double indicialWeight(const aero::FlowAngles& angles) const;
-  // The indicial input of a flow with pitch rate d theta / d psi (nullopt as indicialInput).
+  // The indicial input of a flow with pitch rate d theta / d psi: nullopt without an indicial
+  // model, in reverse flow or without any flow; unlike indicialInput, given where u_t <= 0 (for
+  // the static coefficients there).
   std::optional<aero::IndicialInput> inputOf(const aero::FlowAngles& angles,
                                              double pitch_rate) const;
 

@@ -97,14 +97,14 @@ class BladeResponseSystem final : public response::ModalSystem {
   // pitch, inflow) is evaluated exactly at each sub-step's azimuth, the station motion by cubic
   // Hermite interpolation (StationPoint). One step per point left the periodic solution dependent
   // on the time mesh (engine 0.3.0: 16 -> 24 time elements moved the 4/rev Mz by 1.9 %, with 4
-  // sub-steps by 0.1 %; docs/aerodynamics.md). At engine 0.3.7 with 8 time elements, 4 sub-steps
-  // differ from 8 by 0.4 % in the 4/rev Fz (docs/evaluation.md).
+  // sub-steps by 0.1 %; docs/aerodynamics.md). At engine 0.3.7 with the preset's 12 time
+  // elements, 4 sub-steps differ from 8 by 0.31 % in the 4/rev My (docs/evaluation.md).
   static constexpr int kMemorySubsteps = 4;
 
   // A station's motion at a trajectory point and its acceleration s'' (the velocity's rate): the
   // ends of one step of the march. Between them s is the cubic Hermite polynomial of s and s',
   // s' that of s' and s''. Linear interpolation, up to engine 0.3.6, left an h^2 error that
-  // kept the paper's 8 time elements 3 % off the converged unsteady 4/rev loads.
+  // kept the paper's 8 time elements 2.8 % off the converged unsteady 4/rev loads.
   struct StationPoint {
     StationMotion motion;
     Eigen::Matrix<double, 6, 1> sdd;
