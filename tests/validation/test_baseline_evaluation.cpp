@@ -151,8 +151,8 @@ TEST(BaselineEvaluation, TheAcceptedTrimRestsOnAFullyConvergedResponse) {
 // loads by less than 1 %, with quasi-steady and with unsteady aerodynamics (docs/evaluation.md,
 // "Discretisation sensitivity"). The preset's 12 time elements (at the paper's 8 some corners of
 // the design space do not converge with the free wake, and at 9 the unsteady Mz is 1.3 % off;
-// with the linear memory march of engine 0.3.6 the preset needed 16), 9 modes (the 9th, the fourth flap mode at 13.9/rev, moves the 4/rev Fz by 2.4 %)
-// and 8 + 15 stations against finer ones.
+// with the linear memory march of engine 0.3.6 the preset needed 16), 9 modes (the 9th, the fourth
+// flap mode at 13.9/rev, moves the 4/rev Fz by 2.4 %) and 8 + 15 stations against finer ones.
 namespace {
 
 void expectRefinementBelowOnePercent(model::Aerodynamics aerodynamics,
