@@ -605,7 +605,8 @@ class Evaluator {
     BladeResponseSystem system(blade_, modal_, airloads_, *inflow_, op,
                                rotor_.flight.advance_ratio);
     const auto& solution = *s.solution;
-    // The unsteady memory of the converged solution, on a trajectory finer than the output.
+    // The unsteady memory of the converged solution, on a trajectory through the output azimuths
+    // (memoryTrajectoryPoints).
     system.beginIteration(solution.sample(memoryTrajectoryPoints(rotor_.analysis.azimuth_steps)));
     const int n = rotor_.analysis.azimuth_steps;
     out.hub_loads = hubLoads(system, solution, n, kAccelerationPasses);
