@@ -12,14 +12,9 @@ double semiChordsTravelled(double speed, double dpsi, double chord) {
   return 2.0 * speed * dpsi / chord;
 }
 
-namespace {
-
-// Reverse flow or u_t <= 0 (the header).
 bool bypassesMemory(const SectionFlow& flow, const FlowAngles& angles) {
   return angles.reversed || flow.u_t <= 0.0;
 }
-
-}  // namespace
 
 MemoryStep advanceSectionMemory(const IndicialModel& model, const SectionScaling& scaling,
                                 const SectionFlow& flow, const FlowAngles& angles,

@@ -93,9 +93,10 @@ std::optional<aero::IndicialInput> BladeAirloads::indicialInput(std::size_t j,
                                                                 const Azimuth& at, double mu,
                                                                 const StationInflow& inflow) const {
   const aero::SectionFlow flow = sectionFlow(j, m, at, mu, inflow);
-  if (flow.u_t <= 0.0)
-    return std::nullopt;  // the memory is reset there (unsteady_section.hpp), its share zero
-  return inputOf(aero::flowAngles(flow), at.pitch_rate + m.sd(5));
+  const aero::FlowAngles angles = aero::flowAngles(flow);
+  if (aero::bypassesMemory(flow, angles))
+    return std::nullopt;  // the memory is reset there, its share zero
+  return inputOf(angles, at.pitch_rate + m.sd(5));
 }
 
 aero::SectionLoads BladeAirloads::sectionLoads(std::size_t j, const StationMotion& m,
@@ -115,7 +116,7 @@ aero::SectionLoads BladeAirloads::sectionLoads(std::size_t j, const StationMotio
       // u_t <= 0 the march resets the memory (unsteady_section.hpp) and the static coefficients
       // apply alone: they, not the quasi-steady ones, meet the reverse-flow loads continuously
       // at 90 deg, where both fade out (docs/aerodynamics.md, "Continuous at u_t = 0").
-      const double w = flow.u_t > 0.0 ? indicialWeight(angles) : 0.0;
+      const double w = aero::bypassesMemory(flow, angles) ? 0.0 : indicialWeight(angles);
       if (w == 1.0) {
         c = indicial_->coefficients(state).section;  // most sections: no static ones to compute
       } else {

@@ -137,8 +137,7 @@ void BladeResponseSystem::marchMemory(const StationPoint* from, const StationPoi
   // Over S equal sub-steps, x_i = d_i x_(i-1) + g_i (u_i - u_(i-1)): for inputs u_i = b(t_i) du
   // (b a Shape) the whole step is x = D x_0 + G du with D = prod d_i and
   // G <- d_i G + g_i (b(t_i) - b(t_(i-1))).
-  const auto shapes = [dpsi](double t) {
-    const HermiteBasis h(t);
+  const auto shapes = [dpsi](const HermiteBasis& h, double t) {
     std::array<double, kShapeCount> b{};
     b[kRise] = h.h01;
     b[kRiseBump] = h.h01 * (1.0 - t);
@@ -152,11 +151,11 @@ void BladeResponseSystem::marchMemory(const StationPoint* from, const StationPoi
   std::fill(steps.begin(), steps.end(), MarchStep{});
   const double count = static_cast<double>(kMemorySubsteps);
   using V = aero::MemoryStep::Variable;
-  std::array<double, kShapeCount> before = shapes(0.0);
+  std::array<double, kShapeCount> before = shapes(HermiteBasis(0.0), 0.0);
   for (int i = 1; i <= kMemorySubsteps; ++i) {
     const double t = i / count;
     const HermiteBasis h(t);
-    const std::array<double, kShapeCount> now = shapes(t);
+    const std::array<double, kShapeCount> now = shapes(h, t);
     const Azimuth at(psi_from + t * dpsi, op_);
     const StationInflow air = airloads_.stationInflow(at, inflow_, InflowUse::Memory);
     for (std::size_t j = 0; j < steps.size(); ++j) {

@@ -21,6 +21,10 @@ namespace rotorstudio::aero {
 // Semi-chords travelled in dpsi at speed U (chord = c/R).
 double semiChordsTravelled(double speed, double dpsi, double chord);
 
+// Whether the memory is bypassed (reset, no share of the loads) at this flow: reverse flow or
+// u_t <= 0 (above). The one rule for every user of the indicial memory.
+bool bypassesMemory(const SectionFlow& flow, const FlowAngles& angles);
+
 // The memory update of unsteadySectionLoads alone: advances state over dpsi to `flow` (the flow at
 // the new azimuth, `angles` = flowAngles(flow)), with pitch_rate = d theta / d psi there, and
 // returns the step's gains (IndicialModel::memoryStep). In reverse flow, where the state is reset,
