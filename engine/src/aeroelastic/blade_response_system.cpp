@@ -55,14 +55,15 @@ BladeState BladeResponseSystem::bladeState(const response::ModalPoint& point) co
                modal_->phi * point.pdd};
   const structure::AxialForceRates f =
       modal_->axial_force.rates(point.p, point.pd, point.pdd, kinematics(point.psi));
-  const Eigen::VectorXd du = modal_->axial_stiffness.solve(-f.value);
-  const Eigen::VectorXd dud = modal_->axial_stiffness.solve(-f.rate);
-  const Eigen::VectorXd dudd = modal_->axial_stiffness.solve(-f.second_rate);
-  for (std::size_t a = 0; a < modal_->axial.size(); ++a) {
-    const auto i = static_cast<Eigen::Index>(a);
-    s.q(modal_->axial[a]) += du(i);
-    s.qd(modal_->axial[a]) += dud(i);
-    s.qdd(modal_->axial[a]) += dudd(i);
+  const auto na = static_cast<Eigen::Index>(modal_->axial.size());
+  Eigen::Matrix<double, Eigen::Dynamic, 3> forces(na, 3), u(na, 3);  // value, rate, second rate
+  forces << f.value, f.rate, f.second_rate;
+  u.noalias() = modal_->axial_compliance * forces;
+  for (Eigen::Index a = 0; a < na; ++a) {
+    const Eigen::Index dof = modal_->axial[static_cast<std::size_t>(a)];
+    s.q(dof) += u(a, 0);
+    s.qd(dof) += u(a, 1);
+    s.qdd(dof) += u(a, 2);
   }
   return s;
 }
@@ -537,7 +538,7 @@ response::ModalResidual BladeResponseSystem::residual(const response::ModalPoint
     for (Eigen::Index a = 0; a < na; ++a) {
       kup.row(a) = f.stiffness.row(modal_->axial[static_cast<std::size_t>(a)]) * modal_->phi;
     }
-    const Eigen::MatrixXd da = modal_->axial_stiffness.solve(-kup);
+    const Eigen::MatrixXd da = modal_->axial_compliance * kup;
     for (Eigen::Index a = 0; a < na; ++a)
       transfer.row(modal_->axial[static_cast<std::size_t>(a)]) += da.row(a);
   }

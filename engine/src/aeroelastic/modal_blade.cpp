@@ -35,7 +35,7 @@ ModalBlade::ModalBlade(const structure::BladeModel& blade, const structure::Moda
           f.stiffness(axial[static_cast<std::size_t>(a)], axial[static_cast<std::size_t>(b)]);
     }
   }
-  axial_stiffness.compute(kuu);
+  axial_compliance = -kuu.ldlt().solve(Eigen::MatrixXd::Identity(na, na));
   axial_force = blade.reducedAxialForce(q_static, phi);
   const auto count = static_cast<Eigen::Index>(stations.size());
   station_static.resize(6 * count);

@@ -452,24 +452,29 @@ ReducedAxialForce BladeModel::reducedAxialForce(const Eigen::VectorXd& q0,
 AxialForceRates ReducedAxialForce::rates(const Eigen::VectorXd& p, const Eigen::VectorXd& pd,
                                          const Eigen::VectorXd& pdd,
                                          const BladeKinematics& kin) const {
-  AxialForceRates out;
-  out.value = constant_ + linear_ * p;
-  out.rate = linear_ * pd;
-  out.second_rate = linear_ * pdd;
+  const Eigen::Index m = p.size(), na = constant_.size();
+  // d/dpsi (p^T Q p / 2) = p^T Q p', d2/dpsi2 = p'^T Q p' + p^T Q p''; column a of qp is Q_a p.
+  // Each product goes straight into its result (noalias: no temporaries).
+  Eigen::VectorXd stacked_p(m * na), stacked_pd(m * na);
+  stacked_p.noalias() = quadratic_ * p;
+  stacked_pd.noalias() = quadratic_ * pd;
+  const Eigen::Map<const Eigen::MatrixXd> qp(stacked_p.data(), m, na),
+      qpd(stacked_pd.data(), m, na);
+  AxialForceRates out{constant_, Eigen::VectorXd(na), Eigen::VectorXd(na)};
+  out.value.noalias() += linear_ * p;
+  out.value.noalias() += 0.5 * (qp.transpose() * p);
+  out.rate.noalias() = linear_ * pd;
+  out.rate.noalias() += qp.transpose() * pd;
+  out.second_rate.noalias() = linear_ * pdd;
+  out.second_rate.noalias() += qpd.transpose() * pd;
+  out.second_rate.noalias() += qp.transpose() * pdd;
   const double extra = kin.omega_ratio * kin.omega_ratio - 1.0;
   if (extra != 0.0) {
-    out.value.noalias() += extra * (constant_inertial_ + linear_inertial_ * p);
+    out.value += extra * constant_inertial_;
+    out.value.noalias() += extra * (linear_inertial_ * p);
     out.rate.noalias() += extra * (linear_inertial_ * pd);
     out.second_rate.noalias() += extra * (linear_inertial_ * pdd);
   }
-  // d/dpsi (p^T Q p / 2) = p^T Q p', d2/dpsi2 = p'^T Q p' + p^T Q p''; column a of qp is Q_a p.
-  const Eigen::Index m = p.size(), na = constant_.size();
-  const Eigen::VectorXd stacked_p = quadratic_ * p, stacked_pd = quadratic_ * pd;
-  const Eigen::Map<const Eigen::MatrixXd> qp(stacked_p.data(), m, na),
-      qpd(stacked_pd.data(), m, na);
-  out.value.noalias() += 0.5 * (qp.transpose() * p);
-  out.rate.noalias() += qp.transpose() * pd;
-  out.second_rate.noalias() += qpd.transpose() * pd + qp.transpose() * pdd;
   if (offsets_.empty())
     return out;
   const Eigen::Vector3d w = blade_->omegaVector(kin);

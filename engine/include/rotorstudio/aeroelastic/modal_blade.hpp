@@ -7,7 +7,6 @@
 // response systems (every trim iteration builds one).
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
-#include <Eigen/LU>
 
 #include <vector>
 
@@ -36,9 +35,11 @@ struct ModalBlade {
   auto stationMap(std::size_t j) const {
     return station_map.middleRows<6>(6 * static_cast<Eigen::Index>(j));
   }
-  std::vector<Eigen::Index> axial;                       // the axial free DOFs
-  Eigen::PartialPivLU<Eigen::MatrixXd> axial_stiffness;  // K_uu, constant
-  structure::ReducedAxialForce axial_force;              // S_u on q_s + Phi p
+  std::vector<Eigen::Index> axial;  // the axial free DOFs
+  // -K_uu^-1, K_uu the constant axial stiffness: the axial condensation u = -K_uu^-1 S_u as one
+  // product (small and symmetric positive definite: the explicit inverse is accurate to round-off).
+  Eigen::MatrixXd axial_compliance;
+  structure::ReducedAxialForce axial_force;  // S_u on q_s + Phi p
 };
 
 }  // namespace rotorstudio::aeroelastic
