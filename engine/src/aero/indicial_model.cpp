@@ -6,6 +6,7 @@
 
 #include "rotorstudio/aero/compressibility.hpp"
 #include "rotorstudio/aero/kirchhoff.hpp"
+#include "rotorstudio/aero/lag_step.hpp"
 #include "rotorstudio/aero/quasi_steady.hpp"
 
 namespace rotorstudio::aero {
@@ -14,16 +15,8 @@ namespace {
 // Floor on the Mach number in the impulsive time constants T = 2 M K (semi-chords).
 constexpr double kImpulseMachFloor = 1e-3;
 
-// A first-order lag over a step of z time constants (z >= 0), from one expm1: the decay
-// exp(-z) = 1 + expm1(-z) and the weight of a ramp input (1 - exp(-z)) / z (1 at z = 0).
-struct LagStep {
-  double decay, ramp;
-};
-
-LagStep lagStep(double z) {
-  const double e = std::expm1(-z);
-  return {1.0 + e, z > 0.0 ? -e / z : 1.0};
-}
+using detail::LagStep;
+using detail::lagStep;
 
 }  // namespace
 
