@@ -23,14 +23,15 @@ class LagrangeTimeElement {
   // The r + 1 node positions in [-1, 1], ascending.
   const Eigen::VectorXd& nodes() const { return nodes_; }
 
-  // N_j(xi), dN_j/dxi, d2N_j/dxi2 for j = 0..r, by the product formula and its derivatives
-  // (no division by xi - xi_m, so exact at the nodes: N_j(xi_k) = delta_jk). Any real xi.
+  // N_j(xi), dN_j/dxi, d2N_j/dxi2 for j = 0..r, from each N_j's power-series coefficients
+  // (expanded once from the product formula) by Horner's scheme: O(r^2) per call, and
+  // N_j(xi_k) = delta_jk to round-off (test_lagrange_time_element). Any real xi.
   ShapeValues evaluate(double xi) const;
 
  private:
   int order_;
   Eigen::VectorXd nodes_;
-  Eigen::VectorXd inverse_denominator_;  // 1 / prod_{m != j} (xi_j - xi_m)
+  Eigen::MatrixXd coefficients_;  // row j: N_j's coefficients of xi^0 .. xi^order
 };
 
 }  // namespace rotorstudio::response
