@@ -58,9 +58,13 @@ constexpr double kFirstCouplingLooseness = 10.0;
 constexpr double kTrimForcing = 1e-3;
 constexpr double kLoosestTrimSolve = 1e-5;
 // The trim Jacobian's finite-difference columns (steps of 1e-4): their responses to an estimated
-// 3e-6 (FetOptions::estimated_stop; the last correction then applied is below 1e-6), a few
-// hundredths of the response's change over the step, which leaves the columns accurate to 1e-3.
-constexpr double kJacobianColumnTolerance = 3e-6;
+// 1e-4 (FetOptions::estimated_stop). That is one correction from the base solution with its
+// cached Jacobian J: the response's linearised sensitivity -J^-1 dR/dx, off by J's contraction
+// rate. The trim Jacobian is some 4 % off at the solution anyway (its columns are taken at the
+// start). Over the 32 linear-inflow corners of the paper's bounds the trims took 166 iterations
+// against 158 with 3e-6 (two corrections, engine 0.3.7), for four residual assemblies fewer per
+// cold evaluation (docs/performance.md).
+constexpr double kJacobianColumnTolerance = 1e-4;
 
 // Broyden's rank-one update of the linear map `a` (change ~ a step) by an observed step and the
 // change it caused: a += (change - a step) step^T / |step|^2.
