@@ -516,31 +516,60 @@ Eigen::VectorXd BladeModel::staticEquilibrium(const BladeKinematics& kin) const 
   const auto converged = [](const Eigen::VectorXd& dq, const Eigen::VectorXd& x) {
     return dq.norm() <= 1e-12 * std::max(x.norm(), 1e-8);
   };
+  // Newton with the tangent's factorisation kept while it serves: each iteration first takes the
+  // correction with the last factorisation from a plain residual evaluation (a thirtieth of a
+  // tangent evaluation), and rebuilds the tangent at the same state only if that correction is
+  // not below kContraction of the previous one. (A rule on the corrections' size alone does not
+  // do: the lag stiffness changes so much near the solution that a tangent taken 1.5 % away
+  // converges at 0.7 per iteration.)
+  constexpr double kContraction = 0.1;
+  const auto k = static_cast<Eigen::Index>(axial.size());
+  const auto correction = [&](const StructuralForces& f, bool all,
+                              const Eigen::PartialPivLU<Eigen::MatrixXd>& lu) {
+    Eigen::VectorXd dq = Eigen::VectorXd::Zero(n);
+    if (all)
+      return Eigen::VectorXd(lu.solve(-f.force));
+    Eigen::VectorXd fa(k);
+    for (Eigen::Index a = 0; a < k; ++a)
+      fa(a) = f.force(axial[static_cast<std::size_t>(a)]);
+    const Eigen::VectorXd da = lu.solve(-fa);
+    for (Eigen::Index a = 0; a < k; ++a)
+      dq(axial[static_cast<std::size_t>(a)]) = da(a);
+    return dq;
+  };
+  const auto factorise = [&](const StructuralForces& f, bool all,
+                             Eigen::PartialPivLU<Eigen::MatrixXd>& lu) {
+    if (all) {
+      lu.compute(f.stiffness);
+      return;
+    }
+    Eigen::MatrixXd kaa(k, k);
+    for (Eigen::Index a = 0; a < k; ++a) {
+      for (Eigen::Index b = 0; b < k; ++b)
+        kaa(a, b) =
+            f.stiffness(axial[static_cast<std::size_t>(a)], axial[static_cast<std::size_t>(b)]);
+    }
+    lu.compute(kaa);
+  };
   for (const bool all : {false, true}) {
     bool done = false;
+    Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+    bool factorised = false;
+    double previous = 0.0;  // the size of the last correction
     for (int it = 0; it < 50 && !done; ++it) {
-      const StructuralForces f = evaluate(q, zero, zero, still, true);
-      Eigen::VectorXd dq = Eigen::VectorXd::Zero(n);
-      if (all) {
-        dq = f.stiffness.partialPivLu().solve(-f.force);
-      } else {
-        const auto k = static_cast<Eigen::Index>(axial.size());
-        Eigen::MatrixXd kaa(k, k);
-        Eigen::VectorXd fa(k);
-        for (Eigen::Index a = 0; a < k; ++a) {
-          fa(a) = f.force(axial[static_cast<std::size_t>(a)]);
-          for (Eigen::Index b = 0; b < k; ++b) {
-            kaa(a, b) =
-                f.stiffness(axial[static_cast<std::size_t>(a)], axial[static_cast<std::size_t>(b)]);
-          }
-        }
-        const Eigen::VectorXd da = kaa.partialPivLu().solve(-fa);
-        for (Eigen::Index a = 0; a < k; ++a)
-          dq(axial[static_cast<std::size_t>(a)]) = da(a);
+      Eigen::VectorXd dq;
+      if (factorised)
+        dq = correction(evaluate(q, zero, zero, still, false), all, lu);
+      if (!factorised || !dq.allFinite() || dq.norm() > kContraction * previous) {
+        const StructuralForces f = evaluate(q, zero, zero, still, true);
+        factorise(f, all, lu);
+        factorised = true;
+        dq = correction(f, all, lu);
       }
       if (!dq.allFinite())
         break;
       q += dq;
+      previous = dq.norm();
       done = converged(dq, q);
     }
     if (!done) {
