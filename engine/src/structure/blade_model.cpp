@@ -239,10 +239,15 @@ StructuralForces BladeModel::evaluate(const Eigen::VectorXd& q, const Eigen::Vec
             pt.dsdd(i, j) = fd.d[static_cast<std::size_t>(12 + j)];
           }
         }
-        ke.noalias() += weight * (maps.strain.transpose() * hess * maps.strain +
-                                  maps.point.transpose() * pt.ds * maps.point);
-        ce.noalias() += weight * (maps.point.transpose() * pt.dsd * maps.point);
-        me.noalias() += weight * (maps.point.transpose() * pt.dsdd * maps.point);
+        // Small fixed-size products, coefficient-based (lazyProduct: no gemm packing).
+        const Eigen::Matrix<double, 7, 15> hs = (weight * hess).lazyProduct(maps.strain);
+        const Eigen::Matrix<double, 6, 15> ds = (weight * pt.ds).lazyProduct(maps.point),
+                                           dsd = (weight * pt.dsd).lazyProduct(maps.point),
+                                           dsdd = (weight * pt.dsdd).lazyProduct(maps.point);
+        ke.noalias() += maps.strain.transpose().lazyProduct(hs);
+        ke.noalias() += maps.point.transpose().lazyProduct(ds);
+        ce.noalias() += maps.point.transpose().lazyProduct(dsd);
+        me.noalias() += maps.point.transpose().lazyProduct(dsdd);
       }
       fe.noalias() += weight * (maps.strain.transpose() * fg + maps.point.transpose() * fs);
     }
