@@ -56,9 +56,10 @@ BladeState BladeResponseSystem::bladeState(const response::ModalPoint& point) co
   const structure::AxialForceRates f =
       modal_->axial_force.rates(point.p, point.pd, point.pdd, kinematics(point.psi));
   const auto na = static_cast<Eigen::Index>(modal_->axial.size());
-  Eigen::Matrix<double, Eigen::Dynamic, 3> forces(na, 3), u(na, 3);  // value, rate, second rate
-  forces << f.value, f.rate, f.second_rate;
-  u.noalias() = modal_->axial_compliance * forces;
+  Eigen::Matrix<double, Eigen::Dynamic, 3> u(na, 3);        // value, rate, second rate
+  u.col(0).noalias() = modal_->axial_compliance * f.value;  // three products with a vector:
+  u.col(1).noalias() = modal_->axial_compliance * f.rate;   // cheaper than one through gemm
+  u.col(2).noalias() = modal_->axial_compliance * f.second_rate;
   for (Eigen::Index a = 0; a < na; ++a) {
     const Eigen::Index dof = modal_->axial[static_cast<std::size_t>(a)];
     s.q(dof) += u(a, 0);
