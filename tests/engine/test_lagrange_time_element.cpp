@@ -1,6 +1,6 @@
 // The Lagrange time element's shape functions (lagrange_time_element.hpp): Kronecker at the
 // nodes, and exact for every polynomial up to the element's order, with its first two
-// derivatives.
+// derivatives, to round-off also at high orders (a power-series form had lost 6e-8 at order 20).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,19 +12,19 @@ namespace {
 using rotorstudio::response::LagrangeTimeElement;
 
 TEST(LagrangeTimeElement, KroneckerAtTheNodes) {
-  for (int order = 1; order <= 8; ++order) {
+  for (int order = 1; order <= 20; ++order) {
     const LagrangeTimeElement element(order);
     const Eigen::VectorXd& nodes = element.nodes();
     for (Eigen::Index i = 0; i < nodes.size(); ++i) {
       const auto s = element.evaluate(nodes(i));
       for (Eigen::Index j = 0; j < nodes.size(); ++j)
-        EXPECT_NEAR(s.n(j), i == j ? 1.0 : 0.0, 1e-13) << order << " " << i << " " << j;
+        EXPECT_NEAR(s.n(j), i == j ? 1.0 : 0.0, 1e-14) << order << " " << i << " " << j;
     }
   }
 }
 
 TEST(LagrangeTimeElement, ReproducesPolynomialsAndTheirDerivatives) {
-  for (int order = 1; order <= 8; ++order) {
+  for (int order = 1; order <= 16; ++order) {
     const LagrangeTimeElement element(order);
     const Eigen::VectorXd& nodes = element.nodes();
     for (int k = 0; k <= order; ++k) {

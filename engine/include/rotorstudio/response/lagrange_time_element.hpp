@@ -23,15 +23,17 @@ class LagrangeTimeElement {
   // The r + 1 node positions in [-1, 1], ascending.
   const Eigen::VectorXd& nodes() const { return nodes_; }
 
-  // N_j(xi), dN_j/dxi, d2N_j/dxi2 for j = 0..r, from each N_j's power-series coefficients
-  // (expanded once from the product formula) by Horner's scheme: O(r^2) per call, and
-  // N_j(xi_k) = delta_jk to round-off (test_lagrange_time_element). Any real xi.
+  // N_j(xi), dN_j/dxi, d2N_j/dxi2 for j = 0..r: the values by the product formula (so
+  // N_j(xi_k) = delta_jk exactly), the derivatives from them through the nodal differentiation
+  // matrices; O(r^2) per call (test_lagrange_time_element). Any real xi.
   ShapeValues evaluate(double xi) const;
 
  private:
   int order_;
   Eigen::VectorXd nodes_;
-  Eigen::MatrixXd coefficients_;  // row j: N_j's coefficients of xi^0 .. xi^order
+  Eigen::VectorXd weights_;  // 1 / prod_{m != j} (xi_j - xi_m)
+  // dN'/dN and dN''/dN: row j holds N_j' (N_j'') at the nodes, so that N' = first_ N.
+  Eigen::MatrixXd first_, second_;
 };
 
 }  // namespace rotorstudio::response
