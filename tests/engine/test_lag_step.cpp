@@ -10,8 +10,9 @@ namespace {
 
 using rotorstudio::aero::detail::lagStep;
 
-// The largest relative errors over z in [0, 800]: dense below 1 (the series and its end at
-// 0.25), then geometric up to past the underflow of exp(-z).
+// The largest relative errors over z in [0, e^10]: dense below 1 (the series and its end at
+// 0.25), then geometric far past the underflow of exp(-z) (above 708 the decay is compared with
+// the smallest normal double only).
 TEST(LagStep, AgreesWithLibmToAFewUlp) {
   double decay_error = 0.0, ramp_error = 0.0;
   for (int i = 0; i <= 200000; ++i) {
@@ -39,8 +40,10 @@ TEST(LagStep, LimitsAndBadSteps) {
   // Far past the underflow: no decay, the ramp weight 1 / z.
   EXPECT_EQ(lagStep(1e6).decay, 0.0);
   EXPECT_DOUBLE_EQ(lagStep(1e6).ramp, 1e-6);
-  EXPECT_TRUE(std::isnan(lagStep(-1e-3).decay));
-  EXPECT_TRUE(std::isnan(lagStep(std::nan("")).ramp));
+  for (const double bad : {-1e-3, std::nan("")}) {
+    EXPECT_TRUE(std::isnan(lagStep(bad).decay)) << bad;
+    EXPECT_TRUE(std::isnan(lagStep(bad).ramp)) << bad;
+  }
 }
 
 }  // namespace

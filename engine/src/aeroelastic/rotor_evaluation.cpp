@@ -58,12 +58,13 @@ constexpr double kFirstCouplingLooseness = 10.0;
 constexpr double kTrimForcing = 1e-3;
 constexpr double kLoosestTrimSolve = 1e-5;
 // The trim Jacobian's finite-difference columns (steps of 1e-4): their responses to an estimated
-// 1e-4 (FetOptions::estimated_stop). That is one correction from the base solution with its
-// cached Jacobian J: the response's linearised sensitivity -J^-1 dR/dx, off by J's contraction
-// rate. The trim Jacobian is some 4 % off at the solution anyway (its columns are taken at the
-// start). Over the 32 linear-inflow corners of the paper's bounds the trims took 166 iterations
-// against 158 with 3e-6 (two corrections, engine 0.3.7), for four residual assemblies fewer per
-// cold evaluation (docs/performance.md).
+// 1e-4 (FetOptions::estimated_stop). At the baseline and the corners of the paper's bounds the
+// estimate stops them after one correction from the base solution with its cached Jacobian J
+// (a cached rate below 0.5): the response's linearised sensitivity -J^-1 dR/dx, off by J's
+// contraction rate. The trim Jacobian is some 4 % off at the solution anyway (its columns are taken
+// at the start). Over the 32 linear-inflow corners of the paper's bounds the trims took 166
+// iterations against 158 with 3e-6 (two corrections, engine 0.3.7), for four residual assemblies
+// fewer per cold evaluation (docs/performance.md).
 constexpr double kJacobianColumnTolerance = 1e-4;
 
 // Broyden's rank-one update of the linear map `a` (change ~ a step) by an observed step and the

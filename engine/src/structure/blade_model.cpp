@@ -526,14 +526,17 @@ Eigen::VectorXd BladeModel::staticEquilibrium(const BladeKinematics& kin) const 
   // tangent evaluation), and rebuilds the tangent at the same state only if that correction is
   // not below kContraction of the previous one. (A rule on the corrections' size alone does not
   // do: the lag stiffness changes so much near the solution that a tangent taken 1.5 % away
-  // converges at 0.7 per iteration.)
+  // converges at 0.7 per iteration.) The rule compares with the previous step, not the kept
+  // factorisation's own rate, so a state accepted on a plain step may be a few of its last
+  // corrections from full Newton's: the baseline's takes 4 tangents instead of 7 and agrees with
+  // full Newton's to 2e-15 relative.
   constexpr double kContraction = 0.1;
   const auto k = static_cast<Eigen::Index>(axial.size());
   const auto correction = [&](const StructuralForces& f, bool all,
                               const Eigen::PartialPivLU<Eigen::MatrixXd>& lu) {
-    Eigen::VectorXd dq = Eigen::VectorXd::Zero(n);
     if (all)
       return Eigen::VectorXd(lu.solve(-f.force));
+    Eigen::VectorXd dq = Eigen::VectorXd::Zero(n);
     Eigen::VectorXd fa(k);
     for (Eigen::Index a = 0; a < k; ++a)
       fa(a) = f.force(axial[static_cast<std::size_t>(a)]);

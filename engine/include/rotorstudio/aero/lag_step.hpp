@@ -1,8 +1,9 @@
 #pragma once
 // A first-order lag over a step of z >= 0 time constants: the decay exp(-z) and the weight of a
 // ramp input, (1 - exp(-z)) / z (1 at z = 0), as the exact recursions of the indicial model use
-// them (Leishman 2006, ch. 8, the ramp-invariant form). The memory march takes four per station
-// and sub-step, so they are computed here without libm's expm1 (a third of the march's time):
+// them (Leishman 2006, ch. 8, the ramp-invariant form). The memory march takes five per station
+// and sub-step (four memory variables and the separation lag), so they are computed here without
+// libm's expm1 (a third of the march's time):
 // - z < 0.25: the ramp weight's Taylor series sum_n (-z)^n / (n + 1)! to n = 13 (error below
 //   1e-17), and the decay 1 - z ramp;
 // - above: exp(-z) by range reduction, exp(-z) = 2^k exp(r) with |r| <= ln 2 / 2, and the
