@@ -36,8 +36,9 @@ struct ModalBlade {
     return station_map.middleRows<6>(6 * static_cast<Eigen::Index>(j));
   }
   std::vector<Eigen::Index> axial;  // the axial free DOFs
-  // -K_uu^-1, K_uu the constant axial stiffness: the axial condensation u = -K_uu^-1 S_u as one
-  // product (small and symmetric positive definite: the explicit inverse is accurate to round-off).
+  // -K_uu^-1, K_uu the constant axial stiffness: the axial condensation u = -K_uu^-1 S_u as
+  // matrix products (small and symmetric positive definite: the explicit inverse is accurate to
+  // round-off, 4e-14 of the LU solves it replaced).
   Eigen::MatrixXd axial_compliance;
   structure::ReducedAxialForce axial_force;  // S_u on q_s + Phi p
 };
