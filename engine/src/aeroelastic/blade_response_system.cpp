@@ -533,16 +533,8 @@ response::ModalResidual BladeResponseSystem::residual(const response::ModalPoint
     return r;
   // dq/dp = T = Phi + E a', a' = -K_uu^-1 K_u: Phi (the axial condensation).
   Eigen::MatrixXd transfer = modal_->phi;
-  {
-    const auto na = static_cast<Eigen::Index>(modal_->axial.size());
-    Eigen::MatrixXd kup(na, size());
-    for (Eigen::Index a = 0; a < na; ++a) {
-      kup.row(a) = f.stiffness.row(modal_->axial[static_cast<std::size_t>(a)]) * modal_->phi;
-    }
-    const Eigen::MatrixXd da = modal_->axial_compliance * kup;
-    for (Eigen::Index a = 0; a < na; ++a)
-      transfer.row(modal_->axial[static_cast<std::size_t>(a)]) += da.row(a);
-  }
+  const Eigen::MatrixXd kup = f.stiffness(modal_->axial, Eigen::all) * modal_->phi;
+  transfer(modal_->axial, Eigen::all) += modal_->axial_compliance * kup;
   r.dr_dp = modal_->phi.transpose() * f.stiffness * transfer;
   r.dr_dpd = modal_->phi.transpose() * f.gyroscopic * transfer;
   r.dr_dpd.diagonal() += modal_->structural_damping;

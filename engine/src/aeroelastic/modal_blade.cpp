@@ -28,13 +28,7 @@ ModalBlade::ModalBlade(const structure::BladeModel& blade, const structure::Moda
       axial.push_back(i);
   }
   const auto na = static_cast<Eigen::Index>(axial.size());
-  Eigen::MatrixXd kuu(na, na);
-  for (Eigen::Index a = 0; a < na; ++a) {
-    for (Eigen::Index b = 0; b < na; ++b) {
-      kuu(a, b) =
-          f.stiffness(axial[static_cast<std::size_t>(a)], axial[static_cast<std::size_t>(b)]);
-    }
-  }
+  const Eigen::MatrixXd kuu = f.stiffness(axial, axial);
   axial_compliance = -kuu.ldlt().solve(Eigen::MatrixXd::Identity(na, na));
   axial_force = blade.reducedAxialForce(q_static, phi);
   const auto count = static_cast<Eigen::Index>(stations.size());

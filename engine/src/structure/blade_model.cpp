@@ -531,33 +531,21 @@ Eigen::VectorXd BladeModel::staticEquilibrium(const BladeKinematics& kin) const 
   // corrections from full Newton's: the baseline's takes 4 tangents instead of 7 and agrees with
   // full Newton's to 2e-15 relative.
   constexpr double kContraction = 0.1;
-  const auto k = static_cast<Eigen::Index>(axial.size());
   const auto correction = [&](const StructuralForces& f, bool all,
                               const Eigen::PartialPivLU<Eigen::MatrixXd>& lu) {
     if (all)
       return Eigen::VectorXd(lu.solve(-f.force));
     Eigen::VectorXd dq = Eigen::VectorXd::Zero(n);
-    Eigen::VectorXd fa(k);
-    for (Eigen::Index a = 0; a < k; ++a)
-      fa(a) = f.force(axial[static_cast<std::size_t>(a)]);
-    const Eigen::VectorXd da = lu.solve(-fa);
-    for (Eigen::Index a = 0; a < k; ++a)
-      dq(axial[static_cast<std::size_t>(a)]) = da(a);
+    const Eigen::VectorXd da = lu.solve(-f.force(axial));  // (a solve cannot write into dq(axial))
+    dq(axial) = da;
     return dq;
   };
   const auto factorise = [&](const StructuralForces& f, bool all,
                              Eigen::PartialPivLU<Eigen::MatrixXd>& lu) {
-    if (all) {
+    if (all)
       lu.compute(f.stiffness);
-      return;
-    }
-    Eigen::MatrixXd kaa(k, k);
-    for (Eigen::Index a = 0; a < k; ++a) {
-      for (Eigen::Index b = 0; b < k; ++b)
-        kaa(a, b) =
-            f.stiffness(axial[static_cast<std::size_t>(a)], axial[static_cast<std::size_t>(b)]);
-    }
-    lu.compute(kaa);
+    else
+      lu.compute(f.stiffness(axial, axial));
   };
   for (const bool all : {false, true}) {
     bool done = false;
