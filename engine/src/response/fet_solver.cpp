@@ -243,14 +243,13 @@ PeriodicSolution FetSolver::solve(ModalSystem& system, const PeriodicResponse* i
   const Eigen::Index unknowns = n * mesh_.nodeCount();
   const bool cached =
       cache != nullptr && cache->valid && cache->memory_tangents && cache->lu.rows() == unknowns;
-  Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+  // The factorisation in use: the cache's own (reused, or rebuilt in place: no copy of a matrix
+  // of the unknowns' size squared), or a local one without a cache.
+  Eigen::PartialPivLU<Eigen::MatrixXd> uncached;
+  Eigen::PartialPivLU<Eigen::MatrixXd>& lu = cache != nullptr ? cache->lu : uncached;
   // The contraction rate with the current Jacobian: measured from the second correction on;
   // for the first, the rate the cached Jacobian last had (FetJacobianCache::rate).
-  double jacobian_rate = 1.0;
-  if (cached) {
-    lu = cache->lu;
-    jacobian_rate = cache->rate;
-  }
+  double jacobian_rate = cached ? cache->rate : 1.0;
   int last_build = 0;
   double previous_change = 0.0, earlier_change = 0.0, previous_correction = 0.0;
   for (int k = 0;; ++k) {
@@ -285,7 +284,6 @@ PeriodicSolution FetSolver::solve(ModalSystem& system, const PeriodicResponse* i
       last_build = k;
       jacobian_rate = 1.0;
       if (cache != nullptr) {
-        cache->lu = lu;
         cache->valid = true;
         cache->memory_tangents = tangents == Tangents::kWithMemory;
         cache->rate = 1.0;
