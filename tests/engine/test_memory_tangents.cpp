@@ -209,6 +209,8 @@ TEST(MemoryTangents, ACachedJacobianWithoutThemIsNotReused) {
   ASSERT_EQ(first.builds, 0);
   ASSERT_TRUE(cache.valid);
   EXPECT_FALSE(cache.memory_tangents);
+  // Local tangents only: the Jacobian is a block band, factorised sparse.
+  EXPECT_EQ(cache.lu.structure(), response::JacobianFactor::Structure::kBanded);
   response::FetOptions warm = cold;
   warm.first_jacobian_memory_tangents = true;
   auto second_system = setup.system();
@@ -217,6 +219,7 @@ TEST(MemoryTangents, ACachedJacobianWithoutThemIsNotReused) {
   ASSERT_TRUE(again.report().converged) << again.report().summary();
   EXPECT_EQ(second.builds, 1);
   EXPECT_TRUE(cache.memory_tangents);
+  EXPECT_EQ(cache.lu.structure(), response::JacobianFactor::Structure::kDense);
 }
 
 // The FET solver puts the memory blocks where they belong in its Jacobian: full Newton with them

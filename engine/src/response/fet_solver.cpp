@@ -17,6 +17,8 @@ struct FetSolver::WeakForm {
   Eigen::VectorXd residual;  // R, unknown g * n + i for coordinate i at node g
   Eigen::VectorXd linear;    // R_lin
   Eigen::MatrixXd jacobian;  // dR/dp, empty unless tangents were requested
+  // Whether the Jacobian couples each node to its own elements' nodes only (no memory blocks).
+  bool banded = true;
 };
 
 namespace {
@@ -169,11 +171,11 @@ FetSolver::WeakForm FetSolver::assemble(const ModalSystem& system,
     }
   }
   if (wanted == Tangents::kWithMemory)
-    addMemoryTangents(system, points, w.jacobian);
+    w.banded = !addMemoryTangents(system, points, w.jacobian);
   return w;
 }
 
-void FetSolver::addMemoryTangents(const ModalSystem& system, const std::vector<ModalPoint>& points,
+bool FetSolver::addMemoryTangents(const ModalSystem& system, const std::vector<ModalPoint>& points,
                                   Eigen::MatrixXd& jacobian) const {
   const Eigen::Index n = system.size();
   const auto per_element = static_cast<std::size_t>(offsets_.size());
@@ -203,6 +205,7 @@ void FetSolver::addMemoryTangents(const ModalSystem& system, const std::vector<M
         blocks.col(qk) += dr_dp.reshaped();
         blocks.col(points_per_element + qk) += dr_dpd.reshaped();
       });
+  bool added = false;
   Eigen::MatrixXd strip;
   for (std::size_t i = 0; i < points.size(); ++i) {
     const int ei = static_cast<int>(i / per_element);
@@ -211,6 +214,7 @@ void FetSolver::addMemoryTangents(const ModalSystem& system, const std::vector<M
       const Eigen::MatrixXd& blocks = sources[i * elements + ek];
       if (blocks.size() == 0)
         continue;
+      added = true;
       strip.noalias() = blocks * shapes;  // column b: vec of the bracket for node b
       for (int a = 0; a < nodes; ++a) {
         const double scale = weights_(qi) * n_(qi, a);
@@ -222,6 +226,7 @@ void FetSolver::addMemoryTangents(const ModalSystem& system, const std::vector<M
       }
     }
   }
+  return added;
 }
 
 PeriodicSolution FetSolver::solve(ModalSystem& system, const PeriodicResponse* initial,
@@ -245,8 +250,8 @@ PeriodicSolution FetSolver::solve(ModalSystem& system, const PeriodicResponse* i
       cache != nullptr && cache->valid && cache->memory_tangents && cache->lu.rows() == unknowns;
   // The factorisation in use: the cache's own (reused, or rebuilt in place: no copy of a matrix
   // of the unknowns' size squared), or a local one without a cache.
-  Eigen::PartialPivLU<Eigen::MatrixXd> uncached;
-  Eigen::PartialPivLU<Eigen::MatrixXd>& lu = cache != nullptr ? cache->lu : uncached;
+  JacobianFactor uncached;
+  JacobianFactor& lu = cache != nullptr ? cache->lu : uncached;
   // The contraction rate with the current Jacobian: measured from the second correction on;
   // for the first, the rate the cached Jacobian last had (FetJacobianCache::rate).
   double jacobian_rate = cached ? cache->rate : 1.0;
@@ -280,7 +285,14 @@ PeriodicSolution FetSolver::solve(ModalSystem& system, const PeriodicResponse* i
     const double scale = std::max(maxNorm(w.linear), maxNorm(w.linear - w.residual));
     report.residual = scale > 0.0 ? maxNorm(w.residual) / scale : 0.0;
     if (rebuild) {
-      lu.compute(w.jacobian);
+      const bool regular = lu.compute(w.jacobian, w.banded ? JacobianFactor::Structure::kBanded
+                                                           : JacobianFactor::Structure::kDense);
+      if (!regular) {
+        if (cache != nullptr)
+          cache->valid = false;
+        report.reason = "singular Jacobian" + at_iteration;
+        break;
+      }
       last_build = k;
       jacobian_rate = 1.0;
       if (cache != nullptr) {

@@ -17,8 +17,9 @@
 // integrated-by-parts term), plus, for a system with memory, the blocks coupling quadrature point
 // i to point k (ModalSystem::memoryTangents):
 //   dR_a/dp_b += w_i N_a(psi_i) [N_b(psi_k) dr_i/dp_k + N_b'(psi_k) dr_i/dp'_k].
-// It is stored dense and LU-factored (size n * elements * order). For a
-// linear system the first correction is exact.
+// It is stored dense (size n * elements * order) and LU-factored (JacobianFactor): as a sparse
+// block band while it holds local tangents only, dense once memory blocks couple distant
+// points. For a linear system the first correction is exact.
 //
 // Iteration: before each iteration the solver calls ModalSystem::beginIteration with p, p', p''
 // at every quadrature point (psi ascending) and then asks residual() at those points, with
@@ -43,6 +44,7 @@
 #include <vector>
 
 #include "rotorstudio/response/fet_options.hpp"
+#include "rotorstudio/response/jacobian_factor.hpp"
 #include "rotorstudio/response/modal_system.hpp"
 #include "rotorstudio/response/periodic_response.hpp"
 #include "rotorstudio/response/periodic_solution.hpp"
@@ -53,7 +55,7 @@ namespace rotorstudio::response {
 // iterations): a solve given a valid cache starts with it instead of assembling tangents, and
 // stores every Jacobian it rebuilds. Valid only for systems of the same size and mesh.
 struct FetJacobianCache {
-  Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+  JacobianFactor lu;
   bool valid = false;
   // Whether lu includes the system's memory tangents; a solve does not reuse one that does not
   // (FetOptions::first_jacobian_memory_tangents) and builds its own at its first iteration.
@@ -89,8 +91,9 @@ class FetSolver {
   std::vector<ModalResidual> localResiduals(const ModalSystem& system,
                                             const std::vector<ModalPoint>& points,
                                             bool tangents) const;
-  // The system's non-local memory tangents (ModalSystem::memoryTangents) added to the Jacobian.
-  void addMemoryTangents(const ModalSystem& system, const std::vector<ModalPoint>& points,
+  // The system's non-local memory tangents (ModalSystem::memoryTangents) added to the Jacobian;
+  // false if the system has none (the Jacobian then keeps its band).
+  bool addMemoryTangents(const ModalSystem& system, const std::vector<ModalPoint>& points,
                          Eigen::MatrixXd& jacobian) const;
   // What a call of assemble() computes besides the residuals.
   enum class Tangents { kNone, kLocal, kWithMemory };

@@ -1,0 +1,43 @@
+#pragma once
+// The LU factorisation of a FET Jacobian (fet_solver.hpp), chosen by the Jacobian's structure.
+//
+// Built from local tangents only, the Jacobian couples each node to the nodes of its own
+// elements: a periodic block band (the last element wraps to node 0). Eigen's supernodal SparseLU
+// (COLAMD column ordering, partial pivoting) factorises that band in about a third of the dense
+// time: 1.4-1.6 ms against 4-5 ms at 540 unknowns (12 elements of order 5, 9 modes; 34 020
+// nonzeros; docs/performance.md, session 14). Once a system's memory tangents couple distant
+// quadrature points the Jacobian is dense, and it is factorised with dense partial pivoting.
+// Both give the same corrections to rounding.
+#include <Eigen/Core>
+#include <Eigen/LU>
+#include <Eigen/SparseCore>
+#include <Eigen/SparseLU>
+
+namespace rotorstudio::response {
+
+class JacobianFactor {
+ public:
+  enum class Structure { kBanded, kDense };
+
+  // Factorises j (square). A banded j is read through its nonzero entries. Returns false when the
+  // factorisation finds j singular (the sparse path only; a dense singular j gives non-finite
+  // solutions, which the caller checks).
+  bool compute(const Eigen::MatrixXd& j, Structure structure);
+
+  // J^-1 rhs with the last computed factorisation (rhs of size rows()).
+  Eigen::VectorXd solve(const Eigen::VectorXd& rhs) const;
+
+  // The size of the last computed factorisation, 0 before the first.
+  Eigen::Index rows() const { return rows_; }
+  // The structure the last factorisation was computed for.
+  Structure structure() const { return structure_; }
+
+ private:
+  Structure structure_ = Structure::kDense;
+  Eigen::Index rows_ = 0;
+  Eigen::PartialPivLU<Eigen::MatrixXd> dense_;
+  Eigen::SparseMatrix<double> banded_;  // kept: SparseLU refers to its pattern
+  Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> sparse_;
+};
+
+}  // namespace rotorstudio::response

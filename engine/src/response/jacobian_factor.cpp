@@ -1,0 +1,30 @@
+#include "rotorstudio/response/jacobian_factor.hpp"
+
+#include <stdexcept>
+
+namespace rotorstudio::response {
+
+bool JacobianFactor::compute(const Eigen::MatrixXd& j, Structure structure) {
+  if (j.rows() != j.cols())
+    throw std::invalid_argument("JacobianFactor::compute: the Jacobian must be square");
+  structure_ = structure;
+  rows_ = j.rows();
+  if (structure == Structure::kDense) {
+    dense_.compute(j);
+    return true;
+  }
+  banded_ = j.sparseView(1.0, 0.0);  // exact zeros dropped only
+  banded_.makeCompressed();
+  sparse_.compute(banded_);
+  return sparse_.info() == Eigen::Success;
+}
+
+Eigen::VectorXd JacobianFactor::solve(const Eigen::VectorXd& rhs) const {
+  if (rhs.size() != rows_)
+    throw std::invalid_argument("JacobianFactor::solve: the right-hand side has the wrong size");
+  if (structure_ == Structure::kDense)
+    return dense_.solve(rhs);
+  return sparse_.solve(rhs);
+}
+
+}  // namespace rotorstudio::response
