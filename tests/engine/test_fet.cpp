@@ -429,6 +429,35 @@ TEST(Fet, FailingSystemIsReportedNotPropagated) {
   }
 }
 
+// A coordinate without mass, damping or stiffness but forced makes the Jacobian singular: a solve
+// that starts with a valid cached Jacobian (of a regular system) stalls, rebuilds, reports the
+// singular Jacobian and leaves the cache invalid; the next solve of the regular system with that
+// cache builds its own Jacobian and converges.
+TEST(Fet, SingularJacobianIsReportedAndInvalidatesTheCache) {
+  const std::vector<Harmonic> harmonics = {{1, VectorXd::Ones(2), VectorXd::Zero(2)}};
+  const MatrixXd m = MatrixXd::Identity(2, 2), c = 0.1 * m, k = 2.0 * m;
+  TestSystem regular(m, c, k, harmonics);
+  MatrixXd m0 = m, c0 = c, k0 = k;
+  m0(1, 1) = c0(1, 1) = k0(1, 1) = 0.0;
+  TestSystem singular(m0, c0, k0, harmonics);
+  response::FetJacobianCache cache;
+  const response::FetSolver solver;
+  const auto first = solver.solve(regular, nullptr, &cache);
+  ASSERT_TRUE(first.report().converged) << first.report().summary();
+  ASSERT_TRUE(cache.valid);
+  const auto failed = solver.solve(singular, &first, &cache);
+  EXPECT_FALSE(failed.report().converged);
+  EXPECT_NE(failed.report().reason.find("singular Jacobian"), std::string::npos)
+      << failed.report().summary();
+  EXPECT_TRUE(failed.nodalValues().allFinite());
+  EXPECT_FALSE(cache.valid);
+  TestSystem again(m, c, k, harmonics);
+  const auto solved = solver.solve(again, &first, &cache);
+  EXPECT_TRUE(solved.report().converged) << solved.report().summary();
+  EXPECT_TRUE(cache.valid);
+  EXPECT_LT((solved.nodalValues() - first.nodalValues()).cwiseAbs().maxCoeff(), 1e-12);
+}
+
 TEST(Fet, IterationCapIsReported) {
   Duffing system(3, 0.2);
   response::FetOptions options;
@@ -502,6 +531,8 @@ TEST(Fet, EstimatedStopSavesTheLastAssembly) {
   EXPECT_LT((estimated_system.first_point.p - returned).lpNorm<Eigen::Infinity>(), 1e-14);
   EXPECT_GT(cache.rate, 0.0);
   EXPECT_LT(cache.rate, 0.5);
+  // A system without memory keeps its Jacobian a block band: factorised sparse.
+  EXPECT_EQ(cache.lu.structure(), response::JacobianFactor::Structure::kBanded);
 
   // From the converged solution of a slightly different system, the cached Jacobian's rate lets
   // the first correction end the solve.

@@ -55,6 +55,7 @@ TEST(JacobianFactor, SingularBandIsReported) {
   j.row(5).setZero();  // an equation without unknowns
   JacobianFactor f;
   EXPECT_FALSE(f.compute(j, JacobianFactor::Structure::kBanded));
+  EXPECT_THROW(f.solve(Eigen::VectorXd::Ones(j.rows())), std::logic_error);
 }
 
 TEST(JacobianFactor, BadSizesThrow) {

@@ -1,7 +1,5 @@
 #include "rotorstudio/response/fet_solver.hpp"
 
-#include <Eigen/LU>
-
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -285,11 +283,11 @@ PeriodicSolution FetSolver::solve(ModalSystem& system, const PeriodicResponse* i
     const double scale = std::max(maxNorm(w.linear), maxNorm(w.linear - w.residual));
     report.residual = scale > 0.0 ? maxNorm(w.residual) / scale : 0.0;
     if (rebuild) {
-      const bool regular = lu.compute(w.jacobian, w.banded ? JacobianFactor::Structure::kBanded
-                                                           : JacobianFactor::Structure::kDense);
-      if (!regular) {
-        if (cache != nullptr)
-          cache->valid = false;
+      // Invalid while the factorisation is overwritten in place (it may fail or throw).
+      if (cache != nullptr)
+        cache->valid = false;
+      if (!lu.compute(w.jacobian, w.banded ? JacobianFactor::Structure::kBanded
+                                           : JacobianFactor::Structure::kDense)) {
         report.reason = "singular Jacobian" + at_iteration;
         break;
       }
@@ -303,6 +301,8 @@ PeriodicSolution FetSolver::solve(ModalSystem& system, const PeriodicResponse* i
     }
     const Eigen::VectorXd correction = lu.solve(-w.residual);
     if (!correction.allFinite()) {
+      if (cache != nullptr)
+        cache->valid = false;  // the next solve builds its own
       report.reason = "singular Jacobian" + at_iteration;
       break;
     }

@@ -39,7 +39,6 @@
 // throwing std::runtime_error other than InputError, a non-finite residual, a singular Jacobian);
 // the solution then holds the last finite iterate.
 #include <Eigen/Core>
-#include <Eigen/LU>
 
 #include <vector>
 
@@ -53,7 +52,9 @@ namespace rotorstudio::response {
 
 // A factorised FET Jacobian kept between solves of nearby systems (for example successive trim
 // iterations): a solve given a valid cache starts with it instead of assembling tangents, and
-// stores every Jacobian it rebuilds. Valid only for systems of the same size and mesh.
+// factorises every Jacobian it rebuilds in it, in place. Valid only for systems of the same size
+// and mesh. A solve that finds its Jacobian singular leaves the cache invalid. Not copyable (the
+// sparse factorisation is not).
 struct FetJacobianCache {
   JacobianFactor lu;
   bool valid = false;

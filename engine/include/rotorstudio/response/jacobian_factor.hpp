@@ -7,7 +7,7 @@
 // time: 1.4-1.6 ms against 4-5 ms at 540 unknowns (12 elements of order 5, 9 modes; 34 020
 // nonzeros; docs/performance.md, session 14). Once a system's memory tangents couple distant
 // quadrature points the Jacobian is dense, and it is factorised with dense partial pivoting.
-// Both give the same corrections to rounding.
+// Both give the same corrections to rounding. Not copyable (SparseLU is not).
 #include <Eigen/Core>
 #include <Eigen/LU>
 #include <Eigen/SparseCore>
@@ -19,12 +19,15 @@ class JacobianFactor {
  public:
   enum class Structure { kBanded, kDense };
 
-  // Factorises j (square). A banded j is read through its nonzero entries. Returns false when the
-  // factorisation finds j singular (the sparse path only; a dense singular j gives non-finite
-  // solutions, which the caller checks).
+  // Factorises j (square; std::invalid_argument otherwise). A banded j is read through its
+  // nonzero entries (any pattern is factorised correctly; the band is what makes it fast).
+  // Returns false when the sparse factorisation meets an exactly zero pivot. The dense one always
+  // returns true: a singular dense j shows as non-finite solutions, which the caller checks (and
+  // a right-hand side that is zero where j is may still be solved).
   bool compute(const Eigen::MatrixXd& j, Structure structure);
 
-  // J^-1 rhs with the last computed factorisation (rhs of size rows()).
+  // J^-1 rhs with the last factorisation. Throws std::invalid_argument if rhs is not of size
+  // rows(), std::logic_error if the last compute() returned false.
   Eigen::VectorXd solve(const Eigen::VectorXd& rhs) const;
 
   // The size of the last computed factorisation, 0 before the first.
@@ -35,8 +38,8 @@ class JacobianFactor {
  private:
   Structure structure_ = Structure::kDense;
   Eigen::Index rows_ = 0;
+  bool regular_ = true;  // whether the last compute() succeeded
   Eigen::PartialPivLU<Eigen::MatrixXd> dense_;
-  Eigen::SparseMatrix<double> banded_;  // kept: SparseLU refers to its pattern
   Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> sparse_;
 };
 
