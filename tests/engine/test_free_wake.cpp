@@ -7,8 +7,10 @@
 #include <functional>
 #include <map>
 #include <numbers>
+#include <numeric>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -34,17 +36,17 @@ struct Span {
 };
 
 // Gauss-Legendre nodes and weights on [root, 1] by Golub-Welsch: the eigenvalues of the Jacobi
-// matrix of the Legendre polynomials, weights 2 v_0^2 from the eigenvectors.
-Span gaussStations(int n, double root) {
+// matrix of the Legendre polynomials, weights 2 v_0^2 from the eigenvectors; appended to `onto`.
+Span gaussStations(int n, double root, double end = 1.0, Span onto = {}) {
   Eigen::MatrixXd jacobi = Eigen::MatrixXd::Zero(n, n);
   for (int k = 1; k < n; ++k)
     jacobi(k, k - 1) = jacobi(k - 1, k) = k / std::sqrt(4.0 * k * k - 1.0);
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(jacobi);
-  Span s;
+  Span s = std::move(onto);
   for (int i = 0; i < n; ++i) {  // eigenvalues ascending
-    s.x.push_back(0.5 * (1.0 + root) + 0.5 * (1.0 - root) * eigen.eigenvalues()(i));
+    s.x.push_back(0.5 * (end + root) + 0.5 * (end - root) * eigen.eigenvalues()(i));
     const double v0 = eigen.eigenvectors()(0, i);
-    s.w.push_back((1.0 - root) * v0 * v0);
+    s.w.push_back((end - root) * v0 * v0);
   }
   return s;
 }
@@ -348,6 +350,33 @@ Eigen::Vector3d linearFit(const inflow::CirculationGrid& g, const Eigen::MatrixX
   }
   const Eigen::Vector3d c = a.colPivHouseholderQr().solve(b);
   return {c(0), c(1) / c(0), c(2) / c(0)};
+}
+
+// The inboard sheet is lumped into bands of equal width: a smooth circulation sampled on two
+// composite station layouts (the engine's root segment to 0.3, then the rest of the span) trails
+// the same vorticity into each band, up to the sampling. Grouped by boundary count instead, the
+// layout with 20 root stations put two of the five trailers inside r < 0.3.
+TEST(FreeWake, TheSheetsBandsDoNotDependOnTheStationLayout) {
+  const auto bandStrengths = [](int root_stations, int outer_stations) {
+    const Span span =
+        gaussStations(outer_stations, 0.3, 1.0, gaussStations(root_stations, 0.2, 0.3));
+    inflow::CirculationGrid g = grid(span, 1);
+    for (std::size_t j = 0; j < span.x.size(); ++j) {  // peaks at r = 0.95
+      const double x = span.x[j];
+      g.gamma(static_cast<Eigen::Index>(j), 0) = 0.014 * x * (1.9 - x) * std::sqrt(1.0 - x);
+    }
+    const std::vector<int> group = inflow::sheetGroups(g.x, 0.2, 1.0, 5);
+    for (std::size_t m = 0; m < group.size(); ++m) {
+      const double boundary = m == 0 ? 0.2 : 0.5 * (g.x[m - 1] + g.x[m]);
+      EXPECT_EQ(group[m], std::min(4, static_cast<int>((boundary - 0.2) / 0.16))) << boundary;
+    }
+    const std::vector<double> tables = inflow::circulationTables(g, group, 5);
+    EXPECT_NEAR(std::accumulate(tables.begin() + 1, tables.begin() + 6, 0.0), -tables[0], 1e-15);
+    return std::vector<double>(tables.begin(), tables.begin() + 6);  // the peak, the five bands
+  };
+  const std::vector<double> coarse = bandStrengths(8, 15), fine = bandStrengths(20, 38);
+  for (std::size_t q = 0; q < coarse.size(); ++q)
+    EXPECT_NEAR(fine[q], coarse[q], 0.03 * std::abs(coarse[0])) << "band " << q;
 }
 
 TEST(FreeWake, ForwardFlightLongitudinalInflowHasTheDreesSignItem13) {

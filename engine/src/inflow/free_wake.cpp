@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <ostream>
 #include <sstream>
+#include <stdexcept>
 #include <utility>
 
 #include <Eigen/LU>
@@ -103,7 +104,8 @@ struct Setup {
   Eigen::Vector3d free_stream = Eigen::Vector3d::Zero();
   Eigen::Vector3d convection = Eigen::Vector3d::Zero();  // V_inf + (0, 0, -lambda_0)
   std::vector<double> boundary;        // station boundaries: root cut-out, midpoints, tip radius
-  std::vector<double> trailer_radius;  // lumped sheet trailers
+  std::vector<double> trailer_radius;  // lumped sheet trailers: the middles of their bands
+  std::vector<int> sheet_group;        // the band of station boundary m < stations (sheetGroups)
   std::vector<double> tables;
   AzimuthInterpolator azimuth{std::vector<double>{0.0}};
   double sheet_core = 0.0, bound_core = 0.0, blade_core = 0.0, core0 = 0.0;
@@ -265,16 +267,11 @@ Setup makeSetup(const FreeWakeConfig& config, numerics::ThreadPool* pool, int az
   while (s.near_first <= s.stations &&
          s.boundary[toSize(s.near_first)] - state.mu < config.near_wake_min_speed)
     ++s.near_first;
-  s.trailer_radius.assign(toSize(s.trailers), 0.0);
-  std::vector<int> members(toSize(s.trailers), 0);
-  for (int m = 0; m < s.stations; ++m) {
-    const std::size_t q = toSize(m * s.trailers / s.stations);
-    s.trailer_radius[q] += s.boundary[toSize(m)];
-    ++members[q];
-  }
-  for (std::size_t q = 0; q < members.size(); ++q)
-    s.trailer_radius[q] /= members[q];
-  s.tables = circulationTables(grid, s.trailers);
+  const double band = (config.tip_radius - config.root_cutout) / s.trailers;
+  for (int q = 0; q < s.trailers; ++q)
+    s.trailer_radius.push_back(config.root_cutout + (q + 0.5) * band);
+  s.sheet_group = sheetGroups(grid.x, config.root_cutout, config.tip_radius, s.trailers);
+  s.tables = circulationTables(grid, s.sheet_group, s.trailers);
   s.azimuth = AzimuthInterpolator(grid.psi);
   s.station_x = grid.x;
   s.height = grid.height;
@@ -471,6 +468,7 @@ WakeInfluence buildInfluence(const Setup& s, const TipVortexGeometry& geometry,
   influence.psi = grid.psi;
   influence.blades = s.blades;
   influence.trailers = s.trailers;
+  influence.sheet_group = s.sheet_group;
   const std::size_t na = grid.psi.size();
   influence.axial.resize(na);
   influence.source.resize(na);
@@ -613,9 +611,24 @@ const Eigen::Vector3d& TipVortexGeometry::marker(int i, int j) const {
   return markers[toSize(i * nodes + j)];
 }
 
-std::vector<double> circulationTables(const CirculationGrid& circulation, int trailers) {
+std::vector<int> sheetGroups(const std::vector<double>& x, double root_cutout, double tip_radius,
+                             int trailers) {
+  const int groups = std::max(1, trailers);
+  std::vector<int> group;
+  for (std::size_t m = 0; m < x.size(); ++m) {
+    const double boundary = m == 0 ? root_cutout : 0.5 * (x[m - 1] + x[m]);
+    const double band = (boundary - root_cutout) / (tip_radius - root_cutout) * groups;
+    group.push_back(std::clamp(static_cast<int>(std::floor(band)), 0, groups - 1));
+  }
+  return group;
+}
+
+std::vector<double> circulationTables(const CirculationGrid& circulation,
+                                      const std::vector<int>& sheet_group, int trailers) {
   const Eigen::Index nx = circulation.gamma.rows(), na = circulation.gamma.cols();
-  const Eigen::Index groups = std::max<Eigen::Index>(1, std::min<Eigen::Index>(trailers, nx));
+  if (sheet_group.size() != static_cast<std::size_t>(nx))
+    throw std::logic_error("circulationTables: one sheet group per station boundary expected");
+  const Eigen::Index groups = std::max(1, trailers);
   std::vector<double> tables(static_cast<std::size_t>(na * (1 + groups + nx)), 0.0);
   const auto entry = [&](Eigen::Index block, Eigen::Index k) -> double& {
     return tables[static_cast<std::size_t>(block * na + k)];
@@ -631,7 +644,7 @@ std::vector<double> circulationTables(const CirculationGrid& circulation, int tr
     for (Eigen::Index m = 0; m < nx; ++m) {
       const double inboard = m > 0 ? circulation.gamma(m - 1, k) : 0.0;
       if (m <= peak)
-        entry(1 + m * groups / nx, k) += inboard - circulation.gamma(m, k);
+        entry(1 + sheet_group[static_cast<std::size_t>(m)], k) += inboard - circulation.gamma(m, k);
       entry(1 + groups + m, k) = m <= peak ? circulation.gamma(m, k) : gamma_peak;
     }
   }
@@ -645,7 +658,7 @@ Eigen::MatrixXd WakeInfluence::inducedInflow(const CirculationGrid& circulation)
     throw InputError("free wake", "circulation",
                      "grid differs from the one the wake influence was built for");
   }
-  const std::vector<double> tables = circulationTables(circulation, trailers);
+  const std::vector<double> tables = circulationTables(circulation, sheet_group, trailers);
   Eigen::MatrixXd lambda(circulation.gamma.rows(), circulation.gamma.cols());
   for (std::size_t k = 0; k < psi.size(); ++k) {
     const std::vector<StrengthRef>& refs = source[k];

@@ -23,7 +23,8 @@
 //   the tip vortex without a jump), core bound_core_chords * chord (the chordwise spread of lift);
 // - the inboard trailed sheet: the trailed vorticity Gamma_(m-1) - Gamma_m at the station
 //   boundaries inboard of the peak (the root cut-out and the midpoints between stations; together
-//   -Gamma_peak), lumped into sheet_trailers trailers at fixed radii rho. Its geometry is
+//   -Gamma_peak), lumped into sheet_trailers trailers at fixed radii rho (bands of equal width,
+//   sheetGroups). Its geometry is
 //   prescribed from the free tip vortex: the rigid-wake position (released on the blade, convected
 //   with V_inf and the mean momentum inflow (0, 0, -lambda_0) of state.ct) plus rho / tip_radius
 //   times the tip vortex's distortion from its own rigid-wake position, so that it contracts and
@@ -165,7 +166,8 @@ struct WakeInfluence {
   };
   std::vector<double> x, psi;  // the aerodynamic grid it was built for
   int blades = 0;
-  int trailers = 0;                              // sheet groups of circulationTables()
+  int trailers = 0;                              // sheet bands of circulationTables()
+  std::vector<int> sheet_group;                  // the band of each station boundary
   std::vector<Eigen::MatrixXd> axial;            // per psi[k]: x.size() x segments
   std::vector<std::vector<StrengthRef>> source;  // per psi[k]: one per segment
   // NearWake::Trailers: the near wake's lambda_i = near * vec(gamma), vec column-major (index
@@ -228,13 +230,23 @@ class FreeWake {
   int azimuths_ = 0, free_nodes_ = 0, nodes_ = 0;
 };
 
+// The band of the inboard sheet that each station boundary m < x.size() trails into (m = 0 the
+// root cut-out, else the midpoint of x[m - 1] and x[m]): the sheet is lumped into `trailers`
+// bands of equal width between root_cutout and tip_radius, band q's trailer at its middle. Bands
+// by radius, not by boundary count, so that the sheet's geometry does not depend on how the
+// stations are laid out (grouped by count, Gauss points clustered at the ends of the composite
+// rule's segments put two of five trailers at r < 0.3 with 20 root stations; docs/free_wake.md).
+std::vector<int> sheetGroups(const std::vector<double>& x, double root_cutout, double tip_radius,
+                             int trailers);
+
 // The circulation tables the strengths refer to, for a grid with Nx stations and Na azimuths
-// and the sheet lumped into `trailers` groups of consecutive trailers (boundary m, m = 0 the root
-// cut-out, in group m * trailers / Nx): [0, Na) Gamma_tip(psi_k), the peak by magnitude with its
-// sign; then one block of Na per group, the sum of its trailers' Gamma_(m-1) - Gamma_m for
-// m <= peak station (Gamma_(-1) = 0); then one block of Na per station for the bound vortex
-// (Gamma_j inboard of the peak, Gamma_peak outboard).
-std::vector<double> circulationTables(const CirculationGrid& circulation, int trailers);
+// and the sheet lumped into `trailers` bands (sheet_group: sheetGroups of the grid's radii):
+// [0, Na) Gamma_tip(psi_k), the peak by magnitude with its sign; then one block of Na per band,
+// the sum of its boundaries' Gamma_(m-1) - Gamma_m for m <= peak station (Gamma_(-1) = 0); then
+// one block of Na per station for the bound vortex (Gamma_j inboard of the peak, Gamma_peak
+// outboard).
+std::vector<double> circulationTables(const CirculationGrid& circulation,
+                                      const std::vector<int>& sheet_group, int trailers);
 
 // Periodic linear interpolation on azimuths psi (strictly increasing, spanning less than one
 // revolution; the last interval wraps to psi[0] + 2 pi): value ~ w0 f[k0] + w1 f[k1].
