@@ -3,6 +3,7 @@
 // static ones at large angles (analysis_settings.hpp, docs/aerodynamics.md).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <numeric>
@@ -82,6 +83,32 @@ TEST(BladeAirloads, CompositeRuleHasARootSegmentAndIntegratesPolynomialsExactly)
   // A kink at the segment boundary is integrated exactly too (piecewise polynomial).
   const auto kink = [](double r) { return std::abs(r - 0.3); };
   EXPECT_NEAR(integrate(airloads, kink), 0.5 * (0.1 * 0.1 + 0.7 * 0.7), 1e-14);
+}
+
+TEST(BladeAirloads, TheFreeWakeHasItsOwnStationCounts) {
+  auto rotor = test::baselineRotor();
+  ASSERT_EQ(rotor.analysis.free_wake.aero_root_stations, 8);
+  ASSERT_EQ(rotor.analysis.free_wake.aero_stations, 30);
+  rotor.analysis.inflow = model::InflowKind::FreeWake;
+  const aeroelastic::BladeAirloads wake(rotor);
+  const auto& x = wake.stations();
+  ASSERT_EQ(x.size(), 38u);
+  EXPECT_EQ(std::count_if(x.begin(), x.end(), [](double r) { return r < 0.3; }), 8);
+  // Gauss-Legendre with 8 and 30 points: exact to degree 15 on the root segment, 59 outboard.
+  const auto kinked = [](double r) { return r < 0.3 ? std::pow(r, 15) : std::pow(r, 31); };
+  EXPECT_NEAR(integrate(wake, kinked),
+              (std::pow(0.3, 16) - std::pow(rotor.root_cutout, 16)) / 16.0 +
+                  (1.0 - std::pow(0.3, 32)) / 32.0,
+              1e-14);
+  // The analysis' own counts are the other inflow models', and only theirs.
+  for (const auto kind : {model::InflowKind::Uniform, model::InflowKind::Linear}) {
+    rotor.analysis.inflow = kind;
+    EXPECT_EQ(aeroelastic::BladeAirloads(rotor).stations().size(), 23u);
+  }
+  rotor.analysis.inflow = model::InflowKind::FreeWake;
+  rotor.analysis.free_wake.aero_root_stations = 0;
+  rotor.analysis.free_wake.aero_stations = 12;
+  EXPECT_EQ(aeroelastic::BladeAirloads(rotor).stations().size(), 12u);
 }
 
 TEST(BladeAirloads, NoRootSegmentWhenItIsSwitchedOffOrInsideTheCutOut) {

@@ -74,11 +74,15 @@ TEST(RotorFile, WriteThenParseRoundTrips) {
   r.sections.insert(r.sections.begin() + 1,
                     model::SectionProperties::lerp(r.sections[0], r.sections[1], 0.4));
   r.sections[1].cg_offset = 0.013;
+  r.analysis.free_wake.aero_stations = 21;
+  r.analysis.free_wake.aero_root_stations = 0;
   const auto back = model::parseRotor(model::writeRotor(r), "roundtrip");
   EXPECT_EQ(model::writeRotor(back),
             model::writeRotor(model::parseRotor(model::writeRotor(back), "again")));
   EXPECT_EQ(back.root.type, model::RootType::FlapLagHinge);
   EXPECT_EQ(back.analysis.inflow, model::InflowKind::FreeWake);
+  EXPECT_EQ(back.analysis.free_wake.aero_stations, 21);
+  EXPECT_EQ(back.analysis.free_wake.aero_root_stations, 0);
   EXPECT_EQ(back.flight.trim, model::TrimKind::WindTunnel);
   ASSERT_EQ(back.sections.size(), 3u);
   EXPECT_DOUBLE_EQ(back.sections[1].cg_offset, 0.013);
@@ -177,6 +181,14 @@ TEST(RotorFile, RangesAndRootRulesAreChecked) {
             "analysis.aero_root_stations");
   EXPECT_EQ(errorAfter([](json& j) { j["analysis"]["aero_root_stations"] = 2.5; }).key(),
             "analysis.aero_root_stations");
+  EXPECT_EQ(errorAfter([](json& j) { j["analysis"]["free_wake"]["aero_stations"] = 0; }).key(),
+            "analysis.free_wake.aero_stations");
+  EXPECT_EQ(
+      errorAfter([](json& j) { j["analysis"]["free_wake"]["aero_root_stations"] = 101; }).key(),
+      "analysis.free_wake.aero_root_stations");
+  EXPECT_EQ(
+      errorAfter([](json& j) { j["analysis"]["free_wake"]["aero_stations"] = "thirty"; }).key(),
+      "analysis.free_wake.aero_stations");
   EXPECT_EQ(errorAfter([](json& j) { j["analysis"]["aero_root_segment_end"] = 1.0; }).key(),
             "analysis.aero_root_segment_end");
   EXPECT_EQ(errorAfter([](json& j) { j["analysis"]["indicial_fade_start_deg"] = -5; }).key(),

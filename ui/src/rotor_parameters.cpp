@@ -190,6 +190,10 @@ std::vector<RotorParameter> makeParameters() {
          [](auto& r) -> auto& { return r.analysis.free_wake.tolerance; }),
     integer("analysis.free_wake.max_iterations", "Relaxation iterations at most", wake, 1, 10000,
             [](auto& r) -> auto& { return r.analysis.free_wake.max_iterations; }),
+    integer("analysis.free_wake.aero_stations", "Aerodynamic stations, outboard", wake, 1, 100,
+            [](auto& r) -> auto& { return r.analysis.free_wake.aero_stations; }),
+    integer("analysis.free_wake.aero_root_stations", "Aerodynamic stations, root segment", wake,
+            0, 100, [](auto& r) -> auto& { return r.analysis.free_wake.aero_root_stations; }),
   };
   // clang-format on
 }

@@ -21,12 +21,13 @@ BladeAirloads::BladeAirloads(const model::RotorSpec& rotor)
     indicial_.emplace(rotor.airfoil, aero::IndicialOptions::beddoes());
   }
   const model::AnalysisSettings& a = rotor.analysis;
+  const model::StationCounts counts = model::airloadStations(a);
   double outer_start = rotor.root_cutout;
-  if (a.aero_root_stations > 0 && a.aero_root_segment_end > rotor.root_cutout) {
-    addGaussSegment(rotor.root_cutout, a.aero_root_segment_end, a.aero_root_stations);
+  if (counts.root > 0 && a.aero_root_segment_end > rotor.root_cutout) {
+    addGaussSegment(rotor.root_cutout, a.aero_root_segment_end, counts.root);
     outer_start = a.aero_root_segment_end;
   }
-  addGaussSegment(outer_start, 1.0, a.aero_stations);
+  addGaussSegment(outer_start, 1.0, counts.outer);
 }
 
 void BladeAirloads::addGaussSegment(double from, double to, int points) {

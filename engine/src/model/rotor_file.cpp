@@ -121,6 +121,8 @@ FreeWakeSettings readFreeWake(const JsonReader& r) {
   w.relaxation = r.numberIn("relaxation", 0.01, 1.0, true, w.relaxation);
   w.tolerance = r.number("tolerance", Bound::Positive, w.tolerance);
   w.max_iterations = r.integer("max_iterations", 1, 10000, w.max_iterations);
+  w.aero_stations = r.integer("aero_stations", 1, 100, w.aero_stations);
+  w.aero_root_stations = r.integer("aero_root_stations", 0, 100, w.aero_root_stations);
   return w;
 }
 
@@ -281,7 +283,9 @@ std::string writeRotor(const RotorSpec& r) {
                         {"core_growth_delta", w.core_growth_delta},
                         {"relaxation", w.relaxation},
                         {"tolerance", w.tolerance},
-                        {"max_iterations", w.max_iterations}}}}}};
+                        {"max_iterations", w.max_iterations},
+                        {"aero_stations", w.aero_stations},
+                        {"aero_root_stations", w.aero_root_stations}}}}}};
   return doc.dump(2) + "\n";
 }
 

@@ -1,8 +1,9 @@
 #pragma once
 // BladeAirloads: blade-element airloads along the deformed, moving blade (model.md section 5),
 // strip theory at Gauss points over the aerodynamic span [root cut-out, 1]: a composite rule of
-// analysis.aero_root_stations points inboard of analysis.aero_root_segment_end (the reverse-flow
-// region) and analysis.aero_stations outboard (analysis_settings.hpp).
+// root points inboard of analysis.aero_root_segment_end (the reverse-flow region) and outer points
+// outboard, their counts model::airloadStations (analysis.aero_root_stations and aero_stations,
+// or with the free wake analysis.free_wake's own; analysis_settings.hpp).
 //
 // Velocities (model units, rotating preconed blade frame, Omega = (sin beta_p, 0, cos beta_p)):
 // with the air moving at (mu, 0, -lambda) in hub axes (mu in the disk plane, lambda positive

@@ -31,6 +31,13 @@ struct FreeWakeSettings {
   double relaxation = 0.5;            // predictor-corrector relaxation factor
   double tolerance = 1e-3;            // RMS geometry change for convergence
   int max_iterations = 40;
+  // The airload stations with the free wake, in place of AnalysisSettings' aero_stations and
+  // aero_root_stations (the root segment's end is shared). A vortex passing the blade within a
+  // chord or two is seen through the 0.5-chord blade core, and the stations must resolve that
+  // width: with 15 outer stations (the linear-inflow preset) the free-wake 4/rev Mz is 40 % below
+  // its value at 30 to 90 (docs/free_wake.md, "The spanwise stations and the free wake").
+  int aero_stations = 30;
+  int aero_root_stations = 8;
 };
 
 struct AnalysisSettings {
@@ -65,5 +72,18 @@ struct AnalysisSettings {
   InflowKind inflow = InflowKind::Linear;
   FreeWakeSettings free_wake;
 };
+
+// The airload stations an evaluation with these settings uses: Gauss points on
+// [root_cutout, aero_root_segment_end] and on the rest of the span (AnalysisSettings).
+struct StationCounts {
+  int root = 0;   // on the root segment
+  int outer = 0;  // outboard of it
+};
+// The free wake's own counts (FreeWakeSettings) with the free-wake inflow, else the analysis'.
+constexpr StationCounts airloadStations(const AnalysisSettings& a) {
+  return a.inflow == InflowKind::FreeWake
+             ? StationCounts{a.free_wake.aero_root_stations, a.free_wake.aero_stations}
+             : StationCounts{a.aero_root_stations, a.aero_stations};
+}
 
 }  // namespace rotorstudio::model
