@@ -5,6 +5,7 @@
 #include <QAction>
 #include <QCheckBox>
 #include <QDoubleSpinBox>
+#include <QSpinBox>
 #include <QTableView>
 #include <QTemporaryDir>
 #include <QUndoStack>
@@ -82,6 +83,23 @@ class TestRotorEditing : public QObject {
     window.rotorPanel()->table()->selectRow(0);
     window.rotorPanel()->addStation();
     QCOMPARE(window.settingsPanel()->study()->rotor.sections.size(), std::size_t{3});
+  }
+
+  void theFreeWakesStationCountsAreItsOwn() {
+    MainWindow window;
+    auto* form = window.rotorPanel()->form();
+    auto* outer = qobject_cast<QSpinBox*>(
+        form->editor(RotorForm::indexOf(QStringLiteral("analysis.free_wake.aero_stations"))));
+    auto* root = qobject_cast<QSpinBox*>(
+        form->editor(RotorForm::indexOf(QStringLiteral("analysis.free_wake.aero_root_stations"))));
+    QVERIFY(outer != nullptr && root != nullptr);
+    QCOMPARE(outer->value(), 30);
+    QCOMPARE(root->value(), 8);
+    outer->setValue(45);
+    const auto study = window.settingsPanel()->study();
+    QVERIFY(study.has_value());
+    QCOMPARE(study->rotor.analysis.free_wake.aero_stations, 45);
+    QCOMPARE(study->rotor.analysis.aero_stations, 15);  // the other inflow models' count stays
   }
 
   void aRefusedEditPutsTheWidgetBack() {
