@@ -219,11 +219,12 @@ TEST(FreeWake, HoverHalfStepChangesThrustLittleItem12) {
   RecordProperty("hover_thrust", text.str());
 }
 
-// Item 12's inflow checks do NOT hold with the own tip vortex alone (docs/free_wake.md,
-// "Hover"): the mean induced inflow comes out about 20 % below sqrt(CT/2) and the induced power
-// factor about 0.7, because the previous blade's tip vortex passes just under the tip of this
-// tip-loaded test blade (no tip loss) and puts its outer stations in upwash. Kept, disabled, with
-// the published bounds, so that the gap stays visible; run with --gtest_also_run_disabled_tests.
+// Item 12's induced-power check does NOT hold with the own tip vortex alone (docs/free_wake.md,
+// "Hover"): the induced power factor comes out about 0.7 (the mean induced inflow 0.92 of
+// sqrt(CT/2) since engine 0.3.8's banded sheet, 0.79 before), because the previous blade's tip
+// vortex passes just under the tip of this tip-loaded test blade (no tip loss) and puts its outer
+// stations in upwash. Kept, disabled, with the published bounds, so that the gap stays visible; run
+// with --gtest_also_run_disabled_tests.
 TEST(FreeWake, DISABLED_HoverMeanInflowAndInducedPowerItem12) {
   const Hover& h = hover(10.0);
   ASSERT_TRUE(h.converged);
@@ -250,8 +251,8 @@ TEST(FreeWake, HoverNearWakeTrailersMeanInflowItem12) {
   RecordProperty("hover_near_wake", text.str());
 }
 
-// What does NOT hold yet with the near-wake trailers: kappa comes out 0.94 (needs 1.0-1.3), and
-// the young tip vortex climbs (z(90) = +0.018 R) instead of descending slowly, in the upwash of
+// What does NOT hold yet with the near-wake trailers: kappa comes out 0.92 (needs 1.0-1.3), and
+// the young tip vortex climbs (z(90) = +0.013 R) instead of descending slowly, in the upwash of
 // the previous blade's vortex, which then passes 0.02 R above the blade (docs/free_wake.md,
 // also "Item 12 with the near-wake trailers" for what was varied).
 TEST(FreeWake, DISABLED_HoverNearWakeTrailersInducedPowerAndDescentItem12) {
@@ -268,7 +269,7 @@ TEST(FreeWake, DISABLED_HoverNearWakeTrailersInducedPowerAndDescentItem12) {
 // -lambda_h zeta); its inflow for the blade's whole circulation (linear in it, the geometry
 // frozen: WakeInfluence) trims the item-12 blade to item 12's bounds. Measured with 2 + 10 turns:
 // kappa 1.066, mean inflow 1.043 sqrt(CT/2) (1.095 and 1.070 with 2 + 30 turns). The free
-// geometry of the same blade gives kappa 0.94 (docs/free_wake.md: the contraction lowers it).
+// geometry of the same blade gives kappa 0.92 (docs/free_wake.md: the contraction lowers it).
 TEST(FreeWake, HoverOnTheRigidMomentumHelixMeetsTheInducedPowerBoundsItem12) {
   const Span span = gaussStations(15, 0.2);
   const inflow::CirculationGrid g = grid(span, 36);
