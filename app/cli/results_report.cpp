@@ -281,13 +281,15 @@ constexpr const char* kModellingDifferences = R"(## Modelling differences that e
   sheet, the blade's own near wake left to the blade-element model with Prandtl tip loss. It
   converges robustly over the whole design space, but without the blade's own near trailed
   vorticity its mean induced inflow (the fitted lambda_0) is 0.64 times Glauert's and the
-  induced power factor is far below physical values (0.35 at the baseline, engine 0.3.0); its
+  induced power factor is far below physical values (0.34 at the baseline, engine 0.3.8); its
   hover check (validation.md item 12) fails. Its 4/rev pitch and roll moments are 5-6 times
-  those with linear inflow. Free-wake conclusions rest on this model.
+  those with linear inflow. With its own 8 + 30 airload stations its 4/rev Fx, Fy, Mx, My are
+  converged to 1.5 % in the station layout, Fz and Mz only to about 8 % (two branches of nearby
+  wake states; docs/free_wake.md). Free-wake conclusions rest on this model.
 - **Structure and aerodynamics.** Modal reduction (9 modes), finite elements in time, quasi-
-  steady or Leishman-Beddoes aerodynamics as docs/evaluation.md describes; doubling the time
-  elements or the aerodynamic stations, or 12 modes instead of 9, changes no 4/rev load by 1 %
-  or more. With unsteady aerodynamics the indicial model's dynamic terms hand over to its static
+  steady or Leishman-Beddoes aerodynamics as docs/evaluation.md describes; with linear inflow,
+  doubling the time elements or the aerodynamic stations, or 12 modes instead of 9, changes no
+  4/rev load by 1 % or more. With unsteady aerodynamics the indicial model's dynamic terms hand over to its static
   (Kirchhoff) coefficients between 30 and 50 deg of airfoil angle (docs/aerodynamics.md); the
   4/rev yawing moment depends on that choice (the root of the retreating blade, near reverse
   flow, carries much of it).

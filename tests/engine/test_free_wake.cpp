@@ -9,6 +9,7 @@
 #include <numbers>
 #include <numeric>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -358,7 +359,7 @@ Eigen::Vector3d linearFit(const inflow::CirculationGrid& g, const Eigen::MatrixX
 // the same vorticity into each band, up to the sampling. Grouped by boundary count instead, the
 // layout with 20 root stations put two of the five trailers inside r < 0.3.
 TEST(FreeWake, TheSheetsBandsDoNotDependOnTheStationLayout) {
-  const auto bandStrengths = [](int root_stations, int outer_stations) {
+  const auto bandStrengths = [](int root_stations, int outer_stations) -> std::vector<double> {
     const Span span =
         gaussStations(outer_stations, 0.3, 1.0, gaussStations(root_stations, 0.2, 0.3));
     inflow::CirculationGrid g = grid(span, 1);
@@ -366,18 +367,33 @@ TEST(FreeWake, TheSheetsBandsDoNotDependOnTheStationLayout) {
       const double x = span.x[j];
       g.gamma(static_cast<Eigen::Index>(j), 0) = 0.014 * x * (1.9 - x) * std::sqrt(1.0 - x);
     }
-    const std::vector<int> group = inflow::sheetGroups(g.x, 0.2, 1.0, 5);
-    for (std::size_t m = 0; m < group.size(); ++m) {
+    const inflow::SheetBands bands = inflow::sheetBands(g.x, 0.2, 1.0, 5);
+    EXPECT_EQ(bands.radius.size(), 5u);
+    EXPECT_EQ(bands.group.size(), g.x.size());
+    if (bands.radius.size() != 5u || bands.group.size() != g.x.size())
+      return {};
+    for (std::size_t q = 0; q < 5; ++q)
+      EXPECT_NEAR(bands.radius[q], 0.28 + 0.16 * static_cast<double>(q), 1e-15);
+    EXPECT_NEAR(bands.width, 0.16, 1e-15);
+    for (std::size_t m = 0; m < bands.group.size(); ++m) {  // each boundary inside its band
       const double boundary = m == 0 ? 0.2 : 0.5 * (g.x[m - 1] + g.x[m]);
-      EXPECT_EQ(group[m], std::min(4, static_cast<int>((boundary - 0.2) / 0.16))) << boundary;
+      const double middle = bands.radius[static_cast<std::size_t>(bands.group[m])];
+      EXPECT_LE(std::abs(boundary - middle), 0.08 + 1e-12) << boundary;
     }
-    const std::vector<double> tables = inflow::circulationTables(g, group, 5);
+    const std::vector<double> tables = inflow::circulationTables(g, bands.group, 5);
     EXPECT_NEAR(std::accumulate(tables.begin() + 1, tables.begin() + 6, 0.0), -tables[0], 1e-15);
     return std::vector<double>(tables.begin(), tables.begin() + 6);  // the peak, the five bands
   };
   const std::vector<double> coarse = bandStrengths(8, 15), fine = bandStrengths(20, 38);
+  ASSERT_EQ(coarse.size(), 6u);
+  ASSERT_EQ(fine.size(), 6u);
   for (std::size_t q = 0; q < coarse.size(); ++q)
     EXPECT_NEAR(fine[q], coarse[q], 0.03 * std::abs(coarse[0])) << "band " << q;
+  // A band index outside [0, trailers) is refused, not written out of bounds.
+  const inflow::CirculationGrid g = grid(gaussStations(3, 0.2), 1);
+  EXPECT_THROW((void)inflow::circulationTables(g, {0, 1, 5}, 5), std::logic_error);
+  EXPECT_THROW((void)inflow::circulationTables(g, {0, -1, 2}, 5), std::logic_error);
+  EXPECT_THROW((void)inflow::circulationTables(g, {0, 1}, 5), std::logic_error);
 }
 
 TEST(FreeWake, ForwardFlightLongitudinalInflowHasTheDreesSignItem13) {

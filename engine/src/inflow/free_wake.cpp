@@ -105,7 +105,7 @@ struct Setup {
   Eigen::Vector3d convection = Eigen::Vector3d::Zero();  // V_inf + (0, 0, -lambda_0)
   std::vector<double> boundary;        // station boundaries: root cut-out, midpoints, tip radius
   std::vector<double> trailer_radius;  // lumped sheet trailers: the middles of their bands
-  std::vector<int> sheet_group;        // the band of station boundary m < stations (sheetGroups)
+  std::vector<int> sheet_group;        // the band of station boundary m < stations (sheetBands)
   std::vector<double> tables;
   AzimuthInterpolator azimuth{std::vector<double>{0.0}};
   double sheet_core = 0.0, bound_core = 0.0, blade_core = 0.0, core0 = 0.0;
@@ -245,7 +245,7 @@ Setup makeSetup(const FreeWakeConfig& config, numerics::ThreadPool* pool, int az
   s.groups = azimuths / state.blades;
   s.stations = toInt(grid.x.size());
   s.grid_azimuths = toInt(grid.psi.size());
-  s.trailers = std::clamp(trailers, 1, s.stations);
+  s.trailers = std::max(trailers, 1);
   s.dpsi = kTwoPi / azimuths;
   s.sheet_first =
       std::min(nodes - 1, static_cast<int>(std::ceil(config.near_wake_cut / s.dpsi - 1e-9)));
@@ -258,24 +258,20 @@ Setup makeSetup(const FreeWakeConfig& config, numerics::ThreadPool* pool, int az
   s.sheet_stride = std::max(1, static_cast<int>(std::lround(kTwoPi / 12.0 / s.dpsi)));
   s.free_stream = {state.mu, 0.0, -state.mu * std::tan(state.shaft_tilt)};
   s.convection = s.free_stream - Eigen::Vector3d(0.0, 0.0, lambda0);
-  s.boundary.push_back(config.root_cutout);
-  for (std::size_t j = 0; j + 1 < grid.x.size(); ++j)
-    s.boundary.push_back(0.5 * (grid.x[j] + grid.x[j + 1]));
-  s.boundary.push_back(config.tip_radius);
+  s.boundary = stationBoundaries(grid.x, config.root_cutout, config.tip_radius);
   // Near-wake trailers where the slowest tangential speed, rho - mu, reaches near_wake_min_speed.
   s.near_first = 0;
   while (s.near_first <= s.stations &&
          s.boundary[toSize(s.near_first)] - state.mu < config.near_wake_min_speed)
     ++s.near_first;
-  const double band = (config.tip_radius - config.root_cutout) / s.trailers;
-  for (int q = 0; q < s.trailers; ++q)
-    s.trailer_radius.push_back(config.root_cutout + (q + 0.5) * band);
-  s.sheet_group = sheetGroups(grid.x, config.root_cutout, config.tip_radius, s.trailers);
+  const SheetBands bands = sheetBands(grid.x, config.root_cutout, config.tip_radius, s.trailers);
+  s.trailer_radius = bands.radius;
+  s.sheet_group = bands.group;
+  s.sheet_core = 0.5 * bands.width;
   s.tables = circulationTables(grid, s.sheet_group, s.trailers);
   s.azimuth = AzimuthInterpolator(grid.psi);
   s.station_x = grid.x;
   s.height = grid.height;
-  s.sheet_core = 0.5 * (config.tip_radius - config.root_cutout) / s.trailers;
   const double core0 = settings.core_radius_chords * config.chord;
   s.core0 = core0;
   s.bound_core = std::max(core0, config.bound_core_chords * config.chord);
@@ -611,24 +607,39 @@ const Eigen::Vector3d& TipVortexGeometry::marker(int i, int j) const {
   return markers[toSize(i * nodes + j)];
 }
 
-std::vector<int> sheetGroups(const std::vector<double>& x, double root_cutout, double tip_radius,
-                             int trailers) {
-  const int groups = std::max(1, trailers);
-  std::vector<int> group;
-  for (std::size_t m = 0; m < x.size(); ++m) {
-    const double boundary = m == 0 ? root_cutout : 0.5 * (x[m - 1] + x[m]);
-    const double band = (boundary - root_cutout) / (tip_radius - root_cutout) * groups;
-    group.push_back(std::clamp(static_cast<int>(std::floor(band)), 0, groups - 1));
+std::vector<double> stationBoundaries(const std::vector<double>& x, double root_cutout,
+                                      double tip_radius) {
+  std::vector<double> boundary{root_cutout};
+  for (std::size_t j = 0; j + 1 < x.size(); ++j)
+    boundary.push_back(0.5 * (x[j] + x[j + 1]));
+  boundary.push_back(tip_radius);
+  return boundary;
+}
+
+SheetBands sheetBands(const std::vector<double>& x, double root_cutout, double tip_radius,
+                      int trailers) {
+  SheetBands bands;
+  const int count = std::max(1, trailers);
+  bands.width = (tip_radius - root_cutout) / count;
+  for (int q = 0; q < count; ++q)
+    bands.radius.push_back(root_cutout + (q + 0.5) * bands.width);
+  const std::vector<double> boundary = stationBoundaries(x, root_cutout, tip_radius);
+  for (std::size_t m = 0; m < x.size(); ++m) {  // the tip boundary is the tip vortex's
+    const double band = std::floor((boundary[m] - root_cutout) / bands.width);
+    bands.group.push_back(std::clamp(static_cast<int>(band), 0, count - 1));
   }
-  return group;
+  return bands;
 }
 
 std::vector<double> circulationTables(const CirculationGrid& circulation,
                                       const std::vector<int>& sheet_group, int trailers) {
   const Eigen::Index nx = circulation.gamma.rows(), na = circulation.gamma.cols();
-  if (sheet_group.size() != static_cast<std::size_t>(nx))
-    throw std::logic_error("circulationTables: one sheet group per station boundary expected");
   const Eigen::Index groups = std::max(1, trailers);
+  if (sheet_group.size() != static_cast<std::size_t>(nx) ||
+      std::any_of(sheet_group.begin(), sheet_group.end(),
+                  [groups](int q) { return q < 0 || q >= groups; })) {
+    throw std::logic_error("circulationTables: one sheet band in [0, trailers) per boundary");
+  }
   std::vector<double> tables(static_cast<std::size_t>(na * (1 + groups + nx)), 0.0);
   const auto entry = [&](Eigen::Index block, Eigen::Index k) -> double& {
     return tables[static_cast<std::size_t>(block * na + k)];

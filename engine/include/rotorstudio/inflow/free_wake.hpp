@@ -24,7 +24,7 @@
 // - the inboard trailed sheet: the trailed vorticity Gamma_(m-1) - Gamma_m at the station
 //   boundaries inboard of the peak (the root cut-out and the midpoints between stations; together
 //   -Gamma_peak), lumped into sheet_trailers trailers at fixed radii rho (bands of equal width,
-//   sheetGroups). Its geometry is
+//   sheetBands). Its geometry is
 //   prescribed from the free tip vortex: the rigid-wake position (released on the blade, convected
 //   with V_inf and the mean momentum inflow (0, 0, -lambda_0) of state.ct) plus rho / tip_radius
 //   times the tip vortex's distortion from its own rigid-wake position, so that it contracts and
@@ -230,17 +230,29 @@ class FreeWake {
   int azimuths_ = 0, free_nodes_ = 0, nodes_ = 0;
 };
 
-// The band of the inboard sheet that each station boundary m < x.size() trails into (m = 0 the
-// root cut-out, else the midpoint of x[m - 1] and x[m]): the sheet is lumped into `trailers`
-// bands of equal width between root_cutout and tip_radius, band q's trailer at its middle. Bands
-// by radius, not by boundary count, so that the sheet's geometry does not depend on how the
-// stations are laid out (grouped by count, Gauss points clustered at the ends of the composite
-// rule's segments put two of five trailers at r < 0.3 with 20 root stations; docs/free_wake.md).
-std::vector<int> sheetGroups(const std::vector<double>& x, double root_cutout, double tip_radius,
-                             int trailers);
+// The station boundaries of a lifting line with stations x (strictly increasing): the root
+// cut-out, the midpoints between neighbouring stations, the tip radius (x.size() + 1 values).
+std::vector<double> stationBoundaries(const std::vector<double>& x, double root_cutout,
+                                      double tip_radius);
+
+// The inboard sheet lumped into `trailers` bands of equal width between root_cutout and
+// tip_radius: band q's trailer at its middle (radius[q]), and the band each station boundary
+// m < x.size() trails into (group[m]; stationBoundaries, the tip boundary being the tip
+// vortex's). Bands by radius, not by boundary count, so that the sheet's geometry does not
+// depend on how the stations are laid out (grouped by count, Gauss points clustered at the ends
+// of the composite rule's segments put two of five trailers at r < 0.3 with 20 root stations;
+// docs/free_wake.md). A band without a boundary carries no strength.
+struct SheetBands {
+  std::vector<int> group;
+  std::vector<double> radius;
+  double width = 0.0;
+};
+SheetBands sheetBands(const std::vector<double>& x, double root_cutout, double tip_radius,
+                      int trailers);
 
 // The circulation tables the strengths refer to, for a grid with Nx stations and Na azimuths
-// and the sheet lumped into `trailers` bands (sheet_group: sheetGroups of the grid's radii):
+// and the sheet lumped into `trailers` bands (sheet_group: sheetBands' group for the grid's
+// radii; logic_error unless one band in [0, trailers) per station):
 // [0, Na) Gamma_tip(psi_k), the peak by magnitude with its sign; then one block of Na per band,
 // the sum of its boundaries' Gamma_(m-1) - Gamma_m for m <= peak station (Gamma_(-1) = 0); then
 // one block of Na per station for the bound vortex (Gamma_j inboard of the peak, Gamma_peak

@@ -45,7 +45,8 @@ struct AnalysisSettings {
   int elements = 10;      // beam finite elements in space
   int time_elements = 8;  // finite elements in time over one revolution
   int time_order = 5;     // Lagrange order of each time element
-  // Airload stations along the span: aero_root_stations Gauss points on [root_cutout,
+  // Airload stations along the span with uniform and linear inflow (the free wake has its own
+  // counts, FreeWakeSettings; airloadStations): aero_root_stations Gauss points on [root_cutout,
   // aero_root_segment_end] and aero_stations on [aero_root_segment_end, 1] (docs/aerodynamics.md,
   // "Spanwise stations"); with aero_root_stations = 0, or a root cut-out at or outboard of
   // aero_root_segment_end, aero_stations on [root_cutout, 1]. The
