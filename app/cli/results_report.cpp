@@ -289,10 +289,10 @@ constexpr const char* kModellingDifferences = R"(## Modelling differences that e
 - **Structure and aerodynamics.** Modal reduction (9 modes), finite elements in time, quasi-
   steady or Leishman-Beddoes aerodynamics as docs/evaluation.md describes; with linear inflow,
   doubling the time elements or the aerodynamic stations, or 12 modes instead of 9, changes no
-  4/rev load by 1 % or more. With unsteady aerodynamics the indicial model's dynamic terms hand over to its static
-  (Kirchhoff) coefficients between 30 and 50 deg of airfoil angle (docs/aerodynamics.md); the
-  4/rev yawing moment depends on that choice (the root of the retreating blade, near reverse
-  flow, carries much of it).
+  4/rev load by 1 % or more. With unsteady aerodynamics the indicial model's dynamic terms hand
+  over to its static (Kirchhoff) coefficients between 30 and 50 deg of airfoil angle
+  (docs/aerodynamics.md); the 4/rev yawing moment depends on that choice (the root of the
+  retreating blade, near reverse flow, carries much of it).
 - **Optimizer.** The paper's operators and settings (population 20, 30 generations), but the
   paper does not give its seeds, selection details or how many runs it made ("the GA needed more
   runs" for case III); we report several seeds.
