@@ -365,22 +365,48 @@ void BladeResponseSystem::memoryTangents(const std::vector<response::ModalPoint>
       }
     }
   };
-  const auto xRows = Eigen::seq(0, rows - 1, 3);
   const auto s_count = static_cast<Eigen::Index>(stations);
-  // Per chain its input sensitivity: J_k, J_(k-1) - J_k, J_(k+1) - J_k (all rows, or the X rows).
-  std::array<Eigen::MatrixXd, 3> sensitivity, sensitivity_x;
+  // Per chain its input sensitivity: J_k, J_(k-1) - J_k, J_(k+1) - J_k.
+  std::array<Eigen::MatrixXd, 3> sensitivity;
+  // After the source's own step out (step >= 1) every chain of a station and variable only
+  // decays, by the same factor: its weights are those at step 1 times the product D of the
+  // decays since. So the chains' sum over the input sensitivities is formed once per source, at
+  // step 1, per variable (one row per station: X and Y act on the same input row alpha_3/4,
+  // cn_alpha and cn_q on their own), and each later step scales its rows by D and adds them.
+  std::array<Eigen::MatrixXd, 4> summed;  // per variable V, S x 2n
+  std::vector<std::array<double, 4>> product(stations);
   Eigen::MatrixXd combined, block(n, 2 * n);
-  std::array<Eigen::VectorXd, kChains> weight;
   std::vector<Chains> chains(stations);
   std::vector<std::array<double, 4>> scale(stations);
   std::vector<double> largest_cn(stations);
+  // summed from the chains as they are now (station j's input row is 3 j for X and Y, 3 j + 1
+  // for cn_alpha, 3 j + 2 for cn_q), and the decay products reset to 1.
+  const auto sumChains = [&](const Local& source) {
+    for (std::size_t v = 0; v < 4; ++v) {
+      const Eigen::Index offset = v <= V::kY ? 0 : static_cast<Eigen::Index>(v) - 1;
+      Eigen::MatrixXd& out = summed[v];
+      out.setZero(s_count, 2 * n);
+      for (std::size_t j = 0; j < stations; ++j) {
+        product[j][v] = 1.0;
+        if (!source.memory[j])
+          continue;
+        const Chains& c = chains[j];
+        const auto row = static_cast<Eigen::Index>(j);
+        const Eigen::Index input = 3 * row + offset;
+        out.row(row) = c[kHat][v] * sensitivity[0].row(input) +
+                       c[kInto][v] * sensitivity[1].row(input) +
+                       c[kOut][v] * sensitivity[2].row(input);
+        out.row(row).tail(n) += c[kSlope][v] * sensitivity[0].row(input).head(n) +
+                                c[kSlopeInto][v] * sensitivity[1].row(input).head(n) +
+                                c[kSlopeOutOf][v] * sensitivity[2].row(input).head(n);
+      }
+    }
+  };
   for (std::size_t k = 0; k < count; ++k) {
     const Local& source = local[k];
     sensitivity[0] = source.inputs;
     difference(local[(k + count - 1) % count], source, sensitivity[1]);
     difference(local[(k + 1) % count], source, sensitivity[2]);
-    for (std::size_t c = 0; c < 3; ++c)
-      sensitivity_x[c] = sensitivity[c](xRows, Eigen::all);
     bool x_only = false;
     bool any = false;
     for (std::size_t j = 0; j < stations; ++j) {
@@ -398,25 +424,21 @@ void BladeResponseSystem::memoryTangents(const std::vector<response::ModalPoint>
     }
     for (std::size_t step = 0; any && step < count; ++step) {
       const std::size_t i = (k + step) % count;
+      if (step <= 1)
+        sumChains(source);
       // The rows of the memory inputs, [X + Y, cn_alpha, cn_q] per station, or X + Y alone.
       const Eigen::Index vars = x_only ? 1 : 3;
-      for (std::size_t c = 0; c < kChains; ++c) {
-        weight[c].resize(vars * s_count);
-        for (std::size_t j = 0; j < stations; ++j) {
-          const std::array<double, 4>& w = chains[j][c];
-          const auto row = static_cast<Eigen::Index>(j);
-          weight[c](vars * row) = w[V::kX] + w[V::kY];
-          if (!x_only)
-            weight[c].segment<2>(3 * row + 1) << w[V::kCnAlpha], w[V::kCnQ];
+      combined.resize(vars * s_count, 2 * n);
+      for (std::size_t j = 0; j < stations; ++j) {
+        const auto row = static_cast<Eigen::Index>(j);
+        const std::array<double, 4>& d = product[j];
+        combined.row(vars * row) =
+            d[V::kX] * summed[V::kX].row(row) + d[V::kY] * summed[V::kY].row(row);
+        if (!x_only) {
+          combined.row(3 * row + 1) = d[V::kCnAlpha] * summed[V::kCnAlpha].row(row);
+          combined.row(3 * row + 2) = d[V::kCnQ] * summed[V::kCnQ].row(row);
         }
       }
-      const std::array<Eigen::MatrixXd, 3>& inputs = x_only ? sensitivity_x : sensitivity;
-      combined.noalias() = weight[kHat].asDiagonal() * inputs[0];
-      combined.noalias() += weight[kInto].asDiagonal() * inputs[1];
-      combined.noalias() += weight[kOut].asDiagonal() * inputs[2];
-      combined.rightCols(n).noalias() += weight[kSlope].asDiagonal() * inputs[0].leftCols(n);
-      combined.rightCols(n).noalias() += weight[kSlopeInto].asDiagonal() * inputs[1].leftCols(n);
-      combined.rightCols(n).noalias() += weight[kSlopeOutOf].asDiagonal() * inputs[2].leftCols(n);
       block.noalias() = (x_only ? local[i].residual_dx : local[i].residual_dm) * combined;
       add(i, k, block.leftCols(n), block.rightCols(n));
       // The chains at the next point, and whether any is still significant.
@@ -431,6 +453,7 @@ void BladeResponseSystem::memoryTangents(const std::vector<response::ModalPoint>
           const double d = s.decay[v];
           for (std::array<double, 4>& chain : c)
             chain[v] *= d;
+          product[j][v] *= d;
           if (step == 0) {  // the step out of the source
             c[kHat][v] -= s.gain[kRise][v];
             c[kOut][v] += s.gain[kFallBump][v];
