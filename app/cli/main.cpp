@@ -9,9 +9,11 @@
 #include "commands.hpp"
 #include "rotorstudio/database/connection.hpp"
 #include "rotorstudio/input_error.hpp"
+#include "rotorstudio/numerics/heap_retention.hpp"
 #include "rotorstudio/version.hpp"
 
 int main(int argc, char** argv) {
+  rotorstudio::numerics::retainFreedHeap();
   CLI::App app{"RotorStudio: helicopter rotor aeroelastic analysis and vibration optimization",
                "rotorstudio-cli"};
   app.set_version_flag("--version", std::string("rotorstudio-cli ") + rotorstudio::kVersion);

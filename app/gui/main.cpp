@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "rotorstudio/numerics/heap_retention.hpp"
 #include "rotorstudio/ui/fan_plot.hpp"
 #include "rotorstudio/ui/main_window.hpp"
 #include "rotorstudio/ui/plot_refresher.hpp"
@@ -68,6 +69,7 @@ bool runDemo(rotorstudio::ui::MainWindow& window) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  rotorstudio::numerics::retainFreedHeap();
   chooseOffscreenWithoutDisplay(argc, argv);
   QApplication app(argc, argv);
   QApplication::setApplicationName(QStringLiteral("RotorStudio"));
