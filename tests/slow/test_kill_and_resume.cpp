@@ -91,12 +91,19 @@ TEST(KillAndResume, ResumedRunsEqualTheUninterruptedRun) {
   const fs::path dir = workDir();
   const fs::path study = writeStudy(dir);
   const auto reference_db = dir / "reference.rotorstudy";
+  const auto started = std::chrono::steady_clock::now();
   ASSERT_EQ(runCli({"optimize", "--study", study.string(), "--db", reference_db.string(), "--json"},
                    dir / "reference.json"),
             0);
+  const auto reference_run = std::chrono::steady_clock::now() - started;
   const nlohmann::json reference = readJson(dir / "reference.json");
   int killed_mid_run = 0;
-  for (const int ms : {700, 1500, 2500, 3500}) {
+  // Kill at fractions of the uninterrupted run's wall time, so that the kills land inside the
+  // run however fast this machine and build are (fixed times of 0.7-3.5 s let a faster build
+  // finish before most of them).
+  for (const double fraction : {0.15, 0.35, 0.6, 0.85}) {
+    const int ms = static_cast<int>(
+        fraction * std::chrono::duration<double, std::milli>(reference_run).count());
     const auto db = dir / ("killed-" + std::to_string(ms) + ".rotorstudy");
     const int status = runCli({"optimize", "--study", study.string(), "--db", db.string()},
                               dir / "killed.txt", std::chrono::milliseconds(ms));
