@@ -10,8 +10,9 @@
 // fault, which is expensive on a virtual machine: on the workplace VM the unsteady
 // linear-inflow baseline took 92-95 ms instead of 74-76 ms that way (docs/performance.md,
 // session 16). With glibc this fixes the mmap threshold at 32 MiB (its largest allowed value;
-// blocks below it come from the heap) and the trim threshold at 256 MiB, so at most that much
-// free memory is held. Elsewhere it does nothing.
+// blocks below it come from the heap) and the trim threshold at 256 MiB: at most that much free
+// memory is held per heap, in practice no more than the largest amount the program had in use
+// (one evaluation needs tens of megabytes). Elsewhere it does nothing.
 //
 // Call once at the start of main(), before any thread starts; the executables that run
 // evaluations do (rotorstudio, rotorstudio-cli, the benchmarks). Returns whether the settings
