@@ -1,6 +1,7 @@
-// retainFreedHeap: with glibc both allocator settings are accepted (a value beyond glibc's
-// limits would be refused and the function would return false); elsewhere it reports that it
-// did nothing.
+// retainFreedHeap: with glibc's allocator both settings are accepted (a value beyond glibc's
+// limits would be refused and the function would return false); under AddressSanitizer, whose
+// allocator replaces glibc's and refuses mallopt, and without glibc, it reports that it did
+// nothing.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -8,8 +9,16 @@
 
 #include "rotorstudio/numerics/heap_retention.hpp"
 
+#if defined(__SANITIZE_ADDRESS__)
+#define ROTORSTUDIO_OWN_ALLOCATOR 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define ROTORSTUDIO_OWN_ALLOCATOR 1
+#endif
+#endif
+
 TEST(HeapRetention, TheAllocatorSettingsAreAccepted) {
-#if defined(__GLIBC__)
+#if defined(__GLIBC__) && !defined(ROTORSTUDIO_OWN_ALLOCATOR)
   EXPECT_TRUE(rotorstudio::numerics::retainFreedHeap());
 #else
   EXPECT_FALSE(rotorstudio::numerics::retainFreedHeap());

@@ -12,7 +12,8 @@
 // session 16). With glibc this fixes the mmap threshold at 32 MiB (its largest allowed value;
 // blocks below it come from the heap) and the trim threshold at 256 MiB: at most that much free
 // memory is held per heap, in practice no more than the largest amount the program had in use
-// (one evaluation needs tens of megabytes). Elsewhere it does nothing.
+// (one evaluation needs tens of megabytes). Elsewhere, and under AddressSanitizer (whose
+// allocator replaces glibc's and refuses mallopt), it does nothing.
 //
 // Call once at the start of main(), before any thread starts; the executables that run
 // evaluations do (rotorstudio, rotorstudio-cli, the benchmarks). Returns whether the settings
