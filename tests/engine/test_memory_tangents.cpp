@@ -1,6 +1,6 @@
-// The unsteady memory's tangents (BladeResponseSystem::memoryTangents): the blocks coupling the
-// residual at one trajectory point to the state at other points equal finite differences of the
-// residual with the memory re-marched along the perturbed trajectory. The linearisation holds
+// The unsteady memory's tangents (BladeResponseSystem::memoryLinearisation): the blocks coupling
+// the residual at one trajectory point to the state at other points equal finite differences of
+// the residual with the memory re-marched along the perturbed trajectory. The linearisation holds
 // the separation point fixed, so the test airfoil separates late (alpha1 = 40 deg: f stays 1);
 // What the linearisation also leaves out is the dependence of the step gains on the section speed
 // (the semi-chords travelled per step, the Mach number). Flap and torsion perturbations act on
@@ -10,9 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <map>
 #include <numbers>
-#include <utility>
 
 #include "rotorstudio/aeroelastic/blade_airloads.hpp"
 #include "rotorstudio/aeroelastic/blade_response_system.hpp"
@@ -68,21 +66,16 @@ TEST(MemoryTangents, MatchDifferencesOfTheRemarchedMemory) {
   const Eigen::Index n = system.size();
   const auto points = trajectory(n);
   system.beginIteration(points);
-  std::map<std::pair<std::size_t, std::size_t>, std::pair<Eigen::MatrixXd, Eigen::MatrixXd>> blocks;
-  system.memoryTangents(
-      points, [&](std::size_t i, std::size_t k, const Eigen::Ref<const Eigen::MatrixXd>& dp,
-                  const Eigen::Ref<const Eigen::MatrixXd>& dpd) {
-        blocks[{i, k}] = {dp, dpd};
-      });
-  ASSERT_GT(blocks.size(), points.size());  // non-local: more than one block per point
+  const response::MemoryLinearisation memory = system.memoryLinearisation(points);
+  ASSERT_EQ(memory.count(), points.size());
+  memory.validate(n);
 
   // Perturb p (then p') of mode `mode` at point k only and re-march; the residual at a later
   // point i changes by the memory block. (At i = k the local tangent enters as well; it is checked
   // against differences in test_blade_model.cpp.)
   const std::size_t k = 40;
   for (const std::size_t i : {std::size_t{41}, std::size_t{44}, std::size_t{52}, std::size_t{70}}) {
-    const auto found = blocks.find({i, k});
-    ASSERT_NE(found, blocks.end()) << i;
+    const Eigen::MatrixXd block = memory.block(i, k);
     for (Eigen::Index mode = 0; mode < n; ++mode) {
       if (setup.basis.modes[static_cast<std::size_t>(mode)].kind == structure::ModeKind::Lag)
         continue;
@@ -96,8 +89,7 @@ TEST(MemoryTangents, MatchDifferencesOfTheRemarchedMemory) {
         base.beginIteration(points);
         Eigen::VectorXd total =
             (perturbed.residual(moved[i], false).r - base.residual(points[i], false).r) / h;
-        const Eigen::VectorXd predicted =
-            (rate ? found->second.second : found->second.first).col(mode);
+        const Eigen::VectorXd predicted = block.col(rate ? n + mode : mode);
         const double scale = std::max(total.norm(), 1e-12);
         EXPECT_GT(scale, 1e-8) << "i " << i << " mode " << mode;  // a coupling, not zeros
         EXPECT_LT((predicted - total).norm(), 0.006 * scale + 1e-9)
@@ -155,11 +147,11 @@ class Forwarding final : public response::ModalSystem {
   void beginIteration(const std::vector<response::ModalPoint>& trajectory) override {
     system_.beginIteration(trajectory);
   }
-  void memoryTangents(const std::vector<response::ModalPoint>& trajectory,
-                      const response::MemoryTangentSink& add) const override {
+  response::MemoryLinearisation memoryLinearisation(
+      const std::vector<response::ModalPoint>& trajectory) const override {
     ++builds;
-    if (memory_tangents_)
-      system_.memoryTangents(trajectory, add);
+    return memory_tangents_ ? system_.memoryLinearisation(trajectory)
+                            : response::MemoryLinearisation{};
   }
   mutable int builds = 0;  // memory-tangent builds asked for
 

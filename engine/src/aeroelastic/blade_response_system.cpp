@@ -270,11 +270,12 @@ Eigen::Vector3d memoryInputs(const aero::IndicialInput& in) {
 
 }  // namespace
 
-void BladeResponseSystem::memoryTangents(const std::vector<response::ModalPoint>& trajectory,
-                                         const response::MemoryTangentSink& add) const {
+response::MemoryLinearisation BladeResponseSystem::memoryLinearisation(
+    const std::vector<response::ModalPoint>& trajectory) const {
   const std::size_t count = trajectory.size(), stations = modal_->stationCount();
+  response::MemoryLinearisation out;
   if (memory_steps_.size() != count || count == 0)
-    return;
+    return out;
   const Eigen::Index n = size();
   const auto rows = static_cast<Eigen::Index>(3 * stations);
   // Per point, stacked over the stations (rows 3 j .. 3 j + 2 for station j): the memory inputs'
@@ -282,7 +283,6 @@ void BladeResponseSystem::memoryTangents(const std::vector<response::ModalPoint>
   // [X (= Y), cn_alpha, cn_q] (n x 3S); both zero where a station uses no memory.
   struct Local {
     Eigen::MatrixXd inputs, residual_dm;
-    Eigen::MatrixXd residual_dx;  // the X (= Y) columns of residual_dm alone (n x S)
     std::vector<bool> memory;
   };
   std::vector<Local> local(count);
@@ -323,161 +323,114 @@ void BladeResponseSystem::memoryTangents(const std::vector<response::ModalPoint>
             -airloads_.weights()[j] * (modal_->stationMap(j).transpose() * (g - g0)) / dm;
       }
     }
-    l.residual_dx = l.residual_dm(Eigen::all, Eigen::seq(0, rows - 1, 3));
   }
-  // From every source point k, follow each station's memory response forward around the
-  // revolution. A change of the state at k changes the march's inputs over the steps into and
-  // out of k by J(t) times the Hermite shapes (MarchStep's Shape): dm h01 then h00 = 1 - h01 for
-  // the point's own motion change dm (displacement by dp, velocity by dp'), and also dpsi h11
-  // then dpsi h10 for the displacement's change by the velocity's, Phi dp'. J, the inputs'
-  // sensitivity to the motion, is taken linear in psi over each step: J(t) = J_k + (1 - t)
-  // (J_(k-1) - J_k) into k, J_k + t (J_(k+1) - J_k) out of it. So six chains per station and
-  // memory variable, each the change of the memory per unit of its input shape:
-  // - the hat, H(k) = G_rise(k), H(k+1) = decay(k+1) H(k) - G_rise(k+1) (h00 = 1 - h01), then
-  //   H *= decay; acting with J_k;
-  // - into, G_risebump(k) then decaying, acting with J_(k-1) - J_k; out, G_fallbump(k+1) at k + 1
-  //   then decaying, acting with J_(k+1) - J_k;
+  // The memory state of the linearisation (memory_linearisation.hpp): the four variables
+  // [X, Y, cn_alpha, cn_q] of every station, row 4 j + v; X and Y both act through the residual's
+  // X column and on the input alpha_3/4, cn_alpha and cn_q on their own.
+  using V = aero::MemoryStep::Variable;
+  constexpr std::size_t kVariables = 4;
+  const auto m = static_cast<Eigen::Index>(kVariables * stations);
+  const auto stateRow = [](std::size_t j, std::size_t v) {
+    return static_cast<Eigen::Index>(kVariables * j + v);
+  };
+  const auto inputRow = [](std::size_t j, std::size_t v) {
+    return static_cast<Eigen::Index>(3 * j + (v <= V::kY ? 0 : v - 1));
+  };
+  out.output.resize(count);
+  out.decay.resize(count);
+  out.input.resize(count);
+  out.direct.resize(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    out.output[i].resize(n, m);
+    out.decay[i].resize(m);
+    for (std::size_t j = 0; j < stations; ++j) {
+      for (std::size_t v = 0; v < kVariables; ++v) {
+        out.output[i].col(stateRow(j, v)) = local[i].residual_dm.col(inputRow(j, v));
+        out.decay[i](stateRow(j, v)) = memory_steps_[i][j].decay[v];
+      }
+    }
+  }
+  // A change of the state at source k changes the march's inputs over the steps into and out of
+  // k by J(t) times the Hermite shapes (MarchStep's Shape): dm h01 then h00 = 1 - h01 for the
+  // point's own motion change dm (displacement by dp, velocity by dp'), and also dpsi h11 then
+  // dpsi h10 for the displacement's change by the velocity's, Phi dp'. J, the inputs' sensitivity
+  // to the motion, is taken linear in psi over each step: J(t) = J_k + (1 - t) (J_(k-1) - J_k)
+  // into k, J_k + t (J_(k+1) - J_k) out of it. So six chains per station and memory variable,
+  // each the change of the memory per unit of its input shape, at k and at k + 1 (after that they
+  // only decay: the recursion's e):
+  // - the hat, H(k) = G_rise(k), H(k+1) = decay(k+1) H(k) - G_rise(k+1) (h00 = 1 - h01), acting
+  //   with J_k;
+  // - into, G_risebump(k) then decaying, acting with J_(k-1) - J_k; out, G_fallbump(k+1) at k + 1,
+  //   acting with J_(k+1) - J_k;
   // - the same three for the slope shapes (G_slopein(k), then + G_slopeout(k + 1); the bumps),
   //   acting with the displacement part of J (its p columns) on dp'.
   // The acceleration's share of the velocity's interpolation (dpsi h11 s'' into k, dpsi h10 s''
-  // out of it) is left out: the sink takes p and p' only. The block of target i is then R_i times
-  // these, R_i the target's residual sensitivity to the memory.
-  using V = aero::MemoryStep::Variable;
-  // A source's chains end once every station's hat is below this fraction of its start (1e-3
-  // up to engine 0.3.6; 1e-2 leaves the baseline's Newton corrections unchanged, 1e-1 adds 5).
-  constexpr double kCutoff = 1e-2;
-  // The non-circulatory chains (cn_alpha, cn_q) decay within a few points (by about 0.13 per
-  // point on the baseline, against 0.92 for X and Y at the slowest station). Once all of a
-  // source's are below this fraction of their values after its own step (from there on they
-  // only decay), its chains go on with the X (= Y) rows alone: a third of the work.
-  constexpr double kNegligible = 1e-12;
+  // out of it) is left out: the linearisation takes p and p' only.
   constexpr std::size_t kChains = 6;
   enum Chain : std::size_t { kHat, kInto, kOut, kSlope, kSlopeInto, kSlopeOutOf };
-  using Chains = std::array<std::array<double, 4>, kChains>;
+  using Chains = std::array<std::array<double, kVariables>, kChains>;
   // J_neighbour - J_k for the stations with memory at both points, else zero.
-  const auto difference = [&](const Local& neighbour, const Local& own, Eigen::MatrixXd& out) {
-    out.setZero(rows, 2 * n);
+  const auto difference = [&](const Local& neighbour, const Local& own, Eigen::MatrixXd& to) {
+    to.setZero(rows, 2 * n);
     for (std::size_t j = 0; j < stations; ++j) {
       if (own.memory[j] && neighbour.memory[j]) {
         const auto row = static_cast<Eigen::Index>(3 * j);
-        out.middleRows<3>(row) =
-            neighbour.inputs.middleRows<3>(row) - own.inputs.middleRows<3>(row);
+        to.middleRows<3>(row) = neighbour.inputs.middleRows<3>(row) - own.inputs.middleRows<3>(row);
       }
     }
   };
-  const auto s_count = static_cast<Eigen::Index>(stations);
   // Per chain its input sensitivity: J_k, J_(k-1) - J_k, J_(k+1) - J_k.
   std::array<Eigen::MatrixXd, 3> sensitivity;
-  // After the source's own step out (step >= 1) every chain of a station and variable only
-  // decays, by the same factor: its weights are those at step 1 times the product D of the
-  // decays since. So the chains' sum over the input sensitivities is formed once per source, at
-  // step 1, per variable (one row per station: X and Y act on the same input row alpha_3/4,
-  // cn_alpha and cn_q on their own), and each later step scales its rows by D and adds them.
-  std::array<Eigen::MatrixXd, 4> summed;  // per variable V, S x 2n
-  std::vector<std::array<double, 4>> product(stations);
-  Eigen::MatrixXd combined, block(n, 2 * n);
   std::vector<Chains> chains(stations);
-  std::vector<std::array<double, 4>> scale(stations);
-  std::vector<double> largest_cn(stations);
-  // summed from the chains as they are now (station j's input row is 3 j for X and Y, 3 j + 1
-  // for cn_alpha, 3 j + 2 for cn_q), and the decay products reset to 1.
+  // The memory state's change for the chains as they are now (m x 2n).
   const auto sumChains = [&](const Local& source) {
-    for (std::size_t v = 0; v < 4; ++v) {
-      const Eigen::Index offset = v <= V::kY ? 0 : static_cast<Eigen::Index>(v) - 1;
-      Eigen::MatrixXd& out = summed[v];
-      out.setZero(s_count, 2 * n);
-      for (std::size_t j = 0; j < stations; ++j) {
-        product[j][v] = 1.0;
-        if (!source.memory[j])
-          continue;
-        const Chains& c = chains[j];
-        const auto row = static_cast<Eigen::Index>(j);
-        const Eigen::Index input = 3 * row + offset;
-        out.row(row) = c[kHat][v] * sensitivity[0].row(input) +
-                       c[kInto][v] * sensitivity[1].row(input) +
-                       c[kOut][v] * sensitivity[2].row(input);
-        out.row(row).tail(n) += c[kSlope][v] * sensitivity[0].row(input).head(n) +
-                                c[kSlopeInto][v] * sensitivity[1].row(input).head(n) +
-                                c[kSlopeOutOf][v] * sensitivity[2].row(input).head(n);
+    Eigen::MatrixXd summed = Eigen::MatrixXd::Zero(m, 2 * n);
+    for (std::size_t j = 0; j < stations; ++j) {
+      if (!source.memory[j])
+        continue;
+      const Chains& c = chains[j];
+      for (std::size_t v = 0; v < kVariables; ++v) {
+        const Eigen::Index input = inputRow(j, v);
+        auto row = summed.row(stateRow(j, v));
+        row = c[kHat][v] * sensitivity[0].row(input) + c[kInto][v] * sensitivity[1].row(input) +
+              c[kOut][v] * sensitivity[2].row(input);
+        row.tail(n) += c[kSlope][v] * sensitivity[0].row(input).head(n) +
+                       c[kSlopeInto][v] * sensitivity[1].row(input).head(n) +
+                       c[kSlopeOutOf][v] * sensitivity[2].row(input).head(n);
       }
     }
+    return summed;
   };
   for (std::size_t k = 0; k < count; ++k) {
     const Local& source = local[k];
     sensitivity[0] = source.inputs;
     difference(local[(k + count - 1) % count], source, sensitivity[1]);
     difference(local[(k + 1) % count], source, sensitivity[2]);
-    bool x_only = false;
-    bool any = false;
+    const std::size_t next = (k + 1) % count;
     for (std::size_t j = 0; j < stations; ++j) {
-      chains[j] = Chains{};
-      if (!source.memory[j])
-        continue;  // no chain starts here: its weights stay zero
       const MarchStep& into = memory_steps_[k][j];
+      chains[j] = Chains{};
       chains[j][kHat] = into.gain[kRise];
       chains[j][kInto] = into.gain[kRiseBump];
       chains[j][kSlope] = into.gain[kSlopeIn];
       chains[j][kSlopeInto] = into.gain[kSlopeInBump];
-      for (std::size_t v = 0; v < 4; ++v)
-        scale[j][v] = std::abs(chains[j][kHat][v]);
-      any = true;
     }
-    for (std::size_t step = 0; any && step < count; ++step) {
-      const std::size_t i = (k + step) % count;
-      if (step <= 1)
-        sumChains(source);
-      // The rows of the memory inputs, [X + Y, cn_alpha, cn_q] per station, or X + Y alone.
-      const Eigen::Index vars = x_only ? 1 : 3;
-      combined.resize(vars * s_count, 2 * n);
-      for (std::size_t j = 0; j < stations; ++j) {
-        const auto row = static_cast<Eigen::Index>(j);
-        const std::array<double, 4>& d = product[j];
-        combined.row(vars * row) =
-            d[V::kX] * summed[V::kX].row(row) + d[V::kY] * summed[V::kY].row(row);
-        if (!x_only) {
-          combined.row(3 * row + 1) = d[V::kCnAlpha] * summed[V::kCnAlpha].row(row);
-          combined.row(3 * row + 2) = d[V::kCnQ] * summed[V::kCnQ].row(row);
-        }
-      }
-      block.noalias() = (x_only ? local[i].residual_dx : local[i].residual_dm) * combined;
-      add(i, k, block.leftCols(n), block.rightCols(n));
-      // The chains at the next point, and whether any is still significant.
-      const std::size_t next = (i + 1) % count;
-      any = false;
-      for (std::size_t j = 0; j < stations; ++j) {
-        if (!source.memory[j])
-          continue;
-        const MarchStep& s = memory_steps_[next][j];
-        Chains& c = chains[j];
-        for (std::size_t v = 0; v < 4; ++v) {
-          const double d = s.decay[v];
-          for (std::array<double, 4>& chain : c)
-            chain[v] *= d;
-          product[j][v] *= d;
-          if (step == 0) {  // the step out of the source
-            c[kHat][v] -= s.gain[kRise][v];
-            c[kOut][v] += s.gain[kFallBump][v];
-            c[kSlope][v] += s.gain[kSlopeOut][v];
-            c[kSlopeOutOf][v] += s.gain[kSlopeOutBump][v];
-          }
-          any = any || std::abs(c[kHat][v]) > kCutoff * scale[j][v];
-        }
-      }
-      // From the source's own step on the chains only decay (each step multiplies them by its
-      // decay, at most 1), so once negligible they stay so.
-      if (!x_only) {
-        x_only = step > 0;
-        for (std::size_t j = 0; j < stations; ++j) {
-          double now = 0.0;
-          for (const std::array<double, 4>& chain : chains[j])
-            now = std::max({now, std::abs(chain[V::kCnAlpha]), std::abs(chain[V::kCnQ])});
-          if (step == 0)
-            largest_cn[j] = now;
-          x_only = x_only && now <= kNegligible * largest_cn[j];
-        }
+    out.direct[k].noalias() = out.output[k] * sumChains(source);
+    for (std::size_t j = 0; j < stations; ++j) {
+      const MarchStep& s = memory_steps_[next][j];
+      Chains& c = chains[j];
+      for (std::size_t v = 0; v < kVariables; ++v) {
+        for (std::array<double, kVariables>& chain : c)
+          chain[v] *= s.decay[v];
+        c[kHat][v] -= s.gain[kRise][v];
+        c[kOut][v] += s.gain[kFallBump][v];
+        c[kSlope][v] += s.gain[kSlopeOut][v];
+        c[kSlopeOutOf][v] += s.gain[kSlopeOutBump][v];
       }
     }
+    out.input[k] = sumChains(source);
   }
+  return out;
 }
 
 std::vector<aero::IndicialState> BladeResponseSystem::memoryAt(double psi) const {

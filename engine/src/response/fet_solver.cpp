@@ -1,7 +1,9 @@
 #include "rotorstudio/response/fet_solver.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -175,56 +177,108 @@ FetSolver::WeakForm FetSolver::assemble(const ModalSystem& system,
 
 bool FetSolver::addMemoryTangents(const ModalSystem& system, const std::vector<ModalPoint>& points,
                                   Eigen::MatrixXd& jacobian) const {
+  const MemoryLinearisation memory = system.memoryLinearisation(points);
+  if (memory.empty())
+    return false;
   const Eigen::Index n = system.size();
+  memory.validate(n);
+  const std::size_t count = points.size();
+  if (memory.count() != count)
+    throw std::logic_error("ModalSystem::memoryLinearisation: not one entry per trajectory point");
   const auto per_element = static_cast<std::size_t>(offsets_.size());
   const int nodes = options_.order + 1;
-  const auto elements = static_cast<std::size_t>(options_.elements);
-  // The block of point i against point k enters the Jacobian as
-  //   J(node a of e_i, node b of e_k) += w_i N_a(i) [N_b(k) dr_dp + N_b'(k) dr_dpd].
-  // The blocks of each (i, e_k) are kept as the columns of one matrix, vec(dr_dp) of each
-  // source point of e_k, then vec(dr_dpd); one product with the shape functions then gives the
-  // bracket for every node b of e_k (a strip), which enters the Jacobian once per row node a.
-  const auto points_per_element = static_cast<Eigen::Index>(per_element);
-  Eigen::MatrixXd shapes(2 * points_per_element, nodes);  // [N(q, b); N'(q, b)]
-  shapes << n_, dn_;
-  std::vector<Eigen::MatrixXd> sources(points.size() * elements);
-  system.memoryTangents(
-      points, [&](std::size_t i, std::size_t k, const Eigen::Ref<const Eigen::MatrixXd>& dr_dp,
-                  const Eigen::Ref<const Eigen::MatrixXd>& dr_dpd) {
-        if (i >= points.size() || k >= points.size())
-          throw std::logic_error("ModalSystem::memoryTangents: point index out of range");
-        requireSize(dr_dp, n, n, "memory tangent");
-        requireSize(dr_dpd, n, n, "memory tangent");
-        const std::size_t ek = k / per_element;
-        const auto qk = static_cast<Eigen::Index>(k % per_element);
-        Eigen::MatrixXd& blocks = sources[i * elements + ek];
-        if (blocks.size() == 0)
-          blocks.setZero(n * n, 2 * points_per_element);
-        blocks.col(qk) += dr_dp.reshaped();
-        blocks.col(points_per_element + qk) += dr_dpd.reshaped();
-      });
-  bool added = false;
-  Eigen::MatrixXd strip;
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const int ei = static_cast<int>(i / per_element);
-    const auto qi = static_cast<Eigen::Index>(i % per_element);
-    for (std::size_t ek = 0; ek < elements; ++ek) {
-      const Eigen::MatrixXd& blocks = sources[i * elements + ek];
-      if (blocks.size() == 0)
-        continue;
-      added = true;
-      strip.noalias() = blocks * shapes;  // column b: vec of the bracket for node b
-      for (int a = 0; a < nodes; ++a) {
-        const double scale = weights_(qi) * n_(qi, a);
-        const Eigen::Index row = mesh_.node(ei, a) * n;
-        for (int b = 0; b < nodes; ++b) {
-          jacobian.block(row, mesh_.node(static_cast<int>(ek), b) * n, n, n) +=
-              scale * strip.col(b).reshaped(n, n);
-        }
+  const Eigen::Index m = memory.decay.front().size(), element_columns = nodes * n;
+  // The sweep of memory_linearisation.hpp with the state's change per unit change of each nodal
+  // value: point k's change is x_k = sum_b [N_b(k); N_b'(k)] dP_b over the nodes b of its element.
+  // The state is kept normalised, e_i = diag(P_i) E_i with P_i the decays' product since the last
+  // renormalisation, so that a step scales P (m numbers) instead of the state (m x unknowns);
+  // a decay of exactly 0 (a reset) is taken as kDecayFloor, which leaves 1e-20 of the memory
+  // before the reset instead of none, and the products are renormalised between elements
+  // (below kRenormaliseBelow, the row of E is scaled by P and P set to 1).
+  constexpr double kDecayFloor = 1e-20, kRenormaliseBelow = 1e-50;
+  Eigen::MatrixXd state = Eigen::MatrixXd::Zero(m, jacobian.cols());
+  Eigen::ArrayXd product = Eigen::ArrayXd::Ones(m);
+  const auto decayInto = [&](std::size_t i) {
+    product *= memory.decay[i % count].array().max(kDecayFloor);
+  };
+  const auto renormalise = [&] {
+    for (Eigen::Index v = 0; v < m; ++v) {
+      if (product(v) < kRenormaliseBelow) {
+        state.row(v) *= product(v);
+        product(v) = 1.0;
       }
     }
+  };
+  // to.middleCols(column(b)) += by [N_b(k); N_b'(k)] for the nodes b of point k's element (`by`
+  // m x 2n or n x 2n).
+  const auto addNodal = [&](std::size_t k, const Eigen::MatrixXd& by, Eigen::MatrixXd& to,
+                            const auto& column) {
+    const auto q = static_cast<Eigen::Index>(k % per_element);
+    for (int b = 0; b < nodes; ++b)
+      to.middleCols(column(b), n) += n_(q, b) * by.leftCols(n) + dn_(q, b) * by.rightCols(n);
+  };
+  const auto global = [&](std::size_t k) {
+    const int e = static_cast<int>(k / per_element);
+    return [this, e, n](int b) { return mesh_.node(e, b) * n; };
+  };
+  const auto local = [n](int b) { return b * n; };
+  // input_k normalised by the product at k + 1 (after decayInto(k + 1)).
+  const auto normalisedInput = [&](std::size_t k) -> Eigen::MatrixXd {
+    return product.inverse().matrix().asDiagonal() * memory.input[k];
+  };
+  // Once around from zero to the first point of the next revolution, then every earlier
+  // revolution's share (the periodic factor): the periodic state at the first point.
+  for (std::size_t i = 1; i <= count; ++i) {
+    decayInto(i);
+    addNodal(i - 1, normalisedInput(i - 1), state, global(i - 1));
+    if (i % per_element == 0)
+      renormalise();
   }
-  return added;
+  state = (memory.periodicFactor().array() * product).matrix().asDiagonal() * state;
+  product.setOnes();
+  // Around again, element by element. With E the state at the element's first point, its point
+  // i's change is diag(P_i) (E + L_i), L_i the normalised inputs of the element's own points
+  // before i (element columns), and it enters the rows of the element's nodes a as
+  //   J(a, :) += w_i N_a(i) (output_i e_i + direct_i x_i):
+  // the E part for all the element's points at once (one product), the rest point by point.
+  Eigen::MatrixXd weighted(element_columns, m), rows(element_columns, jacobian.cols());
+  Eigen::MatrixXd inputs = Eigen::MatrixXd::Zero(m, element_columns), change(n, element_columns);
+  for (int e = 0; e < options_.elements; ++e) {
+    const std::size_t first = static_cast<std::size_t>(e) * per_element;
+    if (first > 0) {
+      decayInto(first);
+      addNodal(first - 1, normalisedInput(first - 1), state, global(first - 1));
+      renormalise();
+    }
+    weighted.setZero();
+    inputs.setZero();
+    for (std::size_t q = 0; q < per_element; ++q) {
+      const std::size_t i = first + q;
+      if (q > 0) {
+        decayInto(i);
+        addNodal(i - 1, normalisedInput(i - 1), inputs, local);
+      }
+      const Eigen::MatrixXd out = memory.output[i] * product.matrix().asDiagonal();
+      change.noalias() = out * inputs;
+      addNodal(i, memory.direct[i], change, local);
+      for (int a = 0; a < nodes; ++a) {
+        const double w =
+            weights_(static_cast<Eigen::Index>(q)) * n_(static_cast<Eigen::Index>(q), a);
+        weighted.middleRows(a * n, n) += w * out;
+        for (int b = 0; b < nodes; ++b)
+          jacobian.block(mesh_.node(e, a) * n, mesh_.node(e, b) * n, n, n) +=
+              w * change.middleCols(b * n, n);
+      }
+    }
+    rows.noalias() = weighted * state;
+    for (int a = 0; a < nodes; ++a)
+      jacobian.middleRows(mesh_.node(e, a) * n, n) += rows.middleRows(a * n, n);
+    // The element's own inputs (but the last point's, which enters at the next element's first
+    // point) join the state.
+    for (int b = 0; b < nodes; ++b)
+      state.middleCols(mesh_.node(e, b) * n, n) += inputs.middleCols(b * n, n);
+  }
+  return true;
 }
 
 PeriodicSolution FetSolver::solve(ModalSystem& system, const PeriodicResponse* initial,

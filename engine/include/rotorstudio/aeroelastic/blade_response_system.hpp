@@ -71,8 +71,8 @@ class BladeResponseSystem final : public response::ModalSystem {
   const Eigen::MatrixXd& stiffness() const override { return modal_->stiffness; }
   response::ModalResidual residual(const response::ModalPoint& point, bool tangents) const override;
   void beginIteration(const std::vector<response::ModalPoint>& trajectory) override;
-  void memoryTangents(const std::vector<response::ModalPoint>& trajectory,
-                      const response::MemoryTangentSink& add) const override;
+  response::MemoryLinearisation memoryLinearisation(
+      const std::vector<response::ModalPoint>& trajectory) const override;
 
   BladeState bladeState(const response::ModalPoint& point) const;
   // Root loads of the blade on the hub by force summation (airloads minus inertial loads over
@@ -111,7 +111,7 @@ class BladeResponseSystem final : public response::ModalSystem {
   };
 
   // The shapes over one step (t from 0 at its start to 1 at its end) of the march's inputs' change
-  // for a change of the state at one trajectory point (memoryTangents). The interpolated motion
+  // for a change of the state at one trajectory point (memoryLinearisation). The interpolated motion
   // moves by h01(t) times the point's own change over the step into the point (the point its
   // end), by h00(t) = 1 - h01(t) over the step out of it, and the displacement also by
   // dpsi h11(t), resp. dpsi h10(t), times the change of the velocity (the Hermite basis). The

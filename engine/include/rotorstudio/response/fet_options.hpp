@@ -40,7 +40,7 @@ struct FetOptions {
   int jacobian_interval = 1;
   double slow_convergence_ratio = 0.5;
   // Whether the Jacobian built at the first iteration of a solve without a cached one includes
-  // the system's memory tangents (ModalSystem::memoryTangents). False leaves them out of that
+  // the system's memory tangents (ModalSystem::memoryLinearisation). False leaves them out of that
   // build only: from rest the iterate is far from the solution, the next build (at the latest
   // after jacobian_interval iterations) has them, and they are the costliest part of a build.
   // A solve that converges before that next build leaves a Jacobian without them in the cache,

@@ -15,8 +15,10 @@
 // built from the local tangents at the quadrature points only (sampled and interpolated in psi
 // when FetOptions::tangent_stride > 1; M is removed from dr/dp'' because its contribution is the
 // integrated-by-parts term), plus, for a system with memory, the blocks coupling quadrature point
-// i to point k (ModalSystem::memoryTangents):
-//   dR_a/dp_b += w_i N_a(psi_i) [N_b(psi_k) dr_i/dp_k + N_b'(psi_k) dr_i/dp'_k].
+// i to point k (ModalSystem::memoryLinearisation, MemoryLinearisation::block):
+//   dR_a/dp_b += w_i N_a(psi_i) [N_b(psi_k) dr_i/dp_k + N_b'(psi_k) dr_i/dp'_k],
+// summed over all k in one sweep of the memory's recursion around the revolution (twice: the
+// first for its periodic state), O(points x m x unknowns) for m memory variables.
 // It is stored dense (size n * elements * order) and LU-factored (JacobianFactor): as a sparse
 // block band while it holds local tangents only, dense once memory blocks couple distant
 // points. For a linear system the first correction is exact.
@@ -92,8 +94,8 @@ class FetSolver {
   std::vector<ModalResidual> localResiduals(const ModalSystem& system,
                                             const std::vector<ModalPoint>& points,
                                             bool tangents) const;
-  // The system's non-local memory tangents (ModalSystem::memoryTangents) added to the Jacobian;
-  // false if the system has none (the Jacobian then keeps its band).
+  // The system's non-local memory tangents (ModalSystem::memoryLinearisation) added to the
+  // Jacobian; false if the system has none (the Jacobian then keeps its band).
   bool addMemoryTangents(const ModalSystem& system, const std::vector<ModalPoint>& points,
                          Eigen::MatrixXd& jacobian) const;
   // What a call of assemble() computes besides the residuals.

@@ -8,8 +8,9 @@
 #include <Eigen/Core>
 
 #include <cstddef>
-#include <functional>
 #include <vector>
+
+#include "rotorstudio/response/memory_linearisation.hpp"
 
 namespace rotorstudio::response {
 
@@ -24,12 +25,6 @@ struct ModalResidual {
   Eigen::VectorXd r;
   Eigen::MatrixXd dr_dp, dr_dpd, dr_dpdd;  // empty unless tangents were requested
 };
-
-// Receives one non-local tangent block of a system with memory: the derivatives of the residual
-// at trajectory point i with respect to p and p' at trajectory point k (n x n each).
-using MemoryTangentSink =
-    std::function<void(std::size_t i, std::size_t k, const Eigen::Ref<const Eigen::MatrixXd>& dr_dp,
-                       const Eigen::Ref<const Eigen::MatrixXd>& dr_dpd)>;
 
 class ModalSystem {
  public:
@@ -52,14 +47,13 @@ class ModalSystem {
   // aerodynamic states) sets up its periodic internal states from it; the default does nothing.
   virtual void beginIteration(const std::vector<ModalPoint>& trajectory) { (void)trajectory; }
 
-  // For the trajectory of the last beginIteration: how the residual at point i depends, through
-  // the system's memory, on the state at points k (k = i included, beyond residual()'s local
-  // tangents, which hold the memory fixed), as blocks passed to `add`. A solver adds them to its
-  // Jacobian to linearise the memory consistently. The default (no memory) adds nothing.
-  virtual void memoryTangents(const std::vector<ModalPoint>& trajectory,
-                              const MemoryTangentSink& add) const {
+  // For the trajectory of the last beginIteration: how the residual depends, through the
+  // system's memory, on the state at every point (beyond residual()'s local tangents, which hold
+  // the memory fixed), as the linear recursion of memory_linearisation.hpp. A solver adds it to
+  // its Jacobian to linearise the memory consistently. The default (no memory) is empty.
+  virtual MemoryLinearisation memoryLinearisation(const std::vector<ModalPoint>& trajectory) const {
     (void)trajectory;
-    (void)add;
+    return {};
   }
 };
 
