@@ -17,6 +17,9 @@ namespace {
 
 using detail::Dual;
 using detail::Jet;
+using detail::kElementDofs;
+using detail::kPointVars;
+using detail::kStrainVars;
 constexpr int kNodeDofs = 6;      // u, v, v', w, w', phi at each element end
 constexpr int kInteriorDofs = 3;  // u(1/3), u(2/3), phi(1/2) inside each element
 
@@ -94,8 +97,21 @@ struct GaussPoint {
   SectionInertia inertia;
 };
 
+// One element's four Gauss points' maps stacked, so that the element loop evaluates the strain
+// and point variables of all four, and the element force from all their section forces, as one
+// fixed-size product each (BladeModel::evaluate): rows 7 gp + i of `strain` give g_i at Gauss point gp, rows 6 gp + i of
+// `point` give s_i, and `force` = [w_gp strain_gp^T ..., w_gp point_gp^T ...] (15 x 52) maps the
+// stacked [dE/dg at each point; f at each point] to the element force vector.
+constexpr int kGaussPoints = static_cast<int>(kGaussXi.size());
+struct ElementMaps {
+  Eigen::Matrix<double, kGaussPoints * kStrainVars, kElementDofs> strain;
+  Eigen::Matrix<double, kGaussPoints * kPointVars, kElementDofs> point;
+  Eigen::Matrix<double, kElementDofs, kGaussPoints*(kStrainVars + kPointVars)> force;
+};
+
 struct BladeQuadrature {
   std::vector<GaussPoint> points;  // element-major: element e holds points [4 e, 4 e + 4)
+  std::vector<ElementMaps> elements;
 };
 
 }  // namespace detail
@@ -132,6 +148,18 @@ BladeModel::BladeModel(const model::RotorSpec& rotor, int elements)
            detail::SectionInertia{p.mass, p.mass * p.cg_offset, p.mass * p.km1 * p.km1,
                                   p.mass * p.km2 * p.km2}});
     }
+    detail::ElementMaps stacked;
+    for (int gp = 0; gp < detail::kGaussPoints; ++gp) {
+      const detail::GaussPoint& point =
+          quadrature->points[static_cast<std::size_t>(el * detail::kGaussPoints + gp)];
+      stacked.strain.middleRows<kStrainVars>(kStrainVars * gp) = point.maps.strain;
+      stacked.point.middleRows<kPointVars>(kPointVars * gp) = point.maps.point;
+      stacked.force.middleCols<kStrainVars>(kStrainVars * gp) =
+          point.weight * point.maps.strain.transpose();
+      stacked.force.middleCols<kPointVars>(kStrainVars * detail::kGaussPoints + kPointVars * gp) =
+          point.weight * point.maps.point.transpose();
+    }
+    quadrature->elements.push_back(stacked);
   }
   quadrature_ = std::move(quadrature);
   std::array<bool, kNodeDofs> fixed = {true,
@@ -173,7 +201,6 @@ StructuralForces BladeModel::evaluate(const Eigen::VectorXd& q, const Eigen::Vec
   for (int el = 0; el < elements_; ++el) {
     const auto dofs = elementDofs(el);
     const detail::ElementVector qe = gather(q, el), qde = gather(qd, el), qdde = gather(qdd, el);
-    detail::ElementVector fe = detail::ElementVector::Zero();
     detail::ElementMatrix ke, ce, me;  // element tangents, only when asked for
     if (tangents) {
       ke.setZero();
@@ -181,21 +208,38 @@ StructuralForces BladeModel::evaluate(const Eigen::VectorXd& q, const Eigen::Vec
       me.setZero();
     }
 
-    for (std::size_t gp = 0; gp < kGaussXi.size(); ++gp) {
+    const detail::ElementMaps& stacked = quadrature_->elements[static_cast<std::size_t>(el)];
+    Eigen::Matrix<double, kElementDofs, 3> motion;
+    motion << qe, qde, qdde;
+    // Column by column (axpy over the stacked rows: vectorised, where a coefficient-wise product
+    // of these shapes is not).
+    Eigen::Matrix<double, detail::kGaussPoints * kStrainVars, 1> strains =
+        Eigen::Matrix<double, detail::kGaussPoints * kStrainVars, 1>::Zero();
+    Eigen::Matrix<double, detail::kGaussPoints * kPointVars, 3> points =
+        Eigen::Matrix<double, detail::kGaussPoints * kPointVars, 3>::Zero();
+    for (int k = 0; k < kElementDofs; ++k) {
+      strains += stacked.strain.col(k) * qe(k);
+      for (int c = 0; c < 3; ++c)
+        points.col(c) += stacked.point.col(k) * motion(k, c);
+    }
+    // [dE/dg at each Gauss point; f at each Gauss point], unweighted (stacked.force weighs them).
+    Eigen::Matrix<double, detail::kGaussPoints*(kStrainVars + kPointVars), 1> section_forces;
+    for (int gp = 0; gp < detail::kGaussPoints; ++gp) {
       const detail::GaussPoint& point =
-          quadrature_->points[static_cast<std::size_t>(el) * kGaussXi.size() + gp];
+          quadrature_->points[static_cast<std::size_t>(el * detail::kGaussPoints + gp)];
       const double x = point.x, weight = point.weight;
       const detail::ShapeMaps& maps = point.maps;
       const detail::SectionStiffness& stiff = point.stiffness;
       const detail::SectionInertia& inertia = point.inertia;
       const double theta = point.twist + kin.pitch;
       const Jet<double> theta_jet{theta, kin.pitch_rate, kin.pitch_accel};
-      const Eigen::Matrix<double, 7, 1> g = maps.strain * qe;
-      const Eigen::Matrix<double, 6, 1> s = maps.point * qe, sd = maps.point * qde,
-                                        sdd = maps.point * qdde;
-
-      Eigen::Matrix<double, 7, 1> fg;
-      Eigen::Matrix<double, 6, 1> fs;
+      const auto g = strains.middleRows<kStrainVars>(kStrainVars * gp);
+      const auto s = points.block<kPointVars, 1>(kPointVars * gp, 0),
+                 sd = points.block<kPointVars, 1>(kPointVars * gp, 1),
+                 sdd = points.block<kPointVars, 1>(kPointVars * gp, 2);
+      auto fg = section_forces.middleRows<kStrainVars>(kStrainVars * gp);
+      auto fs = section_forces.middleRows<kPointVars>(kStrainVars * detail::kGaussPoints +
+                                                      kPointVars * gp);
       if (!tangents) {
         std::array<double, 7> ga;
         for (int i = 0; i < 7; ++i)
@@ -249,8 +293,10 @@ StructuralForces BladeModel::evaluate(const Eigen::VectorXd& q, const Eigen::Vec
         ce.noalias() += maps.point.transpose().lazyProduct(dsd);
         me.noalias() += maps.point.transpose().lazyProduct(dsdd);
       }
-      fe.noalias() += weight * (maps.strain.transpose() * fg + maps.point.transpose() * fs);
     }
+    detail::ElementVector fe = detail::ElementVector::Zero();
+    for (Eigen::Index j = 0; j < section_forces.size(); ++j)
+      fe += stacked.force.col(j) * section_forces(j);
 
     for (std::size_t i = 0; i < dofs.size(); ++i) {
       const int fi = free_index_[static_cast<std::size_t>(dofs[i])];
