@@ -40,9 +40,12 @@ constexpr int kTangentSamples = 14;
 constexpr int kTipFlapSamples = 36;     // for the wind-tunnel trim's flapping
 constexpr int kSteadySamples = 9;       // per blade, for the trim's steady hub loads
 constexpr int kAccelerationPasses = 3;  // equilibrium recovery of p'' for the output loads
-// The trim's steady hub loads take fewer: each pass cuts the error of p'' about 1000 times, and
-// the trimmed baseline with 2 instead of 3 moves by 1e-9 deg, its 4/rev loads by 2.5e-10.
-constexpr int kSteadyAccelerationPasses = 2;
+// The trim's steady hub loads take one: each pass cuts the error of p'' about 1000 times; the
+// trimmed baseline with 1 instead of 3 moves by 8e-7 deg, its 4/rev loads by 1.5e-7 (2 passes:
+// 4e-9 deg, 5e-10), some 200 times below what the steady loads' sampling at kSteadySamples
+// azimuths per blade leaves (the baseline's trim 1.6e-4 deg, its 4/rev loads 2e-5 from 36 per
+// blade; docs/performance.md, session 17).
+constexpr int kSteadyAccelerationPasses = 1;
 constexpr double kWakeInflowTolerance = 2e-3;    // change of lambda_i between couplings / peak
 constexpr double kCouplingTrimTolerance = 1e-5;  // trims inside the wake coupling (/ weight)
 constexpr double kCouplingRelaxation = 0.4;      // free wake: the second attempt's relaxation
