@@ -11,7 +11,7 @@ namespace {
 using rotorstudio::aero::detail::lagStep;
 
 // The largest relative errors over z in [0, e^10]: dense below 1 (the series and its end at
-// 0.25), then geometric far past the underflow of exp(-z) (above 708 the decay is compared with
+// 0.5), then geometric far past the underflow of exp(-z) (above 708 the decay is compared with
 // the smallest normal double only).
 TEST(LagStep, AgreesWithLibmToAFewUlp) {
   double decay_error = 0.0, ramp_error = 0.0;
@@ -34,9 +34,9 @@ TEST(LagStep, LimitsAndBadSteps) {
   EXPECT_EQ(lagStep(0.0).decay, 1.0);
   EXPECT_EQ(lagStep(0.0).ramp, 1.0);
   // Continuous across the series' end, to round-off.
-  const double below = std::nextafter(0.25, 0.0);
-  EXPECT_NEAR(lagStep(below).decay, lagStep(0.25).decay, 1e-15);
-  EXPECT_NEAR(lagStep(below).ramp, lagStep(0.25).ramp, 1e-15);
+  const double below = std::nextafter(0.5, 0.0);
+  EXPECT_NEAR(lagStep(below).decay, lagStep(0.5).decay, 1e-15);
+  EXPECT_NEAR(lagStep(below).ramp, lagStep(0.5).ramp, 1e-15);
   // Far past the underflow: no decay, the ramp weight 1 / z.
   EXPECT_EQ(lagStep(1e6).decay, 0.0);
   EXPECT_DOUBLE_EQ(lagStep(1e6).ramp, 1e-6);
