@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "rotorstudio/aero/atan2.hpp"
+
 namespace rotorstudio::aero {
 namespace {
 
@@ -23,7 +25,7 @@ FlowAngles flowAngles(const SectionFlow& flow) {
   // Not std::hypot: the velocities are of order one (no overflow to guard against), and hypot's
   // exact rounding cost 2 % of an evaluation.
   angles.speed = std::sqrt(flow.u_t * flow.u_t + flow.u_p * flow.u_p);
-  angles.inflow_angle = std::atan2(flow.u_p, flow.u_t);
+  angles.inflow_angle = detail::fastAtan2(flow.u_p, flow.u_t);  // libm's within 2 ulp
   angles.alpha = wrapAngle(flow.theta - angles.inflow_angle);
   angles.reversed = std::abs(angles.alpha) > 0.5 * kPi;
   angles.airfoil_alpha =
