@@ -11,6 +11,11 @@
 #include <cmath>
 #include <cstddef>
 
+// The scalar arithmetic of the section physics is forced inline into its callers: as calls,
+// every Dual<18> result (152 bytes) went through memory, and the beam's tangents took 5 % and its
+// forces 13 % longer (BM_ForceVector, session 17).
+#define ROTORSTUDIO_ALWAYS_INLINE [[gnu::always_inline]] inline
+
 namespace rotorstudio::structure::detail {
 
 template <std::size_t N>
@@ -46,55 +51,55 @@ struct Dual {
 };
 
 template <std::size_t N>
-Dual<N> operator+(Dual<N> a, const Dual<N>& b) {
+ROTORSTUDIO_ALWAYS_INLINE Dual<N> operator+(Dual<N> a, const Dual<N>& b) {
   return a += b;
 }
 template <std::size_t N>
-Dual<N> operator-(Dual<N> a, const Dual<N>& b) {
+ROTORSTUDIO_ALWAYS_INLINE Dual<N> operator-(Dual<N> a, const Dual<N>& b) {
   return a -= b;
 }
 template <std::size_t N>
-Dual<N> operator*(Dual<N> a, const Dual<N>& b) {
+ROTORSTUDIO_ALWAYS_INLINE Dual<N> operator*(Dual<N> a, const Dual<N>& b) {
   return a *= b;
 }
 template <std::size_t N>
-Dual<N> operator-(Dual<N> a) {
+ROTORSTUDIO_ALWAYS_INLINE Dual<N> operator-(Dual<N> a) {
   a.v = -a.v;
   for (auto& x : a.d)
     x = -x;
   return a;
 }
 template <std::size_t N>
-Dual<N> operator*(double s, Dual<N> a) {
+ROTORSTUDIO_ALWAYS_INLINE Dual<N> operator*(double s, Dual<N> a) {
   a.v *= s;
   for (auto& x : a.d)
     x *= s;
   return a;
 }
 template <std::size_t N>
-Dual<N> operator*(Dual<N> a, double s) {
+ROTORSTUDIO_ALWAYS_INLINE Dual<N> operator*(Dual<N> a, double s) {
   return s * a;
 }
 template <std::size_t N>
-Dual<N> operator+(Dual<N> a, double s) {
+ROTORSTUDIO_ALWAYS_INLINE Dual<N> operator+(Dual<N> a, double s) {
   a.v += s;
   return a;
 }
 template <std::size_t N>
-Dual<N> operator+(double s, Dual<N> a) {
+ROTORSTUDIO_ALWAYS_INLINE Dual<N> operator+(double s, Dual<N> a) {
   return a + s;
 }
 template <std::size_t N>
-Dual<N> operator-(Dual<N> a, double s) {
+ROTORSTUDIO_ALWAYS_INLINE Dual<N> operator-(Dual<N> a, double s) {
   a.v -= s;
   return a;
 }
 template <std::size_t N>
-Dual<N> operator-(double s, const Dual<N>& a) {
+ROTORSTUDIO_ALWAYS_INLINE Dual<N> operator-(double s, const Dual<N>& a) {
   return -a + s;
 }
 template <std::size_t N>
-Dual<N> sin(const Dual<N>& a) {
+ROTORSTUDIO_ALWAYS_INLINE Dual<N> sin(const Dual<N>& a) {
   Dual<N> r(std::sin(a.v));
   const double c = std::cos(a.v);
   for (std::size_t i = 0; i < N; ++i)
@@ -102,7 +107,7 @@ Dual<N> sin(const Dual<N>& a) {
   return r;
 }
 template <std::size_t N>
-Dual<N> cos(const Dual<N>& a) {
+ROTORSTUDIO_ALWAYS_INLINE Dual<N> cos(const Dual<N>& a) {
   Dual<N> r(std::cos(a.v));
   const double s = -std::sin(a.v);
   for (std::size_t i = 0; i < N; ++i)
@@ -114,7 +119,7 @@ inline double valueOf(double x) {
   return x;
 }
 template <std::size_t N>
-double valueOf(const Dual<N>& x) {
+ROTORSTUDIO_ALWAYS_INLINE double valueOf(const Dual<N>& x) {
   return x.v;
 }
 
@@ -128,36 +133,36 @@ struct Jet {
 };
 
 template <typename S>
-Jet<S> operator+(const Jet<S>& a, const Jet<S>& b) {
+ROTORSTUDIO_ALWAYS_INLINE Jet<S> operator+(const Jet<S>& a, const Jet<S>& b) {
   return {a.v + b.v, a.d1 + b.d1, a.d2 + b.d2};
 }
 template <typename S>
-Jet<S> operator-(const Jet<S>& a, const Jet<S>& b) {
+ROTORSTUDIO_ALWAYS_INLINE Jet<S> operator-(const Jet<S>& a, const Jet<S>& b) {
   return {a.v - b.v, a.d1 - b.d1, a.d2 - b.d2};
 }
 template <typename S>
-Jet<S> operator-(const Jet<S>& a) {
+ROTORSTUDIO_ALWAYS_INLINE Jet<S> operator-(const Jet<S>& a) {
   return {-a.v, -a.d1, -a.d2};
 }
 // (fg)' = f'g + fg', (fg)'' = f''g + 2f'g' + fg''.
 template <typename S>
-Jet<S> operator*(const Jet<S>& a, const Jet<S>& b) {
+ROTORSTUDIO_ALWAYS_INLINE Jet<S> operator*(const Jet<S>& a, const Jet<S>& b) {
   return {a.v * b.v, a.d1 * b.v + a.v * b.d1, a.d2 * b.v + 2.0 * (a.d1 * b.d1) + a.v * b.d2};
 }
 template <typename S>
-Jet<S> operator*(double s, const Jet<S>& a) {
+ROTORSTUDIO_ALWAYS_INLINE Jet<S> operator*(double s, const Jet<S>& a) {
   return {s * a.v, s * a.d1, s * a.d2};
 }
 template <typename S>
-Jet<S> operator+(const Jet<S>& a, double s) {
+ROTORSTUDIO_ALWAYS_INLINE Jet<S> operator+(const Jet<S>& a, double s) {
   return {a.v + s, a.d1, a.d2};
 }
 template <typename S>
-Jet<S> operator+(double s, const Jet<S>& a) {
+ROTORSTUDIO_ALWAYS_INLINE Jet<S> operator+(double s, const Jet<S>& a) {
   return a + s;
 }
 template <typename S>
-Jet<S> operator-(double s, const Jet<S>& a) {
+ROTORSTUDIO_ALWAYS_INLINE Jet<S> operator-(double s, const Jet<S>& a) {
   return {s - a.v, -a.d1, -a.d2};
 }
 // {sin x, cos x}, so that scalar code can ask for both like jet code.
@@ -168,18 +173,18 @@ inline std::array<double, 2> sinCos(double x) {
 // sin(f)' = cos f f', sin(f)'' = -sin f f'^2 + cos f f''; cos(f)'' = -cos f f'^2 - sin f f''.
 // Both from one sine and cosine of the value: {sin f, cos f}.
 template <typename S>
-std::array<Jet<S>, 2> sinCos(const Jet<S>& a) {
+ROTORSTUDIO_ALWAYS_INLINE std::array<Jet<S>, 2> sinCos(const Jet<S>& a) {
   const S s = sin(a.v), c = cos(a.v);
   const S rate_sq = a.d1 * a.d1;
   return {Jet<S>{s, c * a.d1, c * a.d2 - s * rate_sq},
           Jet<S>{c, -(s * a.d1), -(s * a.d2) - c * rate_sq}};
 }
 template <typename S>
-Jet<S> sin(const Jet<S>& a) {
+ROTORSTUDIO_ALWAYS_INLINE Jet<S> sin(const Jet<S>& a) {
   return sinCos(a)[0];
 }
 template <typename S>
-Jet<S> cos(const Jet<S>& a) {
+ROTORSTUDIO_ALWAYS_INLINE Jet<S> cos(const Jet<S>& a) {
   return sinCos(a)[1];
 }
 

@@ -67,23 +67,24 @@ std::array<S, 7> elasticGradient(const std::array<S, 7>& g, double theta,
 }
 
 template <typename S>
-S dot(const Vec3<S>& a, const Vec3<S>& b) {
+ROTORSTUDIO_ALWAYS_INLINE S dot(const Vec3<S>& a, const Vec3<S>& b) {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
 template <typename S>
-Vec3<S> cross(const std::array<double, 3>& w, const Vec3<S>& p) {
+ROTORSTUDIO_ALWAYS_INLINE Vec3<S> cross(const std::array<double, 3>& w, const Vec3<S>& p) {
   return {w[1] * p[2] - w[2] * p[1], w[2] * p[0] - w[0] * p[2], w[0] * p[1] - w[1] * p[0]};
 }
 
 template <typename S>
-Vec3<S> cross3(const Vec3<S>& a, const Vec3<S>& b) {
+ROTORSTUDIO_ALWAYS_INLINE Vec3<S> cross3(const Vec3<S>& a, const Vec3<S>& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
 
 // Acceleration in the rotating frame of a point (or unit vector) given as a vector of jets.
 template <typename S>
-Vec3<S> acceleration(const Vec3<Jet<S>>& p, const std::array<double, 3>& omega) {
+ROTORSTUDIO_ALWAYS_INLINE Vec3<S> acceleration(const Vec3<Jet<S>>& p,
+                                               const std::array<double, 3>& omega) {
   const Vec3<S> d1{p[0].d1, p[1].d1, p[2].d1};
   const Vec3<S> v{p[0].v, p[1].v, p[2].v};
   const Vec3<S> cor = cross(omega, d1);
@@ -100,7 +101,8 @@ struct SectionVectors {
 };
 
 template <typename T>
-SectionVectors<T> sectionVectors(const T& v1, const T& w1, const T& c, const T& s) {
+ROTORSTUDIO_ALWAYS_INLINE SectionVectors<T> sectionVectors(const T& v1, const T& w1, const T& c,
+                                                           const T& s) {
   const T cv = 1.0 - 0.5 * (v1 * v1), cw = 1.0 - 0.5 * (w1 * w1), vw = v1 * w1;
   return {{-(v1 * c) - w1 * s, c * cv - vw * s, s * cw},
           {v1 * s - w1 * c, -(s * cv) - vw * c, c * cw}};
@@ -115,8 +117,8 @@ struct TriadVariations {
 };
 
 template <typename S>
-TriadVariations<S> variations(const S& v1, const S& w1, const S& c, const S& s,
-                              const SectionVectors<S>& e) {
+ROTORSTUDIO_ALWAYS_INLINE TriadVariations<S> variations(const S& v1, const S& w1, const S& c,
+                                                        const S& s, const SectionVectors<S>& e) {
   TriadVariations<S> out;
   out.eta = e.eta;
   out.zeta = e.zeta;
