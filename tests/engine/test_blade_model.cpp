@@ -79,10 +79,17 @@ TEST(BladeModel, StiffnessAtStaticEquilibriumIsSymmetric) {
   EXPECT_LT(relativeError(f.mass, f.mass.transpose()), 1e-12);
 }
 
-// The analytic tangents (forward-mode AD) against central differences of S(q, q', q'') at a
-// deformed, moving, pitching state: K = dS/dq, C = dS/dq', M = dS/dq''.
-TEST(BladeModel, AnalyticTangentsMatchFiniteDifferences) {
-  const BladeModel blade(coupledRotor());
+// The analytic tangents (forward-mode AD; the mass in closed form) against central differences of
+// S(q, q', q'') at a deformed, moving, pitching state: K = dS/dq, C = dS/dq', M = dS/dq'', with
+// and without the sections' rotary inertia in bending. S is affine in q'', so the differences of M
+// are exact but for rounding.
+class BladeTangents : public ::testing::TestWithParam<bool> {};
+
+TEST_P(BladeTangents, MatchFiniteDifferences) {
+  auto rotor = coupledRotor();
+  rotor.analysis.rotary_inertia = GetParam();
+  rotor.sections[1].km1 = 0.015;
+  const BladeModel blade(rotor);
   const Eigen::Index n = blade.dofCount();
   const Eigen::VectorXd q = pattern(n, 0.02, 0.3), qd = pattern(n, 0.05, 1.1),
                         qdd = pattern(n, 0.1, 2.0);
@@ -91,7 +98,7 @@ TEST(BladeModel, AnalyticTangentsMatchFiniteDifferences) {
   kin.pitch_rate = -0.03;
   kin.pitch_accel = 0.02;
   const auto f = blade.evaluate(q, qd, qdd, kin, true);
-  const double h = 1e-6;
+  const double h = 1e-6, kMassStep = 0.1;
   Eigen::MatrixXd K(n, n), C(n, n), M(n, n);
   for (Eigen::Index j = 0; j < n; ++j) {
     Eigen::VectorXd e = Eigen::VectorXd::Zero(n);
@@ -102,17 +109,21 @@ TEST(BladeModel, AnalyticTangentsMatchFiniteDifferences) {
     C.col(j) = (blade.evaluate(q, qd + e, qdd, kin, false).force -
                 blade.evaluate(q, qd - e, qdd, kin, false).force) /
                (2 * h);
-    M.col(j) = (blade.evaluate(q, qd, qdd + e, kin, false).force -
-                blade.evaluate(q, qd, qdd - e, kin, false).force) /
-               (2 * h);
+    // Affine in q'': a large step has no truncation error and keeps the rounding small.
+    const Eigen::VectorXd big = e * (kMassStep / h);
+    M.col(j) = (blade.evaluate(q, qd, qdd + big, kin, false).force -
+                blade.evaluate(q, qd, qdd - big, kin, false).force) /
+               (2 * kMassStep);
   }
   EXPECT_LT(relativeError(f.stiffness, K), 1e-6);
   EXPECT_LT(relativeError(f.gyroscopic, C), 1e-6);
-  EXPECT_LT(relativeError(f.mass, M), 1e-6);
+  EXPECT_LT(relativeError(f.mass, M), 1e-9);
   // The forces of the tangent and plain evaluations agree to round-off.
   EXPECT_LT((f.force - blade.evaluate(q, qd, qdd, kin, false).force).norm(),
             1e-12 * f.force.norm());
 }
+
+INSTANTIATE_TEST_SUITE_P(BladeModel, BladeTangents, ::testing::Bool());
 
 // A rigid, massless pitch motion enters the inertial forces: nonzero pitch acceleration loads
 // the torsion DOFs even with the blade at rest.

@@ -99,9 +99,9 @@ struct GaussPoint {
 
 // One element's four Gauss points' maps stacked, so that the element loop evaluates the strain
 // and point variables of all four, and the element force from all their section forces, as one
-// fixed-size product each (BladeModel::evaluate): rows 7 gp + i of `strain` give g_i at Gauss point gp, rows 6 gp + i of
-// `point` give s_i, and `force` = [w_gp strain_gp^T ..., w_gp point_gp^T ...] (15 x 52) maps the
-// stacked [dE/dg at each point; f at each point] to the element force vector.
+// fixed-size product each (BladeModel::evaluate): rows 7 gp + i of `strain` give g_i at Gauss point
+// gp, rows 6 gp + i of `point` give s_i, and `force` = [w_gp strain_gp^T ..., w_gp point_gp^T ...]
+// (15 x 52) maps the stacked [dE/dg at each point; f at each point] to the element force vector.
 constexpr int kGaussPoints = static_cast<int>(kGaussXi.size());
 struct ElementMaps {
   Eigen::Matrix<double, kGaussPoints * kStrainVars, kElementDofs> strain;
@@ -265,14 +265,19 @@ StructuralForces BladeModel::evaluate(const Eigen::VectorXd& q, const Eigen::Vec
           for (int j = 0; j < 7; ++j)
             hess(i, j) = grad[static_cast<std::size_t>(i)].d[static_cast<std::size_t>(j)];
         }
-        std::array<Jet<Dual<18>>, 6> sj;
+        // d/ds and d/ds' by derivative lanes; d/ds'' (the force is affine in s'') in closed
+        // form, the section's mass (detail::sectionMass).
+        std::array<Jet<Dual<12>>, 6> sj;
+        std::array<Jet<double>, 6> values;
         for (int i = 0; i < 6; ++i) {
-          sj[static_cast<std::size_t>(i)] = {Dual<18>::variable(s(i), i),
-                                             Dual<18>::variable(sd(i), 6 + i),
-                                             Dual<18>::variable(sdd(i), 12 + i)};
+          sj[static_cast<std::size_t>(i)] = {Dual<12>::variable(s(i), i),
+                                             Dual<12>::variable(sd(i), 6 + i), Dual<12>(sdd(i))};
+          values[static_cast<std::size_t>(i)] = {s(i), sd(i), sdd(i)};
         }
-        const auto fi =
-            detail::inertialForce(sj, theta_jet, x, inertia, omega, rotor_.analysis.rotary_inertia);
+        const bool rotary = rotor_.analysis.rotary_inertia;
+        const auto fi = detail::inertialForce(sj, theta_jet, x, inertia, omega, rotary);
+        const auto mass = detail::sectionMass(
+            detail::sectionMotion(values, theta_jet, x, omega, rotary), inertia, rotary);
         PointTangent pt;
         for (int i = 0; i < 6; ++i) {
           const auto& fd = fi[static_cast<std::size_t>(i)];
@@ -280,7 +285,7 @@ StructuralForces BladeModel::evaluate(const Eigen::VectorXd& q, const Eigen::Vec
           for (int j = 0; j < 6; ++j) {
             pt.ds(i, j) = fd.d[static_cast<std::size_t>(j)];
             pt.dsd(i, j) = fd.d[static_cast<std::size_t>(6 + j)];
-            pt.dsdd(i, j) = fd.d[static_cast<std::size_t>(12 + j)];
+            pt.dsdd(i, j) = mass[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)];
           }
         }
         // Small fixed-size products, coefficient-based (lazyProduct: no gemm packing).

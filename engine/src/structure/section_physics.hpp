@@ -190,6 +190,35 @@ std::array<S, 6> inertialForce(const std::array<Jet<S>, 6>& s, const Jet<double>
   return f;
 }
 
+// d f / d s'' of inertialForce (6 x 6, row k the force of variable k): the inertial force is
+// affine in the accelerations, the coefficient the section's generalised mass
+// M_kl = int rho dr/ds_k . dr/ds_l dA. In terms of the frame `m` (sectionMotion at the state):
+// a0 moves with u'', v'', w'' by the unit vectors, a_eta with the slopes' and the twist's
+// accelerations by the triad's variations, the gyration triad's accelerations by its own (all
+// three with rotary inertia, the twist's alone without), so
+//   M_kl = m delta_kl,  M_k,3+j = M_3+j,k = m e_g d_eta[j][k]             (k < 3),
+//   M_3+i,3+j = m k_m2^2 dg_eta[i] . dg_eta[j] + m k_m1^2 dg_zeta[i] . dg_zeta[j]
+//                                                (both i, j moving the gyration triad, else 0).
+inline std::array<std::array<double, 6>, 6> sectionMass(const SectionMotion<double>& m,
+                                                        const SectionInertia& in,
+                                                        bool rotary_inertia) {
+  const std::size_t first_gyration = rotary_inertia ? 0 : 2;
+  const TriadVariations<double>& dt = m.triad;
+  const TriadVariations<double>& dg = m.gyration;
+  std::array<std::array<double, 6>, 6> mass{};
+  for (std::size_t k = 0; k < 3; ++k) {
+    mass[k][k] = in.m;
+    for (std::size_t j = 0; j < 3; ++j)
+      mass[k][3 + j] = mass[3 + j][k] = in.m_eg * dt.d_eta[j][k];
+  }
+  for (std::size_t i = first_gyration; i < 3; ++i) {
+    for (std::size_t j = first_gyration; j < 3; ++j)
+      mass[3 + i][3 + j] = in.m_km2_sq * dot(dg.d_eta[i], dg.d_eta[j]) +
+                           in.m_km1_sq * dot(dg.d_zeta[i], dg.d_zeta[j]);
+  }
+  return mass;
+}
+
 // The inertial force and moment per length of the section for force summation (the quantities
 // whose negatives are the d'Alembert loads): force = m a_0 + m e_g a_eta acting at `point`
 // (the elastic axis), and the moment about the elastic axis of the offset centre of mass and of
