@@ -5,6 +5,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <tuple>
 
 #include "rotorstudio/input_error.hpp"
 #include "rotorstudio/structure/blade_model.hpp"
@@ -79,16 +80,25 @@ TEST(BladeModel, StiffnessAtStaticEquilibriumIsSymmetric) {
   EXPECT_LT(relativeError(f.mass, f.mass.transpose()), 1e-12);
 }
 
-// The analytic tangents (forward-mode AD; the mass in closed form) against central differences of
-// S(q, q', q'') at a deformed, moving, pitching state: K = dS/dq, C = dS/dq', M = dS/dq'', with
-// and without the sections' rotary inertia in bending. S is affine in q'', so the differences of M
-// are exact but for rounding.
-class BladeTangents : public ::testing::TestWithParam<bool> {};
+// The analytic tangents (forward-mode AD; the translations' inertial terms and the mass in
+// closed form) against central differences of S(q, q', q'') at a deformed, moving, pitching
+// state: K = dS/dq, C = dS/dq', M = dS/dq'', with and without the sections' rotary inertia in
+// bending, and for a blade whose stiffnesses are scaled by 1e-6, so that the inertial part of K
+// is not hidden under the elastic one. S is affine in q'', so the differences of M are exact but
+// for rounding.
+class BladeTangents : public ::testing::TestWithParam<std::tuple<bool, double>> {};
 
 TEST_P(BladeTangents, MatchFiniteDifferences) {
   auto rotor = coupledRotor();
-  rotor.analysis.rotary_inertia = GetParam();
+  const auto [rotary_inertia, stiffness_scale] = GetParam();
+  rotor.analysis.rotary_inertia = rotary_inertia;
   rotor.sections[1].km1 = 0.015;
+  for (auto& section : rotor.sections) {
+    section.EA *= stiffness_scale;
+    section.EIy *= stiffness_scale;
+    section.EIz *= stiffness_scale;
+    section.GJ *= stiffness_scale;
+  }
   const BladeModel blade(rotor);
   const Eigen::Index n = blade.dofCount();
   const Eigen::VectorXd q = pattern(n, 0.02, 0.3), qd = pattern(n, 0.05, 1.1),
@@ -123,7 +133,8 @@ TEST_P(BladeTangents, MatchFiniteDifferences) {
             1e-12 * f.force.norm());
 }
 
-INSTANTIATE_TEST_SUITE_P(BladeModel, BladeTangents, ::testing::Bool());
+INSTANTIATE_TEST_SUITE_P(BladeModel, BladeTangents,
+                         ::testing::Combine(::testing::Bool(), ::testing::Values(1.0, 1e-6)));
 
 // A rigid, massless pitch motion enters the inertial forces: nonzero pitch acceleration loads
 // the torsion DOFs even with the blade at rest.

@@ -265,28 +265,40 @@ StructuralForces BladeModel::evaluate(const Eigen::VectorXd& q, const Eigen::Vec
           for (int j = 0; j < 7; ++j)
             hess(i, j) = grad[static_cast<std::size_t>(i)].d[static_cast<std::size_t>(j)];
         }
-        // d/ds and d/ds' by derivative lanes; d/ds'' (the force is affine in s'') in closed
-        // form, the section's mass (detail::sectionMass).
-        std::array<Jet<Dual<12>>, 6> sj;
+        // d/ds and d/ds' of the slopes and the twist by derivative lanes (six: s_3..5, s'_3..5);
+        // those of the translations, which move a0 alone, and d/ds'' (the force is affine in
+        // s'': the section's mass) in closed form from the frame (detail::translationTangents,
+        // detail::sectionMass).
+        std::array<Jet<Dual<6>>, 6> sj;
         std::array<Jet<double>, 6> values;
         for (int i = 0; i < 6; ++i) {
-          sj[static_cast<std::size_t>(i)] = {Dual<12>::variable(s(i), i),
-                                             Dual<12>::variable(sd(i), 6 + i), Dual<12>(sdd(i))};
-          values[static_cast<std::size_t>(i)] = {s(i), sd(i), sdd(i)};
+          const auto k = static_cast<std::size_t>(i);
+          sj[k] = i < 3 ? Jet<Dual<6>>{Dual<6>(s(i)), Dual<6>(sd(i)), Dual<6>(sdd(i))}
+                        : Jet<Dual<6>>{Dual<6>::variable(s(i), i - 3), Dual<6>::variable(sd(i), i),
+                                       Dual<6>(sdd(i))};
+          values[k] = {s(i), sd(i), sdd(i)};
         }
         const bool rotary = rotor_.analysis.rotary_inertia;
         const auto fi = detail::inertialForce(sj, theta_jet, x, inertia, omega, rotary);
-        const auto mass = detail::sectionMass(
-            detail::sectionMotion(values, theta_jet, x, omega, rotary), inertia, rotary);
+        const detail::SectionMotion<double> frame =
+            detail::sectionMotion(values, theta_jet, x, omega, rotary);
+        const auto mass = detail::sectionMass(frame, inertia, rotary);
+        const detail::TranslationTangents moved =
+            detail::translationTangents(frame, inertia, omega);
         PointTangent pt;
-        for (int i = 0; i < 6; ++i) {
-          const auto& fd = fi[static_cast<std::size_t>(i)];
-          fs(i) = fd.v;
-          for (int j = 0; j < 6; ++j) {
-            pt.ds(i, j) = fd.d[static_cast<std::size_t>(j)];
-            pt.dsd(i, j) = fd.d[static_cast<std::size_t>(6 + j)];
-            pt.dsdd(i, j) = mass[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)];
+        for (std::size_t i = 0; i < 6; ++i) {
+          const auto& fd = fi[i];
+          const auto row = static_cast<Eigen::Index>(i);
+          fs(row) = fd.v;
+          for (std::size_t j = 0; j < 3; ++j) {
+            const auto col = static_cast<Eigen::Index>(j);
+            pt.ds(row, col) = moved.ds[i][j];
+            pt.dsd(row, col) = moved.dsd[i][j];
+            pt.ds(row, 3 + col) = fd.d[j];
+            pt.dsd(row, 3 + col) = fd.d[3 + j];
           }
+          for (std::size_t j = 0; j < 6; ++j)
+            pt.dsdd(row, static_cast<Eigen::Index>(j)) = mass[i][j];
         }
         // Small fixed-size products, coefficient-based (lazyProduct: no gemm packing).
         const Eigen::Matrix<double, 7, 15> hs = (weight * hess).lazyProduct(maps.strain);

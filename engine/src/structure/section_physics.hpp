@@ -219,6 +219,34 @@ inline std::array<std::array<double, 6>, 6> sectionMass(const SectionMotion<doub
   return mass;
 }
 
+// d f / ds_l and d f / ds'_l of inertialForce for the translations l = u, v, w (6 x 3 each, row
+// k the force of variable k): they move only a0, by Omega x (Omega x e_l) and 2 Omega x e_l (the
+// section's triads do not depend on them), so
+//   d f_k / ds_l = m [Omega x (Omega x e_l)]_k,  d f_3+j / ds_l = m e_g Omega x (Omega x e_l) .
+//   d_eta[j]
+// and the same with 2 Omega x e_l for ds'_l.
+struct TranslationTangents {
+  std::array<std::array<double, 3>, 6> ds, dsd;
+};
+
+inline TranslationTangents translationTangents(const SectionMotion<double>& m,
+                                               const SectionInertia& in,
+                                               const std::array<double, 3>& omega) {
+  TranslationTangents out{};
+  for (std::size_t l = 0; l < 3; ++l) {
+    Vec3<double> e{};
+    e[l] = 1.0;
+    const Vec3<double> position = cross(omega, cross(omega, e)), rate = cross(omega, e);
+    for (std::size_t k = 0; k < 3; ++k) {
+      out.ds[k][l] = in.m * position[k];
+      out.dsd[k][l] = 2.0 * in.m * rate[k];
+      out.ds[3 + k][l] = in.m_eg * dot(position, m.triad.d_eta[k]);
+      out.dsd[3 + k][l] = 2.0 * in.m_eg * dot(rate, m.triad.d_eta[k]);
+    }
+  }
+  return out;
+}
+
 // The inertial force and moment per length of the section for force summation (the quantities
 // whose negatives are the d'Alembert loads): force = m a_0 + m e_g a_eta acting at `point`
 // (the elastic axis), and the moment about the elastic axis of the offset centre of mass and of
