@@ -101,12 +101,15 @@ struct GaussPoint {
 // and point variables of all four, and the element force from all their section forces, as one
 // fixed-size product each (BladeModel::evaluate): rows 7 gp + i of `strain` give g_i at Gauss point
 // gp, rows 6 gp + i of `point` give s_i, and `force` = [w_gp strain_gp^T ..., w_gp point_gp^T ...]
-// (15 x 52) maps the stacked [dE/dg at each point; f at each point] to the element force vector.
+// (15 x 52, padded with a zero row to 16, a whole number of vector registers) maps the stacked
+// [dE/dg at each point; f at each point] to the element force vector.
 constexpr int kGaussPoints = static_cast<int>(kGaussXi.size());
+constexpr int kPaddedDofs = 16;
 struct ElementMaps {
   Eigen::Matrix<double, kGaussPoints * kStrainVars, kElementDofs> strain;
   Eigen::Matrix<double, kGaussPoints * kPointVars, kElementDofs> point;
-  Eigen::Matrix<double, kElementDofs, kGaussPoints*(kStrainVars + kPointVars)> force;
+  Eigen::Matrix<double, kPaddedDofs, kGaussPoints*(kStrainVars + kPointVars)> force =
+      Eigen::Matrix<double, kPaddedDofs, kGaussPoints*(kStrainVars + kPointVars)>::Zero();
 };
 
 struct BladeQuadrature {
@@ -154,9 +157,10 @@ BladeModel::BladeModel(const model::RotorSpec& rotor, int elements)
           quadrature->points[static_cast<std::size_t>(el * detail::kGaussPoints + gp)];
       stacked.strain.middleRows<kStrainVars>(kStrainVars * gp) = point.maps.strain;
       stacked.point.middleRows<kPointVars>(kPointVars * gp) = point.maps.point;
-      stacked.force.middleCols<kStrainVars>(kStrainVars * gp) =
+      stacked.force.block<kElementDofs, kStrainVars>(0, kStrainVars * gp) =
           point.weight * point.maps.strain.transpose();
-      stacked.force.middleCols<kPointVars>(kStrainVars * detail::kGaussPoints + kPointVars * gp) =
+      stacked.force.block<kElementDofs, kPointVars>(
+          0, kStrainVars * detail::kGaussPoints + kPointVars * gp) =
           point.weight * point.maps.point.transpose();
     }
     quadrature->elements.push_back(stacked);
@@ -311,9 +315,11 @@ StructuralForces BladeModel::evaluate(const Eigen::VectorXd& q, const Eigen::Vec
         me.noalias() += maps.point.transpose().lazyProduct(dsdd);
       }
     }
-    detail::ElementVector fe = detail::ElementVector::Zero();
+    Eigen::Matrix<double, detail::kPaddedDofs, 1> padded =
+        Eigen::Matrix<double, detail::kPaddedDofs, 1>::Zero();
     for (Eigen::Index j = 0; j < section_forces.size(); ++j)
-      fe += stacked.force.col(j) * section_forces(j);
+      padded += stacked.force.col(j) * section_forces(j);
+    const detail::ElementVector fe = padded.head<kElementDofs>();
 
     for (std::size_t i = 0; i < dofs.size(); ++i) {
       const int fi = free_index_[static_cast<std::size_t>(dofs[i])];
