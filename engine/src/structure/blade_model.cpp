@@ -245,17 +245,20 @@ StructuralForces BladeModel::evaluate(const Eigen::VectorXd& q, const Eigen::Vec
       auto fs = section_forces.middleRows<kPointVars>(kStrainVars * detail::kGaussPoints +
                                                       kPointVars * gp);
       if (!tangents) {
-        std::array<double, 7> ga;
-        for (int i = 0; i < 7; ++i)
-          ga[static_cast<std::size_t>(i)] = g(i);
-        const auto grad = detail::elasticGradient(ga, theta, stiff);
-        for (int i = 0; i < 7; ++i)
-          fg(i) = grad[static_cast<std::size_t>(i)];
+        // The frame first: its section angle's cosine and sine serve the elastic gradient too.
         std::array<Jet<double>, 6> sj;
         for (int i = 0; i < 6; ++i)
           sj[static_cast<std::size_t>(i)] = {s(i), sd(i), sdd(i)};
-        const auto fi =
-            detail::inertialForce(sj, theta_jet, x, inertia, omega, rotor_.analysis.rotary_inertia);
+        const bool rotary = rotor_.analysis.rotary_inertia;
+        const detail::SectionMotion<double> frame =
+            detail::sectionMotion(sj, theta_jet, x, omega, rotary);
+        std::array<double, 7> ga;
+        for (int i = 0; i < 7; ++i)
+          ga[static_cast<std::size_t>(i)] = g(i);
+        const auto grad = detail::elasticGradient(ga, frame.cosine, frame.sine, stiff);
+        for (int i = 0; i < 7; ++i)
+          fg(i) = grad[static_cast<std::size_t>(i)];
+        const auto fi = detail::inertialForce(frame, inertia, rotary);
         for (int i = 0; i < 6; ++i)
           fs(i) = fi[static_cast<std::size_t>(i)];
       } else {

@@ -39,18 +39,16 @@ struct SectionInertia {
 template <typename S>
 using Vec3 = std::array<S, 3>;
 
-// dE/dg for the strain variables g = [u', v', w', v'', w'', phi, phi'] at section pitch theta
-// (pretwist plus control pitch, without the elastic twist phi).
+// dE/dg for the strain variables g = [u', v', w', v'', w'', phi, phi'], given the cosine c and
+// sine s of the section angle theta + phi (theta the pretwist plus control pitch).
 template <typename S>
-std::array<S, 7> elasticGradient(const std::array<S, 7>& g, double theta,
+std::array<S, 7> elasticGradient(const std::array<S, 7>& g, const S& c, const S& s,
                                  const SectionStiffness& k) {
   const S& u1 = g[0];
   const S& v1 = g[1];
   const S& w1 = g[2];
   const S& v2 = g[3];
   const S& w2 = g[4];
-  const S angle = g[5] + theta;
-  const S c = cos(angle), s = sin(angle);
   const S k_eta = v2 * c + w2 * s;
   const S k_zeta = w2 * c - v2 * s;
   const S eps = u1 + 0.5 * (v1 * v1 + w1 * w1) - k.tension_offset * k_eta;
@@ -64,6 +62,15 @@ std::array<S, 7> elasticGradient(const std::array<S, 7>& g, double theta,
           M_eta * s + M_zeta * c,
           M_eta * k_zeta - M_zeta * k_eta,
           k.GJ * g[6]};
+}
+
+// The same at section pitch theta (its angle's trigonometry taken here, with its derivatives for
+// a Dual g).
+template <typename S>
+std::array<S, 7> elasticGradient(const std::array<S, 7>& g, double theta,
+                                 const SectionStiffness& k) {
+  const S angle = g[5] + theta;
+  return elasticGradient(g, cos(angle), sin(angle), k);
 }
 
 template <typename S>
@@ -131,12 +138,14 @@ ROTORSTUDIO_ALWAYS_INLINE TriadVariations<S> variations(const S& v1, const S& w1
 // The section's moving frame and the accelerations of its points, shared by the virtual-work
 // forces and the force-summation loads: r0, the two triads' values and virtual displacements
 // (the k_m^2 one without slopes unless rotary inertia is on), with a0, a_eta and the gyration
-// triad's accelerations. Only e_eta and the gyration vectors are needed as jets.
+// triad's accelerations. Only e_eta and the gyration vectors are needed as jets. With them the
+// cosine and sine of the section angle theta + phi (what the elastic gradient needs too).
 template <typename S>
 struct SectionMotion {
   Vec3<Jet<S>> r0;
   TriadVariations<S> triad, gyration;
   Vec3<S> a0, a_eta, g_eta, g_zeta;
+  S cosine, sine;
 };
 
 template <typename S>
@@ -146,6 +155,8 @@ SectionMotion<S> sectionMotion(const std::array<Jet<S>, 6>& s, const Jet<double>
   const auto [sine, cosine] = sinCos(angle);
   const auto value = [](const Vec3<Jet<S>>& p) { return Vec3<S>{p[0].v, p[1].v, p[2].v}; };
   SectionMotion<S> m;
+  m.cosine = cosine.v;
+  m.sine = sine.v;
   m.r0 = {s[0] + x, s[1], s[2]};
   m.a0 = acceleration(m.r0, omega);
   const SectionVectors<Jet<S>> e = sectionVectors(s[3], s[4], cosine, sine);
@@ -164,13 +175,11 @@ SectionMotion<S> sectionMotion(const std::array<Jet<S>, 6>& s, const Jet<double>
   return m;
 }
 
-// The generalised inertial forces f_k of the point variables s = [u, v, w, v', w', phi], given
-// each as a jet (value, rate, acceleration); `theta` is the pitch jet without phi.
+// The generalised inertial forces f_k of the point variables s = [u, v, w, v', w', phi] in the
+// section's frame `m` (sectionMotion).
 template <typename S>
-std::array<S, 6> inertialForce(const std::array<Jet<S>, 6>& s, const Jet<double>& theta, double x,
-                               const SectionInertia& in, const std::array<double, 3>& omega,
+std::array<S, 6> inertialForce(const SectionMotion<S>& m, const SectionInertia& in,
                                bool rotary_inertia) {
-  const SectionMotion<S> m = sectionMotion(s, theta, x, omega, rotary_inertia);
   const TriadVariations<S>& dt = m.triad;
   const TriadVariations<S>& dg = m.gyration;
   // Without rotary inertia the k_m^2 triad does not move with the slopes.
@@ -188,6 +197,15 @@ std::array<S, 6> inertialForce(const std::array<Jet<S>, 6>& s, const Jet<double>
     }
   }
   return f;
+}
+
+// The same from the point variables, each given as a jet (value, rate, acceleration); `theta` is
+// the pitch jet without phi.
+template <typename S>
+std::array<S, 6> inertialForce(const std::array<Jet<S>, 6>& s, const Jet<double>& theta, double x,
+                               const SectionInertia& in, const std::array<double, 3>& omega,
+                               bool rotary_inertia) {
+  return inertialForce(sectionMotion(s, theta, x, omega, rotary_inertia), in, rotary_inertia);
 }
 
 // d f / d s'' of inertialForce (6 x 6, row k the force of variable k): the inertial force is
