@@ -30,14 +30,14 @@ IndicialModel::MachTerms IndicialModel::machTerms(double mach) const {
   const double beta2 = compressibilityBetaSquared(m);
   const double ab = options_.a1 * options_.b1 + options_.a2 * options_.b2;
   MachTerms t{};
-  t.cn_alpha = airfoil_.lift_slope * prandtlGlauertFactor(m);
   t.decay1 = options_.b1 * beta2;
   t.decay2 = options_.b2 * beta2;
-  t.k_alpha = 0.75 / ((1.0 - m) + std::numbers::pi * beta2 * m * m * ab);
-  t.k_q = 0.75 / ((1.0 - m) + 2.0 * std::numbers::pi * beta2 * m * m * ab);
-  t.impulse_mach = std::max(m, kImpulseMachFloor);
-  t.t_alpha = 2.0 * t.impulse_mach * t.k_alpha;
-  t.t_q = 2.0 * t.impulse_mach * t.k_q;
+  // K_alpha = 0.75 / d_alpha, K_q = 0.75 / d_q and T_I = 2 M K, so 1 / T_I = d / (1.5 M).
+  t.d_alpha = (1.0 - m) + std::numbers::pi * beta2 * m * m * ab;
+  t.d_q = (1.0 - m) + 2.0 * std::numbers::pi * beta2 * m * m * ab;
+  t.per_mach = 1.0 / std::max(m, kImpulseMachFloor);
+  t.rate_alpha = t.d_alpha * t.per_mach / 1.5;
+  t.rate_q = t.d_q * t.per_mach / 1.5;
   return t;
 }
 
@@ -49,11 +49,11 @@ IndicialState IndicialModel::steadyState(const IndicialInput& input) const {
 }
 
 UnsteadyCoefficients IndicialModel::coefficients(const IndicialState& state) const {
-  const MachTerms t = machTerms(state.input.mach);
+  const double cn_alpha = airfoil_.lift_slope * prandtlGlauertFactor(state.input.mach);
   UnsteadyCoefficients c;
   c.alpha_effective = state.effectiveAngle();
   c.separation_point = state.f;
-  c.cn_circulatory = t.cn_alpha * c.alpha_effective * kirchhoffFactor(state.f);
+  c.cn_circulatory = cn_alpha * c.alpha_effective * kirchhoffFactor(state.f);
   c.cn_noncirculatory = state.cn_alpha + state.cn_q;
   c.section.cl = c.cn_circulatory + c.cn_noncirculatory;
   c.section.cm = airfoil_.cm0 - 0.25 * state.cn_alpha;
@@ -74,11 +74,10 @@ UnsteadyCoefficients IndicialModel::coefficients(const IndicialState& state) con
 MemoryStep IndicialModel::memoryStep(double mach, double ds) const {
   const MachTerms t = machTerms(mach);
   MemoryStep m;
-  const std::array<double, 4> rate = {t.decay1, t.decay2, 1.0 / t.t_alpha, 1.0 / t.t_q};
+  const std::array<double, 4> rate = {t.decay1, t.decay2, t.rate_alpha, t.rate_q};
   // Step responses: A1 and A2 alpha_3/4 (deficiency), 4 alpha / M and 2 pitch_rate / M
   // (impulsive loads; q = 2 pitch_rate), each reached through its ramp weight.
-  const std::array<double, 4> step = {options_.a1, options_.a2, 4.0 / t.impulse_mach,
-                                      2.0 / t.impulse_mach};
+  const std::array<double, 4> step = {options_.a1, options_.a2, 4.0 * t.per_mach, 2.0 * t.per_mach};
   for (std::size_t v = 0; v < 4; ++v) {
     const LagStep l = lagStep(rate[v] * ds);
     m.decay[v] = l.decay;
@@ -135,8 +134,8 @@ IndicialDerivative IndicialModel::derivative(const IndicialState& state,
   IndicialDerivative d;
   d.x = options_.a1 * alpha34_rate - t.decay1 * state.x;
   d.y = options_.a2 * alpha34_rate - t.decay2 * state.y;
-  d.cn_alpha = (8.0 * t.k_alpha * rate.alpha - state.cn_alpha) / t.t_alpha;
-  d.cn_q = (2.0 * t.k_q * 2.0 * rate.pitch_rate - state.cn_q) / t.t_q;
+  d.cn_alpha = (8.0 * (0.75 / t.d_alpha) * rate.alpha - state.cn_alpha) * t.rate_alpha;
+  d.cn_q = (2.0 * (0.75 / t.d_q) * 2.0 * rate.pitch_rate - state.cn_q) * t.rate_q;
   d.f = (separationPoint(alpha_e, airfoil_) - state.f) / options_.separation_lag;
   return d;
 }

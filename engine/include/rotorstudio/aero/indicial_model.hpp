@@ -107,11 +107,10 @@ class IndicialModel {
 
  private:
   struct MachTerms {
-    double cn_alpha;        // lift slope / beta
-    double decay1, decay2;  // b1 beta^2, b2 beta^2
-    double k_alpha, k_q;    // K_alpha, K_q
-    double t_alpha, t_q;    // impulsive time constants, semi-chords
-    double impulse_mach;    // M used in T_I (floored)
+    double decay1, decay2;      // b1 beta^2, b2 beta^2
+    double d_alpha, d_q;        // 0.75 / K_alpha, 0.75 / K_q
+    double rate_alpha, rate_q;  // 1 / T_I: the impulsive time constants' inverses, per semi-chord
+    double per_mach;            // 1 / M with the M of T_I (floored)
   };
   MachTerms machTerms(double mach) const;
 
