@@ -57,8 +57,12 @@ constexpr double kFirstCouplingLooseness = 10.0;
 // kTrimForcing times the trim residual before the step (normalised loads move by about the
 // response's relative error), between the FET tolerance and kLoosestTrimSolve. A step that
 // lands within the trim tolerance from a response looser than that tolerance is re-solved at
-// the full FET tolerance before it is accepted.
-constexpr double kTrimForcing = 1e-3;
+// the full FET tolerance before it is accepted. 3e-2 is about the trim Jacobian's own error (the
+// baseline's trim residual falls by 25-45 times per iteration): against 1e-3 (session 17) the
+// baseline takes 6 iterations and 11 solves instead of 5 and 10 in 1 ms less, a warm-started nearby
+// design 12 % less time, the 16 linear-inflow corners of the paper's bounds 89 iterations
+// against 84 in 2 % less time.
+constexpr double kTrimForcing = 3e-2;
 constexpr double kLoosestTrimSolve = 1e-5;
 // The trim Jacobian's finite-difference columns (steps of 1e-4): their responses to an estimated
 // 1e-4 (FetOptions::estimated_stop). At the baseline and the corners of the paper's bounds the
