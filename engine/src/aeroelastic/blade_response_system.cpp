@@ -304,15 +304,18 @@ response::MemoryLinearisation BladeResponseSystem::memoryLinearisation(
       l.memory[j] = true;
       const auto row = static_cast<Eigen::Index>(3 * j);
       const Eigen::Vector3d u0 = memoryInputs(*base);
-      for (Eigen::Index i = 0; i < n; ++i) {
-        const Eigen::Matrix<double, 6, 1> col = modal_->stationMap(j).col(i);
-        const auto shifted = [&](const StationMotion& moved, double step) -> Eigen::Vector3d {
-          const auto in = airloads_.indicialInput(j, moved, at, mu_, air);
-          return in ? Eigen::Vector3d((memoryInputs(*in) - u0) / step) : Eigen::Vector3d::Zero();
-        };
-        l.inputs.block<3, 1>(row, i) = shifted({m.s + h * col, m.sd}, h);
-        l.inputs.block<3, 1>(row, n + i) = shifted({m.s, m.sd + h * col}, h);
+      // By differences in the station's 12 motion components (fewer than the 2n modal directions),
+      // then through the station's map to the modes.
+      Eigen::Matrix<double, 3, 12> by_motion;
+      for (Eigen::Index c = 0; c < 12; ++c) {
+        StationMotion moved = m;
+        (c < 6 ? moved.s(c) : moved.sd(c - 6)) += h;
+        const auto in = airloads_.indicialInput(j, moved, at, mu_, air);
+        by_motion.col(c) =
+            in ? Eigen::Vector3d((memoryInputs(*in) - u0) / h) : Eigen::Vector3d::Zero();
       }
+      l.inputs.block(row, 0, 3, n).noalias() = by_motion.leftCols<6>() * modal_->stationMap(j);
+      l.inputs.block(row, n, 3, n).noalias() = by_motion.rightCols<6>() * modal_->stationMap(j);
       const aero::IndicialState& memory = memory_[k][j];
       const StationLoad g0 = airloads_.stationLoad(j, m, at, mu_, air, &memory);
       for (int v = 0; v < 3; ++v) {
