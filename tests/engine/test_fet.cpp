@@ -260,18 +260,20 @@ TEST(Fet, DuffingConvergesQuadratically) {
   EXPECT_LT(relativeDifference(modified, solution), 1e-9);
 }
 
+// A Duffing system that counts the tangents asked of it.
+class Counting final : public Duffing {
+ public:
+  using Duffing::Duffing;
+  response::ModalResidual residual(const response::ModalPoint& x, bool tangents) const override {
+    tangent_calls += tangents ? 1 : 0;
+    return Duffing::residual(x, tangents);
+  }
+  mutable int tangent_calls = 0;
+};
+
 // Tangent sampling: tangents at every third quadrature point, interpolated in between, give an
 // approximate Jacobian; the solution is the exact-Jacobian one and the tangent requests drop.
 TEST(Fet, SampledTangentsConvergeToTheSameSolution) {
-  class Counting final : public Duffing {
-   public:
-    using Duffing::Duffing;
-    response::ModalResidual residual(const response::ModalPoint& x, bool tangents) const override {
-      tangent_calls += tangents ? 1 : 0;
-      return Duffing::residual(x, tangents);
-    }
-    mutable int tangent_calls = 0;
-  };
   response::FetOptions options;
   options.tolerance = 1e-10;
   Counting exact_system(3, 0.6);
@@ -286,6 +288,24 @@ TEST(Fet, SampledTangentsConvergeToTheSameSolution) {
   const int points = options.elements * options.quadraturePoints();
   EXPECT_EQ(exact_system.tangent_calls, points * (exact.report().iterations + 1));
   EXPECT_EQ(sampled_system.tangent_calls, (points + 2) / 3 * (sampled.report().iterations + 1));
+}
+
+// FetOptions::first_jacobian_tangent_stride samples the first Jacobian of a solve from rest
+// more coarsely (every fourth point here) and leaves the later ones, and the solution, as they
+// are.
+TEST(Fet, TheFirstJacobianCanBeSampledMoreCoarsely) {
+  response::FetOptions options;
+  options.tolerance = 1e-10;
+  Counting every_system(3, 0.6);
+  const auto every = response::FetSolver(options).solve(every_system);
+  options.first_jacobian_tangent_stride = 4;
+  Counting coarse_system(3, 0.6);
+  const auto coarse = response::FetSolver(options).solve(coarse_system);
+  ASSERT_TRUE(every.report().converged) << every.report().summary();
+  ASSERT_TRUE(coarse.report().converged) << coarse.report().summary();
+  EXPECT_LT(relativeDifference(coarse, every), 1e-9);
+  const int points = options.elements * options.quadraturePoints();
+  EXPECT_EQ(coarse_system.tangent_calls, (points + 3) / 4 + points * coarse.report().iterations);
 }
 
 TEST(Fet, NonlinearInAccelerationUsesTheSecondDerivativeChain) {
@@ -389,6 +409,9 @@ TEST(Fet, InvalidOptionsNameTheField) {
   o = {};
   o.tangent_stride = 0;
   EXPECT_EQ(badField(o), "tangent_stride");
+  o = {};
+  o.first_jacobian_tangent_stride = -1;
+  EXPECT_EQ(badField(o), "first_jacobian_tangent_stride");
   o = {};
   o.slow_convergence_ratio = nan;
   EXPECT_EQ(badField(o), "slow_convergence_ratio");

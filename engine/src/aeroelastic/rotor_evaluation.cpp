@@ -37,6 +37,10 @@ constexpr int kColdJacobianInterval = 3;   // and from rest (slow convergence re
 // the preset's 12 x 7 quadrature points every 6th, at 16 x 7 every 8th. With 8 time elements
 // every 8th (7 points) left the cold solve of a corner of the paper's bounds stalling.
 constexpr int kTangentSamples = 14;
+// The first Jacobian of a solve from rest at half as many (FetOptions::first_jacobian_tangent_
+// stride): the same corrections at the baseline and the 16 linear-inflow corners of the paper's
+// bounds (89 trim iterations, 169 solves either way), 2.7 ms less for the baseline (session 17).
+constexpr int kFirstTangentSamples = 7;
 constexpr int kTipFlapSamples = 36;     // for the wind-tunnel trim's flapping
 constexpr int kSteadySamples = 9;       // per blade, for the trim's steady hub loads
 constexpr int kAccelerationPasses = 3;  // equilibrium recovery of p'' for the output loads
@@ -416,6 +420,11 @@ class Evaluator {
     o.order = rotor.analysis.time_order;
     o.tangent_stride =
         std::max(o.tangent_stride, o.elements * o.quadraturePoints() / kTangentSamples);
+    if (!warm) {
+      o.first_jacobian_tangent_stride =
+          std::max(o.first_jacobian_tangent_stride,
+                   o.elements * o.quadraturePoints() / kFirstTangentSamples);
+    }
     o.estimated_stop = true;  // saves most solves their last residual assembly
     // and the memory march on the returned iterate: the trim's steady hub loads then see the
     // memory one correction behind (the stop put it below (1 - theta) / theta times the

@@ -16,6 +16,7 @@ void FetOptions::validate(const std::string& source) const {
   detail::requireAtLeast(source, "max_iterations", max_iterations, 1);
   detail::requireAtLeast(source, "jacobian_interval", jacobian_interval, 1);
   detail::requireAtLeast(source, "tangent_stride", tangent_stride, 1);
+  detail::requireAtLeast(source, "first_jacobian_tangent_stride", first_jacobian_tangent_stride, 0);
   aero::detail::requirePositive(source, "slow_convergence_ratio", slow_convergence_ratio);
 }
 

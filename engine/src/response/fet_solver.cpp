@@ -90,10 +90,10 @@ std::vector<ModalPoint> FetSolver::trajectory(const Eigen::MatrixXd& nodal) cons
 
 std::vector<ModalResidual> FetSolver::localResiduals(const ModalSystem& system,
                                                      const std::vector<ModalPoint>& points,
-                                                     bool tangents) const {
+                                                     bool tangents, int tangent_stride) const {
   const Eigen::Index n = system.size();
   const std::size_t count = points.size();
-  const std::size_t stride = static_cast<std::size_t>(options_.tangent_stride);
+  const auto stride = static_cast<std::size_t>(tangent_stride);
   std::vector<ModalResidual> local(count);
   for (std::size_t i = 0; i < count; ++i) {
     local[i] = system.residual(points[i], tangents && i % stride == 0);
@@ -125,8 +125,8 @@ std::vector<ModalResidual> FetSolver::localResiduals(const ModalSystem& system,
 }
 
 FetSolver::WeakForm FetSolver::assemble(const ModalSystem& system,
-                                        const std::vector<ModalPoint>& points,
-                                        Tangents wanted) const {
+                                        const std::vector<ModalPoint>& points, Tangents wanted,
+                                        int stride) const {
   const bool tangents = wanted != Tangents::kNone;
   const Eigen::Index n = system.size();
   const Eigen::Index unknowns = n * mesh_.nodeCount();
@@ -134,7 +134,7 @@ FetSolver::WeakForm FetSolver::assemble(const ModalSystem& system,
   const Eigen::MatrixXd& damping = system.damping();
   const Eigen::MatrixXd& stiffness = system.stiffness();
   const int nodes = options_.order + 1;
-  const std::vector<ModalResidual> locals = localResiduals(system, points, tangents);
+  const std::vector<ModalResidual> locals = localResiduals(system, points, tangents, stride);
   WeakForm w{Eigen::VectorXd::Zero(unknowns), Eigen::VectorXd::Zero(unknowns),
              tangents ? Eigen::MatrixXd::Zero(unknowns, unknowns) : Eigen::MatrixXd()};
   std::vector<Eigen::MatrixXd> column_terms(static_cast<std::size_t>(nodes));
@@ -323,7 +323,10 @@ PeriodicSolution FetSolver::solve(ModalSystem& system, const PeriodicResponse* i
     try {
       const std::vector<ModalPoint> points = trajectory(nodal);
       system.beginIteration(points);
-      w = assemble(system, points, tangents);
+      const int stride = first_build && options_.first_jacobian_tangent_stride > 0
+                             ? options_.first_jacobian_tangent_stride
+                             : options_.tangent_stride;
+      w = assemble(system, points, tangents, stride);
     } catch (const InputError&) {
       throw;
     } catch (const std::runtime_error& error) {

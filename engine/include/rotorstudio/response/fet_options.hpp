@@ -53,12 +53,17 @@ struct FetOptions {
   // is the exact Newton Jacobian; a larger stride gives an approximate one, which changes the
   // convergence rate but not the converged solution (that is defined by the residual).
   int tangent_stride = 1;
+  // The stride of the Jacobian built at the first iteration of a solve without a cached one
+  // (FetJacobianCache); 0 (the default) takes tangent_stride. A solve from rest starts far from
+  // its solution, where a coarser first Jacobian serves as well.
+  int first_jacobian_tangent_stride = 0;
 
   // The number of Gauss-Legendre points actually used.
   int quadraturePoints() const { return quadrature_points > 0 ? quadrature_points : order + 2; }
 
   // Throws InputError(source, field, problem) unless elements, order, max_iterations,
-  // jacobian_interval and tangent_stride are >= 1, quadrature_points is 0 or >= order + 1, and
+  // jacobian_interval and tangent_stride are >= 1, quadrature_points is 0 or >= order + 1,
+  // first_jacobian_tangent_stride is >= 0, and
   // the tolerances, the floor and the ratio are finite and positive.
   void validate(const std::string& source = "FET options") const;
 };

@@ -89,11 +89,11 @@ class FetSolver {
   struct WeakForm;
   // p, p', p'' at every quadrature point, element by element (psi ascending).
   std::vector<ModalPoint> trajectory(const Eigen::MatrixXd& nodal) const;
-  // residual() at the trajectory's points; with tangents, sampled and interpolated as
-  // FetOptions::tangent_stride says.
+  // residual() at the trajectory's points; with tangents, sampled at every stride-th point and
+  // interpolated in between (FetOptions::tangent_stride).
   std::vector<ModalResidual> localResiduals(const ModalSystem& system,
-                                            const std::vector<ModalPoint>& points,
-                                            bool tangents) const;
+                                            const std::vector<ModalPoint>& points, bool tangents,
+                                            int stride) const;
   // The system's non-local memory tangents (ModalSystem::memoryLinearisation) added to the
   // Jacobian; false if the system has none (the Jacobian then keeps its band).
   bool addMemoryTangents(const ModalSystem& system, const std::vector<ModalPoint>& points,
@@ -101,9 +101,9 @@ class FetSolver {
   // What a call of assemble() computes besides the residuals.
   enum class Tangents { kNone, kLocal, kWithMemory };
   // R, R_lin and the Jacobian as `tangents` says (kLocal: without the memory tangents), from the
-  // local residuals.
+  // local residuals (their tangents at every stride-th point).
   WeakForm assemble(const ModalSystem& system, const std::vector<ModalPoint>& points,
-                    Tangents tangents) const;
+                    Tangents tangents, int stride) const;
 
   FetOptions options_;
   PeriodicSolution mesh_;         // the node numbering and azimuths (no values)
