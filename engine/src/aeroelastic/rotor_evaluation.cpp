@@ -33,13 +33,16 @@ using TrimVector = Eigen::Matrix<double, 6, 1>;
 constexpr double kMaxAngleStep = 0.035;    // rad (2 deg) per trim iteration
 constexpr int kWarmJacobianInterval = 20;  // FET Jacobian reuse from a warm start
 constexpr int kColdJacobianInterval = 3;   // and from rest (slow convergence rebuilds)
-// FET tangents at 14 points per revolution (about 26 deg apart; FetOptions::tangent_stride): at
-// the preset's 12 x 7 quadrature points every 6th, at 16 x 7 every 8th. With 8 time elements
-// every 8th (7 points) left the cold solve of a corner of the paper's bounds stalling.
-constexpr int kTangentSamples = 14;
-// The first Jacobian of a solve from rest at half as many (FetOptions::first_jacobian_tangent_
-// stride): the same corrections at the baseline and the 16 linear-inflow corners of the paper's
-// bounds (89 trim iterations, 169 solves either way), 2.7 ms less for the baseline (session 17).
+// FET tangents at about 12 points per revolution (FetOptions::tangent_stride): at the preset's
+// 12 x 7 quadrature points every 7th, one per time element, at 16 x 7 every 9th, at 8 x 7 every
+// 4th. 14 up to session 17: 12 take one response solve fewer at the baseline (10 against 11)
+// and the same trim iterations over the 16 linear-inflow corners of the paper's bounds (89),
+// the same solves with quasi-steady aerodynamics and the free wake. With 8 time elements every
+// 8th (7 points) had left the cold solve of a corner stalling.
+constexpr int kTangentSamples = 12;
+// The first Jacobian of a solve from rest at about 7 (FetOptions::first_jacobian_tangent_
+// stride): the same corrections at the baseline and the 16 corners (89 trim iterations, 169
+// solves either way), 2.7 ms less for the baseline (session 17).
 constexpr int kFirstTangentSamples = 7;
 constexpr int kTipFlapSamples = 36;     // for the wind-tunnel trim's flapping
 constexpr int kSteadySamples = 9;       // per blade, for the trim's steady hub loads
