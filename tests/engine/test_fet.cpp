@@ -11,6 +11,7 @@
 #include <limits>
 #include <numbers>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "rotorstudio/input_error.hpp"
@@ -271,23 +272,33 @@ class Counting final : public Duffing {
   mutable int tangent_calls = 0;
 };
 
+// A solve of the counting Duffing system from rest, and the tangents it asked for.
+struct CountedSolve {
+  response::PeriodicSolution solution;
+  int tangent_calls;
+};
+CountedSolve countedSolve(const response::FetOptions& options) {
+  Counting system(3, 0.6);
+  auto solution = response::FetSolver(options).solve(system);
+  EXPECT_TRUE(solution.report().converged) << solution.report().summary();
+  return {std::move(solution), system.tangent_calls};
+}
+
 // Tangent sampling: tangents at every third quadrature point, interpolated in between, give an
 // approximate Jacobian; the solution is the exact-Jacobian one and the tangent requests drop.
 TEST(Fet, SampledTangentsConvergeToTheSameSolution) {
   response::FetOptions options;
   options.tolerance = 1e-10;
-  Counting exact_system(3, 0.6);
-  const auto exact = response::FetSolver(options).solve(exact_system);
+  const CountedSolve exact = countedSolve(options);
   options.tangent_stride = 3;
-  Counting sampled_system(3, 0.6);
-  const auto sampled = response::FetSolver(options).solve(sampled_system);
-  ASSERT_TRUE(exact.report().converged) << exact.report().summary();
-  ASSERT_TRUE(sampled.report().converged) << sampled.report().summary();
-  EXPECT_LT(relativeDifference(sampled, exact), 1e-9);
-  EXPECT_LE(sampled.report().iterations, exact.report().iterations + 2);
+  const CountedSolve sampled = countedSolve(options);
+  EXPECT_LT(relativeDifference(sampled.solution, exact.solution), 1e-9);
+  const int exact_iterations = exact.solution.report().iterations;
+  const int sampled_iterations = sampled.solution.report().iterations;
+  EXPECT_LE(sampled_iterations, exact_iterations + 2);
   const int points = options.elements * options.quadraturePoints();
-  EXPECT_EQ(exact_system.tangent_calls, points * (exact.report().iterations + 1));
-  EXPECT_EQ(sampled_system.tangent_calls, (points + 2) / 3 * (sampled.report().iterations + 1));
+  EXPECT_EQ(exact.tangent_calls, points * (exact_iterations + 1));
+  EXPECT_EQ(sampled.tangent_calls, (points + 2) / 3 * (sampled_iterations + 1));
 }
 
 // FetOptions::first_jacobian_tangent_stride samples the first Jacobian of a solve from rest
@@ -296,16 +307,12 @@ TEST(Fet, SampledTangentsConvergeToTheSameSolution) {
 TEST(Fet, TheFirstJacobianCanBeSampledMoreCoarsely) {
   response::FetOptions options;
   options.tolerance = 1e-10;
-  Counting every_system(3, 0.6);
-  const auto every = response::FetSolver(options).solve(every_system);
+  const CountedSolve every = countedSolve(options);
   options.first_jacobian_tangent_stride = 4;
-  Counting coarse_system(3, 0.6);
-  const auto coarse = response::FetSolver(options).solve(coarse_system);
-  ASSERT_TRUE(every.report().converged) << every.report().summary();
-  ASSERT_TRUE(coarse.report().converged) << coarse.report().summary();
-  EXPECT_LT(relativeDifference(coarse, every), 1e-9);
+  const CountedSolve coarse = countedSolve(options);
+  EXPECT_LT(relativeDifference(coarse.solution, every.solution), 1e-9);
   const int points = options.elements * options.quadraturePoints();
-  EXPECT_EQ(coarse_system.tangent_calls, (points + 3) / 4 + points * coarse.report().iterations);
+  EXPECT_EQ(coarse.tangent_calls, (points + 3) / 4 + points * coarse.solution.report().iterations);
 }
 
 TEST(Fet, NonlinearInAccelerationUsesTheSecondDerivativeChain) {
