@@ -277,18 +277,16 @@ StructuralForces BladeModel::evaluate(const Eigen::VectorXd& q, const Eigen::Vec
         // s'': the section's mass) in closed form from the frame (detail::translationTangents,
         // detail::sectionMass).
         std::array<Jet<Dual<6>>, 6> sj;
-        std::array<Jet<double>, 6> values;
         for (int i = 0; i < 6; ++i) {
-          const auto k = static_cast<std::size_t>(i);
-          sj[k] = i < 3 ? Jet<Dual<6>>{Dual<6>(s(i)), Dual<6>(sd(i)), Dual<6>(sdd(i))}
-                        : Jet<Dual<6>>{Dual<6>::variable(s(i), i - 3), Dual<6>::variable(sd(i), i),
-                                       Dual<6>(sdd(i))};
-          values[k] = {s(i), sd(i), sdd(i)};
+          sj[static_cast<std::size_t>(i)] =
+              i < 3 ? Jet<Dual<6>>{Dual<6>(s(i)), Dual<6>(sd(i)), Dual<6>(sdd(i))}
+                    : Jet<Dual<6>>{Dual<6>::variable(s(i), i - 3), Dual<6>::variable(sd(i), i),
+                                   Dual<6>(sdd(i))};
         }
         const bool rotary = rotor_.analysis.rotary_inertia;
-        const auto fi = detail::inertialForce(sj, theta_jet, x, inertia, omega, rotary);
-        const detail::SectionMotion<double> frame =
-            detail::sectionMotion(values, theta_jet, x, omega, rotary);
+        const detail::SectionMotion<Dual<6>> frame =
+            detail::sectionMotion(sj, theta_jet, x, omega, rotary);
+        const auto fi = detail::inertialForce(frame, inertia, rotary);
         const auto mass = detail::sectionMass(frame, inertia, rotary);
         const detail::TranslationTangents moved =
             detail::translationTangents(frame, inertia, omega);

@@ -199,40 +199,34 @@ std::array<S, 6> inertialForce(const SectionMotion<S>& m, const SectionInertia& 
   return f;
 }
 
-// The same from the point variables, each given as a jet (value, rate, acceleration); `theta` is
-// the pitch jet without phi.
-template <typename S>
-std::array<S, 6> inertialForce(const std::array<Jet<S>, 6>& s, const Jet<double>& theta, double x,
-                               const SectionInertia& in, const std::array<double, 3>& omega,
-                               bool rotary_inertia) {
-  return inertialForce(sectionMotion(s, theta, x, omega, rotary_inertia), in, rotary_inertia);
-}
-
 // d f / d s'' of inertialForce (6 x 6, row k the force of variable k): the inertial force is
 // affine in the accelerations, the coefficient the section's generalised mass
-// M_kl = int rho dr/ds_k . dr/ds_l dA. In terms of the frame `m` (sectionMotion at the state):
+// M_kl = int rho dr/ds_k . dr/ds_l dA. In terms of the frame `m` (sectionMotion at the state,
+// its values taken when it carries derivative lanes):
 // a0 moves with u'', v'', w'' by the unit vectors, a_eta with the slopes' and the twist's
 // accelerations by the triad's variations, the gyration triad's accelerations by its own (all
 // three with rotary inertia, the twist's alone without), so
 //   M_kl = m delta_kl,  M_k,3+j = M_3+j,k = m e_g d_eta[j][k]             (k < 3),
 //   M_3+i,3+j = m k_m2^2 dg_eta[i] . dg_eta[j] + m k_m1^2 dg_zeta[i] . dg_zeta[j]
 //                                                (both i, j moving the gyration triad, else 0).
-inline std::array<std::array<double, 6>, 6> sectionMass(const SectionMotion<double>& m,
-                                                        const SectionInertia& in,
-                                                        bool rotary_inertia) {
+template <typename S>
+std::array<std::array<double, 6>, 6> sectionMass(const SectionMotion<S>& m,
+                                                 const SectionInertia& in, bool rotary_inertia) {
   const std::size_t first_gyration = rotary_inertia ? 0 : 2;
-  const TriadVariations<double>& dt = m.triad;
-  const TriadVariations<double>& dg = m.gyration;
+  const auto value = [](const Vec3<S>& a) {
+    return Vec3<double>{valueOf(a[0]), valueOf(a[1]), valueOf(a[2])};
+  };
   std::array<std::array<double, 6>, 6> mass{};
   for (std::size_t k = 0; k < 3; ++k) {
     mass[k][k] = in.m;
     for (std::size_t j = 0; j < 3; ++j)
-      mass[k][3 + j] = mass[3 + j][k] = in.m_eg * dt.d_eta[j][k];
+      mass[k][3 + j] = mass[3 + j][k] = in.m_eg * valueOf(m.triad.d_eta[j][k]);
   }
   for (std::size_t i = first_gyration; i < 3; ++i) {
     for (std::size_t j = first_gyration; j < 3; ++j)
-      mass[3 + i][3 + j] = in.m_km2_sq * dot(dg.d_eta[i], dg.d_eta[j]) +
-                           in.m_km1_sq * dot(dg.d_zeta[i], dg.d_zeta[j]);
+      mass[3 + i][3 + j] =
+          in.m_km2_sq * dot(value(m.gyration.d_eta[i]), value(m.gyration.d_eta[j])) +
+          in.m_km1_sq * dot(value(m.gyration.d_zeta[i]), value(m.gyration.d_zeta[j]));
   }
   return mass;
 }
@@ -247,19 +241,21 @@ struct TranslationTangents {
   std::array<std::array<double, 3>, 6> ds, dsd;
 };
 
-inline TranslationTangents translationTangents(const SectionMotion<double>& m,
-                                               const SectionInertia& in,
-                                               const std::array<double, 3>& omega) {
+template <typename S>
+TranslationTangents translationTangents(const SectionMotion<S>& m, const SectionInertia& in,
+                                        const std::array<double, 3>& omega) {
   TranslationTangents out{};
   for (std::size_t l = 0; l < 3; ++l) {
     Vec3<double> e{};
     e[l] = 1.0;
     const Vec3<double> position = cross(omega, cross(omega, e)), rate = cross(omega, e);
     for (std::size_t k = 0; k < 3; ++k) {
+      const Vec3<S>& d = m.triad.d_eta[k];
+      const Vec3<double> d_eta{valueOf(d[0]), valueOf(d[1]), valueOf(d[2])};
       out.ds[k][l] = in.m * position[k];
       out.dsd[k][l] = 2.0 * in.m * rate[k];
-      out.ds[3 + k][l] = in.m_eg * dot(position, m.triad.d_eta[k]);
-      out.dsd[3 + k][l] = 2.0 * in.m_eg * dot(rate, m.triad.d_eta[k]);
+      out.ds[3 + k][l] = in.m_eg * dot(position, d_eta);
+      out.dsd[3 + k][l] = 2.0 * in.m_eg * dot(rate, d_eta);
     }
   }
   return out;
