@@ -1,9 +1,7 @@
 #include "rotorstudio/response/fet_solver.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <numbers>
 #include <stdexcept>
 #include <string>
