@@ -284,35 +284,41 @@ CountedSolve countedSolve(const response::FetOptions& options) {
   return {std::move(solution), system.tangent_calls};
 }
 
+// The counted solves with tangents at every point and with `coarser` applied to the options, and
+// the point count; the two solutions agree.
+struct Sampling {
+  CountedSolve every, coarser;
+  int points;
+};
+Sampling againstEveryPoint(void (*coarser)(response::FetOptions&)) {
+  response::FetOptions options;
+  options.tolerance = 1e-10;
+  CountedSolve every = countedSolve(options);
+  coarser(options);
+  CountedSolve changed = countedSolve(options);
+  EXPECT_LT(relativeDifference(changed.solution, every.solution), 1e-9);
+  return {std::move(every), std::move(changed), options.elements * options.quadraturePoints()};
+}
+
 // Tangent sampling: tangents at every third quadrature point, interpolated in between, give an
 // approximate Jacobian; the solution is the exact-Jacobian one and the tangent requests drop.
 TEST(Fet, SampledTangentsConvergeToTheSameSolution) {
-  response::FetOptions options;
-  options.tolerance = 1e-10;
-  const CountedSolve exact = countedSolve(options);
-  options.tangent_stride = 3;
-  const CountedSolve sampled = countedSolve(options);
-  EXPECT_LT(relativeDifference(sampled.solution, exact.solution), 1e-9);
-  const int exact_iterations = exact.solution.report().iterations;
-  const int sampled_iterations = sampled.solution.report().iterations;
+  const Sampling s = againstEveryPoint([](response::FetOptions& o) { o.tangent_stride = 3; });
+  const int exact_iterations = s.every.solution.report().iterations;
+  const int sampled_iterations = s.coarser.solution.report().iterations;
   EXPECT_LE(sampled_iterations, exact_iterations + 2);
-  const int points = options.elements * options.quadraturePoints();
-  EXPECT_EQ(exact.tangent_calls, points * (exact_iterations + 1));
-  EXPECT_EQ(sampled.tangent_calls, (points + 2) / 3 * (sampled_iterations + 1));
+  EXPECT_EQ(s.every.tangent_calls, s.points * (exact_iterations + 1));
+  EXPECT_EQ(s.coarser.tangent_calls, (s.points + 2) / 3 * (sampled_iterations + 1));
 }
 
 // FetOptions::first_jacobian_tangent_stride samples the first Jacobian of a solve from rest
 // more coarsely (every fourth point here) and leaves the later ones, and the solution, as they
 // are.
 TEST(Fet, TheFirstJacobianCanBeSampledMoreCoarsely) {
-  response::FetOptions options;
-  options.tolerance = 1e-10;
-  const CountedSolve every = countedSolve(options);
-  options.first_jacobian_tangent_stride = 4;
-  const CountedSolve coarse = countedSolve(options);
-  EXPECT_LT(relativeDifference(coarse.solution, every.solution), 1e-9);
-  const int points = options.elements * options.quadraturePoints();
-  EXPECT_EQ(coarse.tangent_calls, (points + 3) / 4 + points * coarse.solution.report().iterations);
+  const Sampling s =
+      againstEveryPoint([](response::FetOptions& o) { o.first_jacobian_tangent_stride = 4; });
+  EXPECT_EQ(s.coarser.tangent_calls,
+            (s.points + 3) / 4 + s.points * s.coarser.solution.report().iterations);
 }
 
 TEST(Fet, NonlinearInAccelerationUsesTheSecondDerivativeChain) {
