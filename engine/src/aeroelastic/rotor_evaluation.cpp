@@ -76,15 +76,23 @@ constexpr double kTrimForcing = 3e-2;
 // trim iterations more, in 1 % less time (linear and uniform inflow, wind-tunnel trim; quasi-
 // steady the same time); the free-wake baseline a solve more in 2 % less time.
 constexpr double kLoosestTrimSolve = 1e-4;
+// The solve from rest (the trim Jacobian's base) to 1e-6 instead of the FET tolerance (session
+// 18): its error enters a column as the base's remaining correction over the response's change
+// by the column's step, some 4e-3 of the response, so 1e-6 leaves 3e-4 of a column, below the
+// column's own error. The corners of the paper's bounds took 2 to 4 corrections fewer from rest
+// (one tangent build fewer where convergence had slowed near 1e-8).
+constexpr double kStartingSolveTolerance = 1e-6;
 // The trim Jacobian's finite-difference columns (steps of 1e-4): their responses to an estimated
-// 1e-4 (FetOptions::estimated_stop). At the baseline and the corners of the paper's bounds the
+// 3e-4 (FetOptions::estimated_stop). At the baseline and the corners of the paper's bounds the
 // estimate stops them after one correction from the base solution with its cached Jacobian J
 // (a cached rate below 0.5): the response's linearised sensitivity -J^-1 dR/dx, off by J's
 // contraction rate. The trim Jacobian is some 4 % off at the solution anyway (its columns are taken
 // at the start). Over the 32 linear-inflow corners of the paper's bounds the trims took 166
 // iterations against 158 with 3e-6 (two corrections, engine 0.3.7), for four residual assemblies
-// fewer per cold evaluation (docs/performance.md).
-constexpr double kJacobianColumnTolerance = 1e-4;
+// fewer per cold evaluation (docs/performance.md). 1e-4 up to session 18: with the looser solve
+// from rest (kStartingSolveTolerance) the estimate from the cached rate (0.013 instead of
+// 0.008) asked two of the baseline's four columns for a second correction.
+constexpr double kJacobianColumnTolerance = 3e-4;
 
 // Broyden's rank-one update of the linear map `a` (change ~ a step) by an observed step and the
 // change it caused: a += (change - a step) step^T / |step|^2.
@@ -134,6 +142,7 @@ struct Solve {
   loads::LoadVector steady{};
   loads::Harmonic tip_flap_1p;  // first harmonic of the tip flap displacement (wind tunnel)
   Eigen::VectorXd residual;     // the active trim equations
+  double tolerance = 0.0;       // the FET tolerance the response was converged to
 };
 
 class Evaluator {
@@ -230,7 +239,9 @@ class Evaluator {
   // failure_ when it does not converge.
   void trim(TrimVector& x, Solve& current, Eigen::MatrixXd& jacobian, Evaluation& out,
             double tolerance) {
-    out.converged = current.residual.cwiseAbs().maxCoeff() < tolerance;
+    out.converged = trimmed(x, current, tolerance);
+    if (!current.solution)
+      return;
     for (int it = 1; it <= options_.max_trim_iterations && !out.converged; ++it) {
       ++out.trim_iterations;
       TrimVector dx = TrimVector::Zero();
@@ -265,18 +276,27 @@ class Evaluator {
       }
       x += dx;
       current = std::move(next);
-      out.converged = current.residual.cwiseAbs().maxCoeff() < tolerance;
-      if (out.converged && looseness * fet_warm_.options().tolerance > tolerance) {
-        current = solve(x, &*current.solution);
-        if (!current.solution)
-          return;
-        out.converged = current.residual.cwiseAbs().maxCoeff() < tolerance;
-      }
+      out.converged = trimmed(x, current, tolerance);
+      if (!current.solution)
+        return;
     }
     if (!out.converged) {
       failure_ = "the trim did not converge in " + std::to_string(options_.max_trim_iterations) +
                  " iterations";
     }
+  }
+
+  // Whether the trim residual of `current` is below `tolerance`. A response converged looser than
+  // that tolerance (a trim step's, the solve from rest's) is first re-solved from itself at the
+  // full FET tolerance; false, with `current` left without a solution and failure_ set, when
+  // that solve fails.
+  bool trimmed(const TrimVector& x, Solve& current, double tolerance) {
+    const auto within = [&] { return current.residual.cwiseAbs().maxCoeff() < tolerance; };
+    if (!within())
+      return false;
+    if (current.tolerance > tolerance)
+      current = solve(x, &*current.solution);
+    return current.solution && within();
   }
 
   enum class CouplingEnd { Converged, Failed, Cycled };
@@ -470,18 +490,19 @@ class Evaluator {
     return state;
   }
 
-  // The first periodic solve, from rest. If Newton fails from p = 0 (a soft blade far from its
-  // loaded shape), the controls are ramped up from a quarter of their values, each stage
-  // warm-starting the next (a continuation in the blade loading).
+  // The first periodic solve, from rest, to kStartingSolveTolerance. If Newton fails from p = 0 (a
+  // soft blade far from its loaded shape), the controls are ramped up from a quarter of their
+  // values, each stage warm-starting the next (a continuation in the blade loading).
   Solve startingSolve(const TrimVector& x) {
-    Solve s = solve(x, nullptr);
+    const double looseness = loosenessFor(kStartingSolveTolerance, kStartingSolveTolerance);
+    Solve s = solve(x, nullptr, looseness);
     if (s.solution)
       return s;
     std::optional<response::PeriodicSolution> previous;
     for (const double fraction : {0.25, 0.5, 0.75, 1.0}) {
       TrimVector stage = x;
       stage.head<3>() *= fraction;
-      s = solve(stage, previous ? &*previous : nullptr);
+      s = solve(stage, previous ? &*previous : nullptr, looseness);
       if (!s.solution)
         return s;
       previous = *s.solution;
@@ -537,6 +558,7 @@ class Evaluator {
     if (!propulsive())
       s.tip_flap_1p = tipFlapHarmonic(system, solution);
     s.residual = trimResidual(s, x);
+    s.tolerance = looseness * fet_warm_.options().tolerance;
     s.solution = std::move(solution);
     return s;
   }
