@@ -76,11 +76,14 @@ constexpr double kTrimForcing = 3e-2;
 // trim iterations more, in 1 % less time (linear and uniform inflow, wind-tunnel trim; quasi-
 // steady the same time); the free-wake baseline a solve more in 2 % less time.
 constexpr double kLoosestTrimSolve = 1e-4;
-// The solve from rest (the trim Jacobian's base) to 1e-6 instead of the FET tolerance (session
-// 18): its error enters a column as the base's remaining correction over the response's change
-// by the column's step, some 4e-3 of the response, so 1e-6 leaves 3e-4 of a column, below the
-// column's own error. The corners of the paper's bounds took 2 to 4 corrections fewer from rest
-// (one tangent build fewer where convergence had slowed near 1e-8).
+// An evaluation's first solve, from rest or warm-started, to 1e-6 instead of the FET tolerance
+// (session 18). From rest it is the trim Jacobian's base: its error enters a column as the
+// base's remaining correction over the response's change by the column's step, some 4e-3 of the
+// response, so 1e-6 leaves 3e-4 of a column, below the column's own error; the corners of the
+// paper's bounds took 2 to 4 corrections fewer (one tangent build fewer where convergence had
+// slowed near 1e-8). Warm-started, 1e-6 is below the forcing of the trim step that follows
+// (kTrimForcing times a trim residual of 1e-4 at a nearby design): 2 corrections fewer there
+// (30.7 -> 27.5 ms), the same GA run's results to 1e-12 in 7 % less time.
 constexpr double kStartingSolveTolerance = 1e-6;
 // The trim Jacobian's finite-difference columns (steps of 1e-4): their responses to an estimated
 // 3e-4 (FetOptions::estimated_stop). At the baseline and the corners of the paper's bounds the
@@ -177,7 +180,8 @@ class Evaluator {
     Solve current;
     if (use_warm) {
       x = warm->trim;
-      current = solve(x, &*warm->response);
+      current = solve(x, &*warm->response,
+                      loosenessFor(kStartingSolveTolerance, kStartingSolveTolerance));
     }
     if (!current.solution)
       current = startingSolve(x);
