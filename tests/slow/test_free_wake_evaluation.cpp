@@ -118,15 +118,19 @@ TEST(FreeWakeEvaluation, TwoThreadsGiveTheSameEvaluation) {
 }
 
 TEST(FreeWakeEvaluation, ADivergingResponseIsAFailedEvaluationNotAnException) {
-  // A light blade (mass 0.84) that a quick case-III run met: the periodic response diverges to a
-  // non-finite state, which used to escape as an exception and end the whole GA run.
+  // A light blade (mass 0.84) that a quick case-III run met: the periodic response diverged to a
+  // non-finite state, which used to escape as an exception and end the whole GA run. Since the
+  // FET Jacobian has the axial rates' Coriolis terms (session 18) the response converges there
+  // and the evaluation fails in the wake instead (its relaxation at an RMS change of 0.012 R
+  // after 100 iterations); a better solver may trim it. A failure names the part that failed.
   const auto rotor = freeWakeRotor(
       {0.011008056437617026, 0.03387540914675054, 0.005954767708760834, 0.8440694623454227});
   aeroelastic::Evaluation e;
   ASSERT_NO_THROW(e = aeroelastic::evaluateRotor(rotor));
-  // Today it fails ("periodic response: non-finite residual ..."); a better solver may trim it.
   if (!e.converged) {
-    EXPECT_NE(e.failure.find("periodic response"), std::string::npos) << e.failure;
+    EXPECT_TRUE(e.failure.find("periodic response") != std::string::npos ||
+                e.failure.find("free wake") != std::string::npos)
+        << e.failure;
   }
   for (const double f : e.vibratory.normalized)
     EXPECT_FALSE(std::isnan(f));

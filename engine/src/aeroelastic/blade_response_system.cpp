@@ -510,14 +510,28 @@ response::ModalResidual BladeResponseSystem::residual(const response::ModalPoint
   r.r = modalStructuralForce(f, point) - aero;
   if (!tangents)
     return r;
-  // dq/dp = T = Phi + E a', a' = -K_uu^-1 K_u: Phi (the axial condensation).
+  // The condensed axial DOFs u = C a(p) (bladeState; C = -K_uu^-1, a the reduced axial force
+  // ReducedAxialForce) and their rates u' = C a'(p)[p'], u'' = C (a'(p)[p''] + a''(p)[p', p']):
+  // dq/dp = dq'/dp' = dq''/dp'' = T = Phi + E C a'(p), and u' also moves with p, u'' with p and
+  // p'. Through the Coriolis force on the lag DOFs (dS/dq' on the axial columns) and the radial
+  // inertia (dS/dq''), those two are the flap-lag Coriolis coupling of the foreshortening
+  // (2 w' w'-dot). Left out up to session 18, with T from the structural stiffness's axial rows
+  // (the same without centre-of-mass offsets): at some designs of the paper's bounds the FET's
+  // Newton iteration then contracted at only 0.7 per correction (an evaluation took 2 to 4 s).
+  const structure::AxialRateTangents axial =
+      modal_->axial_force.rateTangents(point.p, point.pd, point.pdd, kinematics(point.psi));
   Eigen::MatrixXd transfer = modal_->phi;
-  const Eigen::MatrixXd kup = f.stiffness(modal_->axial, Eigen::all) * modal_->phi;
-  transfer(modal_->axial, Eigen::all) += modal_->axial_compliance * kup;
+  transfer(modal_->axial, Eigen::all) += modal_->axial_compliance * axial.value_dp;
   r.dr_dp = modal_->phi.transpose() * f.stiffness * transfer;
   r.dr_dpd = modal_->phi.transpose() * f.gyroscopic * transfer;
   r.dr_dpd.diagonal() += modal_->structural_damping;
   r.dr_dpdd = modal_->phi.transpose() * f.mass * transfer;
+  const Eigen::MatrixXd gyroscopic_axial =
+      f.gyroscopic(Eigen::all, modal_->axial) * modal_->axial_compliance;
+  const Eigen::MatrixXd mass_axial = f.mass(Eigen::all, modal_->axial) * modal_->axial_compliance;
+  r.dr_dp.noalias() += modal_->phi.transpose() *
+                       (gyroscopic_axial * axial.rate_dp + mass_axial * axial.second_rate_dp);
+  r.dr_dpd.noalias() += modal_->phi.transpose() * (mass_axial * axial.second_rate_dpd);
   // Airloads: forward differences in p and p' at this azimuth only.
   const double h = 1e-7;
   for (Eigen::Index i = 0; i < size(); ++i) {

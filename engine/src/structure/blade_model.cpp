@@ -550,8 +550,15 @@ AxialForceRates ReducedAxialForce::rates(const Eigen::VectorXd& p, const Eigen::
     out.rate.noalias() += extra * (linear_inertial_ * pd);
     out.second_rate.noalias() += extra * (linear_inertial_ * pdd);
   }
+  addOffsetRates(p, pd, pdd, kin, out);
+  return out;
+}
+
+void ReducedAxialForce::addOffsetRates(const Eigen::VectorXd& p, const Eigen::VectorXd& pd,
+                                       const Eigen::VectorXd& pdd, const BladeKinematics& kin,
+                                       AxialForceRates& out) const {
   if (offsets_.empty())
-    return out;
+    return;
   const Eigen::Vector3d w = blade_->omegaVector(kin);
   const std::array<double, 3> omega = {w(0), w(1), w(2)};
   for (const OffsetPoint& o : offsets_) {
@@ -570,6 +577,56 @@ AxialForceRates ReducedAxialForce::rates(const Eigen::VectorXd& p, const Eigen::
       out.rate(a) += o.strain[i] * t.tension.d1 + o.point[i] * t.inertial.d1;
       out.second_rate(a) += o.strain[i] * t.tension.d2 + o.point[i] * t.inertial.d2;
     }
+  }
+}
+
+AxialRateTangents ReducedAxialForce::rateTangents(const Eigen::VectorXd& p,
+                                                  const Eigen::VectorXd& pd,
+                                                  const Eigen::VectorXd& pdd,
+                                                  const BladeKinematics& kin) const {
+  // The quadratic part: value_a = ... + p^T Q_a p / 2, rate_a = ... + p^T Q_a p',
+  // second_rate_a = ... + p'^T Q_a p' + p^T Q_a p'' (Q_a symmetric), so row a of d value/dp is
+  // L_a + (Q_a p)^T, of d rate/dp (Q_a p')^T, of d second_rate/dp (Q_a p'')^T and of
+  // d second_rate/dp' 2 (Q_a p')^T; the centrifugal parts' omega_ratio terms are linear.
+  const Eigen::Index m = p.size(), na = constant_.size();
+  Eigen::VectorXd stacked_p(m * na), stacked_pd(m * na), stacked_pdd(m * na);
+  stacked_p.noalias() = quadratic_ * p;
+  stacked_pd.noalias() = quadratic_ * pd;
+  stacked_pdd.noalias() = quadratic_ * pdd;
+  const Eigen::Map<const Eigen::MatrixXd> qp(stacked_p.data(), m, na),
+      qpd(stacked_pd.data(), m, na), qpdd(stacked_pdd.data(), m, na);
+  AxialRateTangents out{linear_ + qp.transpose(), qpd.transpose(), qpdd.transpose(),
+                        2.0 * qpd.transpose()};
+  const double extra = kin.omega_ratio * kin.omega_ratio - 1.0;
+  if (extra != 0.0)
+    out.value_dp += extra * linear_inertial_;
+  if (offsets_.empty())
+    return out;
+  // The offset points' trigonometric terms by central differences (second order in the step;
+  // modal coordinates and rates are of order 1e-2 to 1e-1).
+  constexpr double kStep = 1e-5;
+  const auto offsetRates = [&](const Eigen::VectorXd& at_p, const Eigen::VectorXd& at_pd) {
+    AxialForceRates r{Eigen::VectorXd::Zero(na), Eigen::VectorXd::Zero(na),
+                      Eigen::VectorXd::Zero(na)};
+    addOffsetRates(at_p, at_pd, pdd, kin, r);
+    return r;
+  };
+  Eigen::VectorXd moved;
+  for (Eigen::Index i = 0; i < m; ++i) {
+    moved = p;
+    moved(i) += kStep;
+    const AxialForceRates ahead = offsetRates(moved, pd);
+    moved(i) -= 2.0 * kStep;
+    const AxialForceRates behind = offsetRates(moved, pd);
+    out.value_dp.col(i) += (ahead.value - behind.value) / (2.0 * kStep);
+    out.rate_dp.col(i) += (ahead.rate - behind.rate) / (2.0 * kStep);
+    out.second_rate_dp.col(i) += (ahead.second_rate - behind.second_rate) / (2.0 * kStep);
+    moved = pd;
+    moved(i) += kStep;
+    const AxialForceRates faster = offsetRates(p, moved);
+    moved(i) -= 2.0 * kStep;
+    const AxialForceRates slower = offsetRates(p, moved);
+    out.second_rate_dpd.col(i) += (faster.second_rate - slower.second_rate) / (2.0 * kStep);
   }
   return out;
 }

@@ -47,6 +47,14 @@ struct AxialForceRates {
   Eigen::VectorXd value, rate, second_rate;
 };
 
+// Their derivatives with respect to p and p' (axial DOFs x coordinates). With value = a(p),
+// rate = a'(p)[p'] and second_rate = a'(p)[p''] + a''(p)[p', p']: d value/dp = a'(p), which is
+// also d rate/dp' and d second_rate/dp'' (the chain rule), d rate/dp = a''(p)[p'],
+// d second_rate/dp = a''(p)[p''] + a'''(p)[p', p'] and d second_rate/dp' = 2 a''(p)[p'].
+struct AxialRateTangents {
+  Eigen::MatrixXd value_dp, rate_dp, second_rate_dp, second_rate_dpd;
+};
+
 class BladeModel;
 
 // The axial components of S(q, 0, 0) on the affine family q = q0 + B p (q0 a fixed state, B a
@@ -61,9 +69,17 @@ class ReducedAxialForce {
  public:
   AxialForceRates rates(const Eigen::VectorXd& p, const Eigen::VectorXd& pd,
                         const Eigen::VectorXd& pdd, const BladeKinematics& kin) const;
+  // In closed form for the quadratic part; the offset points' terms (if any) by central
+  // differences, second order in the step.
+  AxialRateTangents rateTangents(const Eigen::VectorXd& p, const Eigen::VectorXd& pd,
+                                 const Eigen::VectorXd& pdd, const BladeKinematics& kin) const;
 
  private:
   friend class BladeModel;
+  // Adds the tension-offset and centre-of-mass-offset terms to `out`.
+  void addOffsetRates(const Eigen::VectorXd& p, const Eigen::VectorXd& pd,
+                      const Eigen::VectorXd& pdd, const BladeKinematics& kin,
+                      AxialForceRates& out) const;
   // A Gauss point with a tension offset or an offset centre of mass.
   struct OffsetPoint {
     std::array<int, 4> axial;      // its element's axial DOFs in the axial numbering, or -1
