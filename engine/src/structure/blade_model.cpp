@@ -605,28 +605,27 @@ AxialRateTangents ReducedAxialForce::rateTangents(const Eigen::VectorXd& p,
   // The offset points' trigonometric terms by central differences (second order in the step;
   // modal coordinates and rates are of order 1e-2 to 1e-1).
   constexpr double kStep = 1e-5;
-  const auto offsetRates = [&](const Eigen::VectorXd& at_p, const Eigen::VectorXd& at_pd) {
-    AxialForceRates r{Eigen::VectorXd::Zero(na), Eigen::VectorXd::Zero(na),
-                      Eigen::VectorXd::Zero(na)};
-    addOffsetRates(at_p, at_pd, pdd, kin, r);
-    return r;
+  // The offset terms' central difference in coordinate i of p' (rate) or of p.
+  const auto difference = [&](Eigen::Index i, bool of_rate) {
+    Eigen::VectorXd at_p = p, at_pd = pd;
+    Eigen::VectorXd& moved = of_rate ? at_pd : at_p;
+    AxialForceRates ahead{Eigen::VectorXd::Zero(na), Eigen::VectorXd::Zero(na),
+                          Eigen::VectorXd::Zero(na)};
+    AxialForceRates behind = ahead;
+    moved(i) += kStep;
+    addOffsetRates(at_p, at_pd, pdd, kin, ahead);
+    moved(i) -= 2.0 * kStep;
+    addOffsetRates(at_p, at_pd, pdd, kin, behind);
+    const double scale = 0.5 / kStep;
+    return AxialForceRates{scale * (ahead.value - behind.value), scale * (ahead.rate - behind.rate),
+                           scale * (ahead.second_rate - behind.second_rate)};
   };
-  Eigen::VectorXd moved;
   for (Eigen::Index i = 0; i < m; ++i) {
-    moved = p;
-    moved(i) += kStep;
-    const AxialForceRates ahead = offsetRates(moved, pd);
-    moved(i) -= 2.0 * kStep;
-    const AxialForceRates behind = offsetRates(moved, pd);
-    out.value_dp.col(i) += (ahead.value - behind.value) / (2.0 * kStep);
-    out.rate_dp.col(i) += (ahead.rate - behind.rate) / (2.0 * kStep);
-    out.second_rate_dp.col(i) += (ahead.second_rate - behind.second_rate) / (2.0 * kStep);
-    moved = pd;
-    moved(i) += kStep;
-    const AxialForceRates faster = offsetRates(p, moved);
-    moved(i) -= 2.0 * kStep;
-    const AxialForceRates slower = offsetRates(p, moved);
-    out.second_rate_dpd.col(i) += (faster.second_rate - slower.second_rate) / (2.0 * kStep);
+    const AxialForceRates by_p = difference(i, false);
+    out.value_dp.col(i) += by_p.value;
+    out.rate_dp.col(i) += by_p.rate;
+    out.second_rate_dp.col(i) += by_p.second_rate;
+    out.second_rate_dpd.col(i) += difference(i, true).second_rate;
   }
   return out;
 }
