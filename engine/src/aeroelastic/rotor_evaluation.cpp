@@ -70,9 +70,9 @@ constexpr double kFirstCouplingLooseness = 10.0;
 // design 12 % less time, the 16 linear-inflow corners of the paper's bounds 89 iterations
 // against 84 in 2 % less time.
 constexpr double kTrimForcing = 3e-2;
-// 1e-4, the tolerance of the trim Jacobian's columns, up to session 18 1e-5: the baseline's
-// first two trim steps take one correction fewer each (48.4 against 51.3 ms, the same 5
-// iterations; the trimmed loads move by 1e-11); over the 16 corners of the paper's bounds 3
+// 1e-4 since session 18 (1e-5 before; 1e-4 was then also the columns' tolerance): the
+// baseline's first two trim steps took one correction fewer each (48.4 against 51.3 ms, the same
+// 5 iterations; the trimmed loads moved by 1e-11); over the 16 corners of the paper's bounds 3
 // trim iterations more, in 1 % less time (linear and uniform inflow, wind-tunnel trim; quasi-
 // steady the same time); the free-wake baseline a solve more in 2 % less time.
 constexpr double kLoosestTrimSolve = 1e-4;
