@@ -502,8 +502,8 @@ response::ModalResidual BladeResponseSystem::residual(const response::ModalPoint
                                                       bool tangents) const {
   requireFinite(point);
   const BladeState s = bladeState(point);
-  const structure::StructuralForces f =
-      blade_.evaluate(s.q, s.qd, s.qdd, kinematics(point.psi), tangents);
+  const structure::BladeKinematics kin = kinematics(point.psi);
+  const structure::StructuralForces f = blade_.evaluate(s.q, s.qd, s.qdd, kin, tangents);
   const AzimuthAir air = airAt(point.psi);
   const Eigen::VectorXd aero = modalAirload(point.p, point.pd, air);
   response::ModalResidual r;
@@ -519,7 +519,7 @@ response::ModalResidual BladeResponseSystem::residual(const response::ModalPoint
   // (the same without centre-of-mass offsets): at some designs of the paper's bounds the FET's
   // Newton iteration then contracted at only 0.7 per correction (an evaluation took 2 to 4 s).
   const structure::AxialRateTangents axial =
-      modal_->axial_force.rateTangents(point.p, point.pd, point.pdd, kinematics(point.psi));
+      modal_->axial_force.rateTangents(point.p, point.pd, point.pdd, kin);
   Eigen::MatrixXd transfer = modal_->phi;
   transfer(modal_->axial, Eigen::all) += modal_->axial_compliance * axial.value_dp;
   r.dr_dp = modal_->phi.transpose() * f.stiffness * transfer;
