@@ -57,24 +57,37 @@ void BM_FreeWakeEvaluation(benchmark::State& state) {
 }
 BENCHMARK(BM_FreeWakeEvaluation)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(2);
 
-// A design 5 % stiffer in lag, warm-started from the baseline's evaluation (Arg 1) or not (0).
-void BM_NearbyDesign(benchmark::State& state) {
-  const auto base = baseline(model::Aerodynamics::Unsteady);
+// A design 5 % stiffer in lag, warm-started from the baseline's evaluation (Arg 1) or not (0),
+// with the preset's linear inflow (BM_NearbyDesign) or the free wake (BM_NearbyFreeWakeDesign,
+// one thread): a GA's next candidate of case I/II and of case III.
+void evaluateNearbyDesign(benchmark::State& state, model::InflowKind inflow) {
+  auto base = baseline(model::Aerodynamics::Unsteady);
+  base.analysis.inflow = inflow;
   aeroelastic::EvaluationOptions options;
   if (state.range(0))
     options.warm_start = aeroelastic::evaluateRotor(base).warm_start;
   auto x = model::baselineDesign(base);
   x.EIz *= 1.05;
   const auto rotor = model::applyDesign(base, x, "bench");
-  int solves = 0;
+  int solves = 0, couplings = 0;
   for (auto _ : state) {
     const auto e = aeroelastic::evaluateRotor(rotor, options);
     if (!e.converged)
       state.SkipWithError(e.failure.c_str());
     solves = e.response_solves;
+    couplings = e.wake.couplings;
   }
   state.counters["response_solves"] = solves;
+  if (inflow == model::InflowKind::FreeWake)
+    state.counters["wake_couplings"] = couplings;
+}
+void BM_NearbyDesign(benchmark::State& state) {
+  evaluateNearbyDesign(state, model::InflowKind::Linear);
 }
 BENCHMARK(BM_NearbyDesign)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3);
+void BM_NearbyFreeWakeDesign(benchmark::State& state) {
+  evaluateNearbyDesign(state, model::InflowKind::FreeWake);
+}
+BENCHMARK(BM_NearbyFreeWakeDesign)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(2);
 
 }  // namespace

@@ -781,6 +781,43 @@ TEST(FreeWakeInflow, FallsBackToMomentumThenInterpolatesTheWake) {
   EXPECT_FALSE(impatient.usesWake());
 }
 
+// A resumed model (an optimizer's candidate given its baseline's wake) gives the inflow of the
+// solution it adopted, and its next solve starts from that geometry; a solution of another wake
+// grid is refused and leaves the model as it was.
+TEST(FreeWakeInflow, ResumesAnotherModelsWakeSolution) {
+  const Forward f = forwardFlight();
+  inflow::FreeWakeInflow solved(inflow::FreeWakeConfig{});
+  solved.update(f.state);
+  ASSERT_TRUE(solved.usesWake());
+
+  inflow::FreeWakeInflow resumed(inflow::FreeWakeConfig{});
+  resumed.resume(solved.sharedWake(), f.state);
+  ASSERT_TRUE(resumed.usesWake());
+  EXPECT_EQ(resumed.wake().geometry.markers, solved.wake().geometry.markers);
+  for (const double x : {0.3, 0.71, 0.98}) {
+    for (const double psi : {0.0, 1.3, 4.0})
+      EXPECT_EQ(resumed.lambda(x, psi), solved.lambda(x, psi)) << x << ' ' << psi;
+  }
+  // Its next solve is warm: the same circulation needs at most one relaxation iteration.
+  resumed.update(f.state);
+  EXPECT_LE(resumed.wake().iterations, 1);
+
+  inflow::FreeWakeConfig coarse;
+  coarse.settings.dpsi = 2.0 * pi / 24.0;
+  inflow::FreeWakeInflow other(coarse);
+  EXPECT_THROW(other.resume(solved.sharedWake(), f.state), InputError);
+  EXPECT_THROW(other.resume(nullptr, f.state), InputError);
+  EXPECT_FALSE(other.usesWake());
+  EXPECT_TRUE(other.wake().geometry.empty());
+  inflow::InflowState plain = f.state;
+  plain.circulation.reset();
+  const std::vector<Eigen::Vector3d> kept = resumed.wake().geometry.markers;
+  const double kept_lambda = resumed.lambda(0.71, 1.3);
+  EXPECT_THROW(resumed.resume(solved.sharedWake(), plain), InputError);  // needs the circulation
+  EXPECT_EQ(resumed.wake().geometry.markers, kept);
+  EXPECT_EQ(resumed.lambda(0.71, 1.3), kept_lambda);
+}
+
 TEST(FreeWake, TipVortexCsvHasOneRowPerMarker) {
   const Forward f = forwardFlight();
   inflow::FreeWakeConfig config;

@@ -103,6 +103,45 @@ TEST(FreeWakeEvaluation, TheRelaxedCouplingConvergesWhereThePlainOneStops) {
   }
 }
 
+// An optimizer's candidate near the baseline, warm-started from the baseline's free-wake
+// evaluation (its trim, response and wake: EvaluationWarmStart::wake), reaches the cold
+// evaluation's state within the coupling's tolerance in fewer couplings. The 4/rev loads of the
+// 16 corners of the paper's bounds agreed within 1.9e-3 this way, except at one corner where
+// nearby designs take one of two coupled states (docs/free_wake.md, "Warm start").
+TEST(FreeWakeEvaluation, ANearbyDesignResumesTheBaselinesWake) {
+  const model::DesignVector baseline = model::baselineDesign(test::baselineRotor());
+  const aeroelastic::Evaluation base = aeroelastic::evaluateRotor(freeWakeRotor(baseline));
+  ASSERT_TRUE(base.converged && base.warm_start) << base.failure;
+  ASSERT_TRUE(base.warm_start->wake && base.warm_start->circulation);
+  model::DesignVector x = baseline;
+  x.EIz *= 1.05;
+  const auto rotor = freeWakeRotor(x);
+  const aeroelastic::Evaluation cold = aeroelastic::evaluateRotor(rotor);
+  aeroelastic::EvaluationOptions options;
+  options.warm_start = base.warm_start;
+  const aeroelastic::Evaluation warm = aeroelastic::evaluateRotor(rotor, options);
+  ASSERT_TRUE(cold.converged && warm.converged) << cold.failure << warm.failure;
+  EXPECT_LT(warm.wake.couplings, cold.wake.couplings);
+  EXPECT_LT(warm.wake.inflow_change, 2e-3);
+  EXPECT_LT(warm.wake.rms_change, rotor.analysis.free_wake.tolerance);
+  for (const double r : warm.trim.residual)
+    EXPECT_LT(std::abs(r), 1e-8);
+  for (std::size_t c = 0; c < 6; ++c) {
+    EXPECT_NEAR(warm.vibratory.normalized[c], cold.vibratory.normalized[c],
+                2e-3 * cold.vibratory.normalized[c])
+        << c;
+  }
+  // A linear-inflow warm start carries no wake: the free wake then starts cold.
+  auto linear_rotor = test::baselineRotor();
+  const aeroelastic::Evaluation linear = aeroelastic::evaluateRotor(linear_rotor);
+  ASSERT_TRUE(linear.converged && linear.warm_start);
+  EXPECT_FALSE(linear.warm_start->wake);
+  options.warm_start = linear.warm_start;
+  const aeroelastic::Evaluation from_linear = aeroelastic::evaluateRotor(rotor, options);
+  ASSERT_TRUE(from_linear.converged) << from_linear.failure;
+  EXPECT_GT(from_linear.wake.couplings, warm.wake.couplings);
+}
+
 TEST(FreeWakeEvaluation, TwoThreadsGiveTheSameEvaluation) {
   auto rotor = test::baselineRotor();
   rotor.analysis.inflow = model::InflowKind::FreeWake;

@@ -188,6 +188,7 @@ class Evaluator {
     Solve current;
     if (use_warm) {
       x = warm->trim;
+      resumeWake(*warm, x);
       current = solve(x, &*warm->response,
                       loosenessFor(kStartingSolveTolerance, kStartingSolveTolerance));
     }
@@ -237,6 +238,10 @@ class Evaluator {
       next->jacobian = jacobian;
       next->response = *current.solution;
       next->response_sensitivity = sensitivity_;
+      if (wake_ && circulation_) {
+        next->wake = wake_->sharedWake();
+        next->circulation = circulation_;
+      }
       out.warm_start = std::move(next);
     }
     return out;
@@ -321,10 +326,16 @@ class Evaluator {
   // relaxed by `relaxation`, G + relaxation (G_trimmed - G), G the one of the previous coupling
   // (the same for the lifting line's height); the change between couplings is then measured as the
   // unrelaxed step's, the measured change over `relaxation`. Cycled: no convergence in `couplings`.
+  // A resumed wake (resumeWake) enters as the first coupling's: the first coupling here counts as
+  // the second (solved to kSecondCouplingLooseness, its change from the resumed inflow measured),
+  // and the coupling converges, as ever, only on a wake solved to the full tolerance.
   CouplingEnd coupleWake(TrimVector& x, Solve& current, Eigen::MatrixXd& jacobian, Evaluation& out,
                          double relaxation, int couplings) {
     std::optional<Eigen::MatrixXd> previous;
-    for (int coupling = 1; coupling <= couplings; ++coupling) {
+    const int first = resumed_wake_ ? 2 : 1;
+    if (resumed_wake_)
+      previous = wake_->wake().induced_lambda;
+    for (int coupling = first; coupling < first + couplings; ++coupling) {
       inflow::CirculationGrid circulation = circulationOf(x, *current.solution);
       const double step = coupling >= 3 && circulation_ ? relaxation : 1.0;
       if (step < 1.0)
@@ -370,7 +381,23 @@ class Evaluator {
     inflow_ = makeInflow(rotor_, options_.pool);
     wake_ = dynamic_cast<inflow::FreeWakeInflow*>(inflow_.get());
     circulation_.reset();
+    resumed_wake_ = false;
     updateInflow(x);
+  }
+
+  // With the free wake, the warm start's wake and circulation become this evaluation's last
+  // coupling (FreeWakeInflow::resume) at trim state x. A warm start without them, or of another
+  // wake grid or station layout, leaves the wake to start cold.
+  void resumeWake(const EvaluationWarmStart& warm, const TrimVector& x) {
+    if (!wake_ || !warm.wake || !warm.circulation)
+      return;
+    try {
+      wake_->resume(warm.wake, inflowState(x, &*warm.circulation));
+    } catch (const InputError&) {
+      return;  // not this wake's grid: the wake starts cold
+    }
+    circulation_ = warm.circulation;
+    resumed_wake_ = true;
   }
 
   // grid <- previous + factor (grid - previous), for the circulation and the lifting line's
@@ -744,6 +771,7 @@ class Evaluator {
   std::unique_ptr<inflow::InflowModel> inflow_;
   inflow::FreeWakeInflow* wake_;  // inflow_ when it is the free wake, else null
   std::optional<inflow::CirculationGrid> circulation_;  // of the last wake coupling
+  bool resumed_wake_ = false;  // the wake was resumed from a warm start (resumeWake)
   trim::PropulsiveTrim trim_;
   response::FetSolver fet_, fet_warm_;
   response::FetJacobianCache jacobian_cache_;  // shared by the warm-started solves

@@ -29,7 +29,7 @@ void FreeWakeInflow::update(const InflowState& state, double tolerance) {
     return;
   }
   FreeWakeSolution solution =
-      wake_.solve(state, solution_.geometry.empty() ? nullptr : &solution_.geometry, tolerance);
+      wake_.solve(state, solution_->geometry.empty() ? nullptr : &solution_->geometry, tolerance);
   if (!solution.converged) {
     std::ostringstream message;
     message.precision(6);
@@ -39,27 +39,48 @@ void FreeWakeInflow::update(const InflowState& state, double tolerance) {
     throw InflowNotConverged(message.str());
   }
   momentum_ = momentum;
-  solution_ = std::move(solution);
+  solution_ = std::make_shared<const FreeWakeSolution>(std::move(solution));
   uses_wake_ = true;
   through_flow_ = state.mu * std::tan(state.shaft_tilt);
   x_ = state.circulation->x;
   psi_ = state.circulation->psi;
-  induced_ = solution_.induced_lambda;
+  induced_ = solution_->induced_lambda;
 }
 
 void FreeWakeInflow::updateFrozenGeometry(const InflowState& state) {
   state.validate();
   if (!state.circulation)
     throw InputError("free wake", "circulation", "a frozen-geometry update needs the circulation");
-  if (solution_.geometry.empty())
+  if (solution_->geometry.empty())
     throw InputError("free wake", "circulation", "no wake geometry to freeze yet");
-  Eigen::MatrixXd induced = solution_.inducedInflow(*state.circulation);
+  Eigen::MatrixXd induced = solution_->inducedInflow(*state.circulation);
   momentum_ = solveMomentumInflowOrThrow(state, momentum_options_);
   induced_ = std::move(induced);
   uses_wake_ = true;
   through_flow_ = state.mu * std::tan(state.shaft_tilt);
   x_ = state.circulation->x;
   psi_ = state.circulation->psi;
+}
+
+void FreeWakeInflow::resume(std::shared_ptr<const FreeWakeSolution> solution,
+                            const InflowState& state) {
+  if (!solution)
+    throw InputError("free wake", "resume", "no wake solution");
+  const TipVortexGeometry& g = solution->geometry;
+  if (g.azimuths != wake_.azimuthSteps() || g.nodes != wake_.nodes() ||
+      g.free_nodes != wake_.freeNodes() || solution->influence.axial.empty()) {
+    throw InputError("free wake", "resume",
+                     "the wake solution is not one of this wake's grid (or has no influence "
+                     "coefficients)");
+  }
+  const std::shared_ptr<const FreeWakeSolution> kept = std::move(solution_);
+  solution_ = std::move(solution);
+  try {
+    updateFrozenGeometry(state);
+  } catch (...) {
+    solution_ = kept;  // the model stays as it was
+    throw;
+  }
 }
 
 double FreeWakeInflow::inducedLambda(double x, double psi) const {

@@ -39,6 +39,12 @@ struct EvaluationWarmStart {
   std::optional<response::PeriodicSolution> response;
   // d(FET nodal values, column-major)/d(active trim unknowns); empty when unknown.
   Eigen::MatrixXd response_sensitivity;
+  // Free wake only (null and empty otherwise): the last coupling's wake solution and the
+  // circulation it was solved for. An evaluation with the free wake on the same wake grid starts
+  // its trim on that wake's inflow, solves its first wake from that geometry and counts that
+  // inflow as the first coupling's (docs/free_wake.md, "Warm start").
+  std::shared_ptr<const inflow::FreeWakeSolution> wake;
+  std::optional<inflow::CirculationGrid> circulation;
 };
 
 struct EvaluationOptions {

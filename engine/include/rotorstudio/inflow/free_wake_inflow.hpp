@@ -13,11 +13,16 @@
 //   model as it was.
 // updateFrozenGeometry(state) re-evaluates lambda_i for a new circulation on the same grid with
 // the wake geometry of the last solve (influence coefficients times circulation; no relaxation).
+// resume(solution, state) adopts a wake solution of an earlier model with the same wake grid (an
+// optimizer's baseline) as if it were the last solve, then updates as updateFrozenGeometry: a
+// nearby design starts its trim on that wake's inflow and its first wake solve from that geometry.
 //
 // lambda(x, psi) = mu tan(alpha_s) + inducedLambda(x, psi), and inducedLambda interpolates the
 // grid values bilinearly: linearly in x (clamped to the end stations outside [x_0, x_last]) and
 // periodically in psi. Before the first update both return 0 (the InflowModel contract).
-// Copies are independent models; they share the thread pool, which is not owned.
+// Copies are independent models; they share the thread pool, which is not owned, and the last
+// wake solution, which is immutable.
+#include <memory>
 #include <vector>
 
 #include <Eigen/Core>
@@ -41,6 +46,9 @@ class FreeWakeInflow : public InflowModel {
   // As update() with the geometry frozen: needs state.circulation on the grid of the last wake
   // solve (InputError otherwise, or if there is no wake solution yet).
   void updateFrozenGeometry(const InflowState& state);
+  // Adopts `solution` (a converged solve of a wake with this grid: InputError if its geometry's
+  // grid differs or it has no influence coefficients), then updateFrozenGeometry(state).
+  void resume(std::shared_ptr<const FreeWakeSolution> solution, const InflowState& state);
   double lambda(double x, double psi) const override;
   double inducedLambda(double x, double psi) const override;
   void lambdas(double psi, const std::vector<double>& x, std::vector<double>& out) const override;
@@ -51,10 +59,12 @@ class FreeWakeInflow : public InflowModel {
   // Whether the values come from the wake (false: uniform momentum or not updated yet).
   bool usesWake() const { return uses_wake_; }
   // The last wake solution (empty geometry before the first wake solve).
-  const FreeWakeSolution& wake() const { return solution_; }
+  const FreeWakeSolution& wake() const { return *solution_; }
+  // The same, shared (never null): what resume() takes.
+  std::shared_ptr<const FreeWakeSolution> sharedWake() const { return solution_; }
   const MomentumSolution& momentum() const { return momentum_; }
   // The next wake solve starts from the prescribed wake instead of the last geometry.
-  void resetWake() { solution_ = FreeWakeSolution{}; }
+  void resetWake() { solution_ = std::make_shared<const FreeWakeSolution>(); }
 
  private:
   // The induced inflow at x on the grid azimuth interpolation w (linear in x, clamped at the end
@@ -64,7 +74,7 @@ class FreeWakeInflow : public InflowModel {
   FreeWake wake_;
   MomentumOptions momentum_options_;
   MomentumSolution momentum_;
-  FreeWakeSolution solution_;
+  std::shared_ptr<const FreeWakeSolution> solution_ = std::make_shared<const FreeWakeSolution>();
   bool uses_wake_ = false;
   double through_flow_ = 0.0;
   std::vector<double> x_, psi_;
