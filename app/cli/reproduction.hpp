@@ -46,7 +46,7 @@ struct CaseRun {
   std::string inflow;     // linear | free_wake
   int population = 0, generations = 0;
   std::size_t evaluations = 0, computed = 0;
-  int failed = 0;  // failed evaluations over the run (designs that did not trim)
+  int failed = 0;  // failed candidates over the run (StudyProgress::failed, summed)
   double wall_s = 0.0;
   model::DesignVector baseline_design, best_design;
   double baseline_objective = 0.0, best_objective = 0.0;

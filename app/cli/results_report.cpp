@@ -199,7 +199,7 @@ Conclusion gaIsEfficient(const Reproduction& r) {
                number(three.best_objective, 4) + " in " + std::to_string(three.generations) +
                " generations, " + std::to_string(three.evaluations) + " candidates of which " +
                std::to_string(three.computed) + " were computed (the rest from the cache) and " +
-               std::to_string(three.failed) + " did not trim; " + number(three.wall_s, 0) +
+               std::to_string(three.failed) + " did not converge; " + number(three.wall_s, 0) +
                " s on this machine when it was computed" +
                ". Whether that is efficient is a judgement, not a measurement: the verdict only "
                "says that the run improved on the baseline.";
@@ -376,8 +376,9 @@ void writeResultsMarkdown(const Reproduction& r, const std::vector<Figure>& figu
   md << "## Runs\n\n";
   runsTable(md, r);
   md << "\nJ is the study's objective (Euclidean norm for case I, min-max load ratio for cases II "
-        "and III, where the baseline is 1). A failed candidate (no trim) gets an infinite "
-        "objective.\n";
+        "and III, where the baseline is 1). A failed candidate (its trim, response or wake did not "
+        "converge) gets an infinite objective; `failed` counts the candidates sent, a design the "
+        "GA proposed again counted again.\n";
   md << "\n## The paper's numbers beside ours\n\nThe paper's values are those of model.md "
         "section 10 (read from its text and figures: approximate where marked ~ or given as "
         "ranges).\n";

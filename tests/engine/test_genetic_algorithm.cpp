@@ -397,6 +397,36 @@ TEST(GeneticAlgorithm, InfiniteAndNaNFitnessAreFailuresAndTheRunGoesOn) {
     EXPECT_FALSE(std::isnan(f));
 }
 
+// A generation's report counts the failures of the whole batch it evaluated (failed_candidates),
+// not only of the individuals that selection kept (failed): it drops failed offspring.
+TEST(GeneticAlgorithm, FailedCandidatesCountTheWholeBatch) {
+  GaSettings s;
+  s.generations = 10;
+  s.seed = 5;
+  std::vector<int> batch_failures;
+  const BatchEvaluator evaluate = [&](std::span<const Genome> designs, std::span<double> fitness,
+                                      std::stop_token) {
+    int failed = 0;
+    for (std::size_t i = 0; i < designs.size(); ++i) {
+      fitness[i] = sphereWithFailures(designs[i]);
+      failed += std::isfinite(fitness[i]) ? 0 : 1;
+    }
+    batch_failures.push_back(failed);
+  };
+  const GaResult r = GeneticAlgorithm(box(-3.0, 7.0), s).run(evaluate);
+  ASSERT_EQ(r.history.size(), batch_failures.size());
+  EXPECT_EQ(r.history[0].failed_candidates, r.history[0].failed);  // nothing selected yet
+  int candidates = 0, survivors = 0;
+  for (std::size_t g = 0; g < r.history.size(); ++g) {
+    EXPECT_EQ(r.history[g].failed_candidates, batch_failures[g]) << g;
+    if (g > 0) {
+      candidates += r.history[g].failed_candidates;
+      survivors += r.history[g].failed;
+    }
+  }
+  EXPECT_GT(candidates, survivors);
+}
+
 TEST(GeneticAlgorithm, AllFailedAndUnwrittenFitnessIsInfinite) {
   GaSettings s;
   s.generations = 3;

@@ -187,7 +187,8 @@ class Run {
     auto fitness = evaluateBatch(population);
     if (stop_.stop_requested())
       return false;
-    record(0, std::move(population), std::move(fitness));
+    const int failed = failures(fitness);
+    record(0, std::move(population), std::move(fitness), failed);
     return true;
   }
 
@@ -223,7 +224,7 @@ class Run {
         fitness.push_back(family[order[r]]);
       }
     }
-    record(generation, std::move(population), std::move(fitness));
+    record(generation, std::move(population), std::move(fitness), failures(offspring_fitness));
     return true;
   }
 
@@ -283,8 +284,16 @@ class Run {
     return fitness;
   }
 
-  void record(int generation, std::vector<Genome> population, std::vector<double> fitness) {
+  // The failures (+infinity) of a batch's fitness (NaN already replaced).
+  static int failures(const std::vector<double>& fitness) {
+    return static_cast<int>(
+        std::count_if(fitness.begin(), fitness.end(), [](double f) { return f == kInfinity; }));
+  }
+
+  void record(int generation, std::vector<Genome> population, std::vector<double> fitness,
+              int failed_candidates) {
     GenerationReport report = summarize(generation, std::move(population), std::move(fitness));
+    report.failed_candidates = failed_candidates;
     report.evaluations = result_.evaluations;
     const bool improved = report.best_fitness < result_.best_fitness;
     if (improved || result_.best_genome.empty()) {

@@ -127,7 +127,7 @@ StudyResult StudyRunner::execute(const optim::GaResult* previous, const StudyObs
     p.best_objective = g.best_fitness;
     p.mean_objective = g.mean_fitness;
     p.worst_objective = g.worst_fitness;
-    p.failed = g.failed;
+    p.failed = g.failed_candidates;
     p.best = g.best_genome.empty() ? out.baseline : evaluate(space_.design(g.best_genome));
     p.reduction_percent = reductionPercent(p.best.normalized, reference);
     p.evaluations = g.evaluations;

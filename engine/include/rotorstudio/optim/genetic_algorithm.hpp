@@ -80,6 +80,9 @@ struct GenerationReport {
   double mean_fitness = 0.0;   // over the finite fitness values (+infinity if there is none)
   double worst_fitness = 0.0;  // the largest finite value (+infinity if there is none)
   int failed = 0;              // individuals with infinite fitness
+  // Candidates evaluated for this generation (the initial population, or all the offspring)
+  // with infinite fitness: failures that selection then drops are counted here, not in `failed`.
+  int failed_candidates = 0;
   Genome best_genome;
   std::size_t evaluations = 0;  // designs sent to the batch call so far, this generation included
   int generations_without_improvement = 0;  // the stall counter after this generation
