@@ -385,7 +385,7 @@ class Evaluator {
     updateInflow(x);
   }
 
-  // With the free wake, the warm start's wake and circulation become this evaluation's last
+  // With the free wake, the warm start's wake and circulation become this evaluation's first
   // coupling (FreeWakeInflow::resume) at trim state x. A warm start without them, or of another
   // wake grid or station layout, leaves the wake to start cold.
   void resumeWake(const EvaluationWarmStart& warm, const TrimVector& x) {

@@ -70,7 +70,7 @@ void FreeWakeInflow::resume(std::shared_ptr<const FreeWakeSolution> solution,
   if (g.azimuths != wake_.azimuthSteps() || g.nodes != wake_.nodes() ||
       g.free_nodes != wake_.freeNodes() || solution->influence.axial.empty()) {
     throw InputError("free wake", "resume",
-                     "the wake solution is not one of this wake's grid (or has no influence "
+                     "the wake solution is not on this wake's grid (or has no influence "
                      "coefficients)");
   }
   const std::shared_ptr<const FreeWakeSolution> kept = std::move(solution_);
