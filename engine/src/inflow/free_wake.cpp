@@ -756,6 +756,12 @@ FreeWake::FreeWake(const FreeWakeConfig& config, numerics::ThreadPool* pool)
            toInt(static_cast<std::size_t>(std::lround(config_.far_wake_turns * azimuths_)));
 }
 
+bool FreeWake::fitsGrid(const TipVortexGeometry& geometry) const {
+  return geometry.azimuths == azimuths_ && geometry.nodes == nodes_ &&
+         geometry.free_nodes == free_nodes_ &&
+         geometry.markers.size() == toSize(azimuths_ * nodes_) && allFinite(geometry.markers);
+}
+
 FreeWakeSolution FreeWake::solve(const InflowState& state, const TipVortexGeometry* warm_start,
                                  std::optional<double> tolerance) const {
   const std::string source = "free wake";
@@ -782,10 +788,7 @@ FreeWakeSolution FreeWake::solve(const InflowState& state, const TipVortexGeomet
   geometry.dpsi = s.dpsi;
   std::vector<Eigen::Vector3d>& r = geometry.markers;
   if (warm_start != nullptr && !warm_start->empty()) {
-    if (warm_start->azimuths != azimuths_ || warm_start->nodes != nodes_ ||
-        warm_start->free_nodes != free_nodes_ ||
-        warm_start->markers.size() != toSize(azimuths_ * nodes_) ||
-        !allFinite(warm_start->markers)) {
+    if (!fitsGrid(*warm_start)) {
       throw InputError(source, "warm_start",
                        "geometry does not match the wake grid or is not finite");
     }

@@ -66,12 +66,10 @@ void FreeWakeInflow::resume(std::shared_ptr<const FreeWakeSolution> solution,
                             const InflowState& state) {
   if (!solution)
     throw InputError("free wake", "resume", "no wake solution");
-  const TipVortexGeometry& g = solution->geometry;
-  if (g.azimuths != wake_.azimuthSteps() || g.nodes != wake_.nodes() ||
-      g.free_nodes != wake_.freeNodes() || solution->influence.axial.empty()) {
+  if (!wake_.fitsGrid(solution->geometry) || solution->influence.axial.empty()) {
     throw InputError("free wake", "resume",
-                     "the wake solution is not on this wake's grid (or has no influence "
-                     "coefficients)");
+                     "the wake solution is not a finite geometry on this wake's grid, or has no "
+                     "influence coefficients");
   }
   const std::shared_ptr<const FreeWakeSolution> kept = std::move(solution_);
   solution_ = std::move(solution);

@@ -224,6 +224,8 @@ class FreeWake {
   FreeWakeSolution solve(const InflowState& state, const TipVortexGeometry* warm_start = nullptr,
                          std::optional<double> tolerance = std::nullopt) const;
 
+  // Whether `geometry` is a finite geometry on this wake's grid (what solve() can start from).
+  bool fitsGrid(const TipVortexGeometry& geometry) const;
   const FreeWakeConfig& config() const { return config_; }
   int azimuthSteps() const { return azimuths_; }
   int freeNodes() const { return free_nodes_; }
