@@ -11,6 +11,7 @@
 #include "commands.hpp"
 #include "evaluation_json.hpp"
 #include "rotor_options.hpp"
+#include "rotorstudio/aeroelastic/airloads_csv.hpp"
 #include "rotorstudio/aeroelastic/rotor_evaluation.hpp"
 #include "rotorstudio/input_error.hpp"
 #include "rotorstudio/loads/load_vector.hpp"
@@ -26,7 +27,7 @@ constexpr double kDeg = 180.0 / std::numbers::pi;
 
 struct EvaluateOptions {
   RotorOptions rotor;
-  std::string inflow, aerodynamics, trim, wake_geometry;
+  std::string inflow, aerodynamics, trim, wake_geometry, airloads;
   int max_trim_iterations = aeroelastic::EvaluationOptions{}.max_trim_iterations;
   int threads = 1;
   bool json = false;
@@ -62,6 +63,7 @@ int runEvaluate(const EvaluateOptions& o) {
   aeroelastic::EvaluationOptions settings;
   settings.max_trim_iterations = o.max_trim_iterations;
   settings.pool = o.threads > 1 ? &pool : nullptr;  // one thread: the library default, exactly
+  settings.keep_airloads = !o.airloads.empty();
   const aeroelastic::Evaluation e = aeroelastic::evaluateRotor(rotor, settings);
   double minmax = 1.0;
   if (!o.rotor.design.empty() && e.converged) {
@@ -82,6 +84,12 @@ int runEvaluate(const EvaluateOptions& o) {
     if (!csv)
       throw InputError(o.wake_geometry, "(file)", "cannot write the wake geometry");
     inflow::writeTipVortexCsv(csv, e.wake.geometry);
+  }
+  if (!o.airloads.empty() && e.converged) {
+    std::ofstream csv(o.airloads);
+    if (!csv)
+      throw InputError(o.airloads, "(file)", "cannot write the sectional airloads");
+    aeroelastic::writeAirloadsCsv(csv, e);
   }
   if (o.json) {
     std::cout << out.dump(2) << '\n';
@@ -119,6 +127,9 @@ void addEvaluateCommand(CLI::App& app, CommandRunner& runner) {
                   "Threads for the free wake's Biot-Savart sums (default 1; same results)");
   cmd->add_option("--wake-geometry", options->wake_geometry,
                   "With the free wake: write the converged tip-vortex geometry as CSV");
+  cmd->add_option("--airloads", options->airloads,
+                  "Write the sectional airloads (psi_deg,r,alpha_deg,mach,cl,cd,cm,lambda) as CSV "
+                  "when the evaluation converges");
   cmd->add_flag("--json", options->json, "Print one JSON document on stdout");
   cmd->callback([options, &runner] { runner.set([options] { return runEvaluate(*options); }); });
 }

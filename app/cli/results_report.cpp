@@ -277,15 +277,14 @@ constexpr const char* kModellingDifferences = R"(## Modelling differences that e
   (section properties along the span, precone, twist, airfoil, fuselage drag). Ours are assumed
   values (resources/rotors/bo105-like.rotor.json, "assumed" block); the baseline's 4/rev loads
   and their sensitivities to the four design variables are therefore not the paper's.
-- **Free wake.** Ours (docs/free_wake.md) is a single tip vortex per blade with a lumped inboard
-  sheet, the blade's own near wake left to the blade-element model with Prandtl tip loss. It
-  converges robustly over the whole design space, but without the blade's own near trailed
-  vorticity its mean induced inflow (the fitted lambda_0) is 0.64 times Glauert's and the
-  induced power factor is far below physical values (0.34 at the baseline, engine 0.3.8); its
-  hover check (validation.md item 12) fails. Its 4/rev pitch and roll moments are 5-6 times
-  those with linear inflow. With its own 8 + 30 airload stations its 4/rev Fx, Fy, Mx, My are
-  converged to 1.5 % in the station layout, Fz and Mz only to about 8 % (two branches of nearby
-  wake states; docs/free_wake.md). Free-wake conclusions rest on this model.
+- **Free wake.** Ours (docs/free_wake.md): every blade's trailed near wake over its first
+  30 deg on its own lifting line, the blade's own included and solved implicitly with the blade
+  elements (no Prandtl factor), then a free tip vortex per blade and a prescribed, lumped inboard
+  sheet. At the baseline (mu = 0.3) its induced power factor is 1.48 and its time-mean inflow
+  between the blades 0.95 of Glauert's (engine 0.4.0; engine 0.3.9 left the blade's own near
+  wake out and gave 0.34). Its hover wake is too short and its sheet prescribed: kappa 0.89,
+  below momentum theory's (validation.md item 12). Free-wake conclusions rest on this model and
+  on the engine version the report names.
 - **Structure and aerodynamics.** Modal reduction (9 modes), finite elements in time, quasi-
   steady or Leishman-Beddoes aerodynamics as docs/evaluation.md describes; with linear inflow,
   doubling the time elements or the aerodynamic stations, or 12 modes instead of 9, changes no

@@ -6,6 +6,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "run_cli.hpp"
 
@@ -62,4 +67,43 @@ TEST(CliEvaluate, NonConvergenceExitsOneWithTheResidual) {
   EXPECT_EQ(r.out.find("NaN"), std::string::npos);
   EXPECT_EQ(r.out.find("null"), std::string::npos);  // nlohmann writes NaN as null
   EXPECT_EQ(runCli("evaluate --max-trim-iterations 0").exit_code, 2);
+}
+
+// --airloads FILE (for comparison with test data): a header row, then one row per output azimuth
+// and airload station, finite, with the inflow and the angle of attack of a lifting rotor.
+TEST(CliEvaluate, AirloadsCsvHasOneRowPerAzimuthAndStation) {
+  const std::string path = ::testing::TempDir() + "rotorstudio_airloads.csv";
+  std::remove(path.c_str());
+  const auto r = runCli("evaluate --json --airloads " + path);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(path);
+  ASSERT_TRUE(in) << path;
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "psi_deg,r,alpha_deg,mach,cl,cd,cm,lambda");
+  std::size_t rows = 0;
+  double mean_lambda = 0.0, mean_cl = 0.0;
+  while (std::getline(in, line)) {
+    std::vector<double> v;
+    std::stringstream cells(line);
+    for (std::string cell; std::getline(cells, cell, ',');)
+      v.push_back(std::stod(cell));
+    ASSERT_EQ(v.size(), 8u) << line;
+    for (const double value : v)
+      ASSERT_TRUE(std::isfinite(value)) << line;
+    EXPECT_GE(v[0], 0.0);
+    EXPECT_LT(v[0], 360.0);
+    EXPECT_GT(v[1], 0.0);
+    EXPECT_LE(v[1], 1.0);
+    mean_cl += v[4];
+    mean_lambda += v[7];
+    ++rows;
+  }
+  // 72 azimuths x (8 + 15) stations of the preset.
+  EXPECT_EQ(rows, 72u * 23u);
+  EXPECT_GT(mean_cl / static_cast<double>(rows), 0.1);
+  EXPECT_GT(mean_lambda / static_cast<double>(rows), 0.0);
+  std::remove(path.c_str());
+  const auto bad = runCli("evaluate --airloads /nonexistent-folder/airloads.csv");
+  EXPECT_EQ(bad.exit_code, 2) << bad.err;
 }

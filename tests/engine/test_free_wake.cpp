@@ -404,6 +404,43 @@ Eigen::Vector3d linearFit(const inflow::CirculationGrid& g, const Eigen::MatrixX
   return {c(0), c(1) / c(0), c(2) / c(0)};
 }
 
+// The near wake's own lifting line (nearWakeLattice): full-cosine nodes from the root cut-out to
+// the tip, collocation points at the panel middles (outside every own trailer's core), trailed
+// strengths that conserve vorticity for any circulation and leave only the root and tip trailers
+// for a uniform one, and an interpolation back to the stations that keeps a constant.
+TEST(FreeWake, NearWakeLatticeConservesTheTrailedVorticity) {
+  const std::vector<double> x = {0.21, 0.25, 0.33, 0.41, 0.402, 0.55, 0.7, 0.85, 0.95, 0.99, 0.998};
+  std::vector<double> stations = x;
+  std::sort(stations.begin(), stations.end());
+  const inflow::NearWakeLattice l = inflow::nearWakeLattice(stations, 0.2, 1.0, 20, 0.25);
+  ASSERT_EQ(l.node.size(), 21u);
+  ASSERT_EQ(l.point.size(), 20u);
+  EXPECT_DOUBLE_EQ(l.node.front(), 0.2);
+  EXPECT_DOUBLE_EQ(l.node.back(), 1.0);
+  for (std::size_t n = 0; n < l.point.size(); ++n) {
+    EXPECT_GT(l.node[n + 1], l.node[n]);
+    const double half = 0.5 * (l.node[n + 1] - l.node[n]);
+    EXPECT_NEAR(l.point[n] - l.node[n], half, 1e-15);
+    // The point lies at least two own-trailer cores from either neighbour.
+    EXPECT_GE(half, 2.0 * l.core[n] - 1e-15);
+    EXPECT_GE(half, 2.0 * l.core[n + 1] - 1e-15);
+  }
+  // Full cosine: the end panels are the narrowest.
+  EXPECT_LT(l.node[1] - l.node[0], l.node[11] - l.node[10]);
+  Eigen::VectorXd gamma(static_cast<Eigen::Index>(stations.size()));
+  for (Eigen::Index j = 0; j < gamma.size(); ++j)
+    gamma(j) = 0.01 * std::sin(3.0 * stations[static_cast<std::size_t>(j)]) + 0.002 * static_cast<double>(j);
+  EXPECT_NEAR((l.trailed * gamma).sum(), 0.0, 1e-15);
+  const Eigen::VectorXd uniform = Eigen::VectorXd::Constant(gamma.size(), 0.007);
+  const Eigen::VectorXd trailed = l.trailed * uniform;
+  EXPECT_NEAR(trailed(0), -0.007, 1e-15);
+  EXPECT_NEAR(trailed(20), 0.007, 1e-15);
+  EXPECT_NEAR(trailed.segment(1, 19).cwiseAbs().maxCoeff(), 0.0, 1e-15);
+  const Eigen::VectorXd back = l.to_stations * Eigen::VectorXd::Constant(20, 0.3);
+  EXPECT_NEAR((back.array() - 0.3).abs().maxCoeff(), 0.0, 1e-15);
+  EXPECT_THROW(inflow::nearWakeLattice(stations, 0.2, 1.0, 0, 0.25), std::logic_error);
+}
+
 // The inboard sheet is lumped into bands of equal width: a smooth circulation sampled on two
 // composite station layouts (the engine's root segment to 0.3, then the rest of the span) trails
 // the same vorticity into each band, up to the sampling. Grouped by boundary count instead, the

@@ -1,11 +1,13 @@
-// The free-wake baseline (issue 6, validation.md item 13 at the rotor level): the full evaluation
+// The free-wake baseline (docs/validation.md item 13 at the rotor level): the full evaluation
 // at mu = 0.3 trims with the wake coupled, the wake converges, its inflow has the sign of Drees's
 // longitudinal gradient, and its 4/rev hub loads differ from those with linear inflow (the
 // figures of both are printed for the record; docs/free_wake.md discusses them). Label `slow`.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 #include "rotorstudio/aeroelastic/rotor_evaluation.hpp"
 #include "rotorstudio/model/design_vector.hpp"
@@ -63,6 +65,71 @@ TEST(FreeWakeEvaluation, BaselineTrimsWithTheWakeCoupled) {
       "ky %.3f; %d couplings, %.0f ms\n",
       linear.inflow.lambda0, linear.inflow.kx, linear.inflow.ky, wake.inflow.lambda0,
       wake.inflow.kx, wake.inflow.ky, wake.wake.couplings, wake.wall_ms);
+}
+
+// docs/validation.md, "Free wake at the rotor": at the mu = 0.3 baseline the induced power is at
+// least Munk's/Glauert's minimum CT^2 / (2 sqrt(mu^2 + lambda^2)) for a lifting system of span 2R
+// (factor >= 1; 1.05-1.5 expected of a four-bladed rotor), and the time-mean induced inflow over
+// the disk between the blades, the wake's mass flux, is momentum theory's within 10 %. Engine
+// 0.3.9, which left each blade's own trailed near wake out of its own inflow, gave 0.34.
+TEST(FreeWakeEvaluation, InducedPowerMeetsTheMomentumMinimum) {
+  auto rotor = test::baselineRotor();
+  rotor.analysis.inflow = model::InflowKind::FreeWake;
+  const aeroelastic::Evaluation e = aeroelastic::evaluateRotor(rotor);
+  ASSERT_TRUE(e.converged) << e.failure;
+  std::printf("induced power factor %.4f, disk mean lambda_i %.5f, momentum %.5f (ratio %.3f)\n",
+              e.performance.induced_power_factor, e.wake.disk_mean_lambda_i,
+              e.wake.momentum_lambda_i, e.wake.disk_mean_lambda_i / e.wake.momentum_lambda_i);
+  EXPECT_GE(e.performance.induced_power_factor, 1.0);
+  EXPECT_LE(e.performance.induced_power_factor, 1.5);
+  ASSERT_GT(e.wake.momentum_lambda_i, 0.0);
+  EXPECT_NEAR(e.wake.disk_mean_lambda_i / e.wake.momentum_lambda_i, 1.0, 0.10);
+}
+
+// The near wake's own lifting line makes the result independent of the airload stations: 15 and
+// 36 outer stations give the induced power factor and the collective within 2 % (the issue's
+// lifting-line criterion; at engine 0.3.9 the Gauss stations' trailers, 0.002 R apart at the
+// ends of their segments, did not converge).
+TEST(FreeWakeEvaluation, TheStationCountChangesTheInducedPowerLittle) {
+  std::array<aeroelastic::Evaluation, 2> e;
+  const std::array<int, 2> counts = {15, 36};
+  for (std::size_t i = 0; i < 2; ++i) {
+    auto rotor = test::baselineRotor();
+    rotor.analysis.inflow = model::InflowKind::FreeWake;
+    rotor.analysis.free_wake.aero_stations = counts[i];
+    e[i] = aeroelastic::evaluateRotor(rotor);
+    ASSERT_TRUE(e[i].converged) << counts[i] << ": " << e[i].failure;
+    std::printf("%d outer stations: induced power factor %.4f, theta0 %.4f deg\n", counts[i],
+                e[i].performance.induced_power_factor, e[i].trim.controls.theta0 * 180.0 / std::numbers::pi);
+  }
+  EXPECT_NEAR(e[0].performance.induced_power_factor, e[1].performance.induced_power_factor,
+              0.02 * e[1].performance.induced_power_factor);
+  EXPECT_NEAR(e[0].trim.controls.theta0, e[1].trim.controls.theta0,
+              0.02 * e[1].trim.controls.theta0);
+}
+
+// Hover runs through the evaluation (the preset at mu = 0, wind-tunnel trim, no shaft tilt): the
+// coupled free wake converges, with every blade's near wake resolving the tip loss. Its induced
+// power factor and mean inflow are printed; docs/free_wake.md compares them with item 12's bands
+// (not yet met: a finding).
+TEST(FreeWakeEvaluation, HoverConvergesThroughTheEvaluation) {
+  auto rotor = test::baselineRotor();
+  rotor.analysis.inflow = model::InflowKind::FreeWake;
+  rotor.flight.advance_ratio = 0.0;
+  rotor.flight.trim = model::TrimKind::WindTunnel;
+  rotor.flight.shaft_tilt = 0.0;
+  const aeroelastic::Evaluation e = aeroelastic::evaluateRotor(rotor);
+  ASSERT_TRUE(e.converged) << e.failure;
+  EXPECT_LT(e.wake.inflow_change, 2e-3);
+  EXPECT_NEAR(e.trim.ct, e.performance.ct, 1e-12);
+  const double ideal = std::sqrt(e.performance.ct / 2.0);
+  std::printf("hover: CT %.6f, kappa %.4f, mean lambda_i / sqrt(CT/2) %.4f, disk mean %.4f, "
+              "theta0 %.3f deg, %d couplings\n",
+              e.performance.ct, e.performance.induced_power_factor, e.inflow.mean_lambda_i / ideal,
+              e.wake.disk_mean_lambda_i / ideal, e.trim.controls.theta0 * 180.0 / std::numbers::pi,
+              e.wake.couplings);
+  EXPECT_GT(e.performance.induced_power_factor, 0.5);
+  EXPECT_GT(e.inflow.mean_lambda_i, 0.0);
 }
 
 TEST(FreeWakeEvaluation, CaseTwoOptimumConvergesWithTheWake) {

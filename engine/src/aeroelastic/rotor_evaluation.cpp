@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "initial_trim.hpp"
+#include "rotorstudio/aero/compressibility.hpp"
 #include "rotorstudio/aeroelastic/blade_airloads.hpp"
 #include "rotorstudio/aeroelastic/blade_response_system.hpp"
 #include "rotorstudio/aeroelastic/modal_blade.hpp"
@@ -122,13 +123,15 @@ inflow::FreeWakeConfig wakeConfig(const model::RotorSpec& rotor) {
   c.settings = rotor.analysis.free_wake;
   c.chord = rotor.chord_over_radius;
   c.root_cutout = rotor.root_cutout;
-  // The blade's own tip vortex starts at the near-wake cut like its inboard sheet: the near wake
-  // is the blade-element model's (model.md section 6), which then applies the tip loss
-  // (FreeWakeInflow::resolvesTipVortex). Kept from age 0, a concentrated vortex a fraction of a
-  // chord from the outer stations overloaded the tip station and made the coupling oscillate
-  // (docs/free_wake.md). The near-wake trailers (NearWake::Trailers) are not used yet: in this
-  // coupling they do not converge at the baseline (docs/free_wake.md, "Near-wake trailers").
-  c.near_wake = inflow::NearWake::Cut;
+  // Every blade's trailed near wake, the reference blade's own included, on the near-wake
+  // lattice from the root cut-out to the tip (model.md section 6: the indicial aerodynamics
+  // carries the near shed wake only, so the trailed part must be the wake's), solved implicitly
+  // with the blade elements through the circulation's sensitivity (circulationOf). The tip loss
+  // is then the wake's: the airloads apply no Prandtl factor (FreeWakeInflow::resolvesTipVortex).
+  // Without the own near wake the baseline's induced power was 0.34 of the momentum minimum
+  // (docs/free_wake.md).
+  c.near_wake = inflow::NearWake::Trailers;
+  c.near_wake_min_speed = 0.0;
   c.viscosity =
       inflow::modelViscosity(inflow::kAirKinematicViscosity, rotor.omega_rad_s, rotor.radius_m);
   return c;
@@ -448,7 +451,11 @@ class Evaluator {
     grid.x = airloads_.stations();
     grid.gamma.resize(static_cast<Eigen::Index>(grid.x.size()), steps);
     grid.height.resizeLike(grid.gamma);
+    grid.induced.resizeLike(grid.gamma);
+    grid.sensitivity.resizeLike(grid.gamma);
     const double cb = std::cos(rotor_.precone), sb = std::sin(rotor_.precone);
+    const double mu = rotor_.flight.advance_ratio;
+    const double slope = 0.5 * rotor_.chord_over_radius * rotor_.airfoil.lift_slope;
     const auto points = solution.sample(steps);
     for (int k = 0; k < steps; ++k) {
       const auto& point = points[static_cast<std::size_t>(k)];
@@ -457,8 +464,18 @@ class Evaluator {
       const Eigen::VectorXd q = system.bladeState(point).q;
       for (std::size_t j = 0; j < sections.size(); ++j) {
         const auto row = static_cast<Eigen::Index>(j);
+        const double xj = grid.x[j];
         grid.gamma(row, k) = sections[j].circulation;
-        grid.height(row, k) = grid.x[j] * sb + blade_.displacementAt(q, grid.x[j]).w * cb;
+        grid.height(row, k) = xj * sb + blade_.displacementAt(q, xj).w * cb;
+        // What the section saw and d Gamma / d lambda_i of attached flow, (c a / 2) PG(M)
+        // d(U alpha)/d lambda = -(c a / 2) PG(M) u_t |u_t| / (u_t^2 + lambda^2) with the rigid
+        // blade's u_t (the sign turns in reverse flow, where Gamma = F / u_t grows with lambda).
+        // Only the speed of the near wake's implicit step depends on it (WakeInfluence).
+        const double lambda = inflow_->lambda(xj, point.psi);
+        const double ut = xj + mu * std::sin(point.psi);
+        grid.induced(row, k) = inflow_->inducedLambda(xj, point.psi);
+        grid.sensitivity(row, k) = -slope * aero::prandtlGlauertFactor(sections[j].mach) * ut *
+                                   std::abs(ut) / (ut * ut + lambda * lambda);
       }
     }
     return grid;
@@ -711,9 +728,16 @@ class Evaluator {
       out.trim.residual[static_cast<std::size_t>(i)] = s.residual(i);
     }
 
-    std::vector<double> flap;
     double induced_power = 0.0, lambda_i_sum = 0.0;
     std::size_t lambda_i_count = 0;
+    SectionalAirloads& airloads = out.airloads;
+    const auto stations = static_cast<Eigen::Index>(airloads_.stations().size());
+    if (options_.keep_airloads) {
+      airloads.r = airloads_.stations();
+      for (Eigen::MatrixXd* m : {&airloads.alpha, &airloads.mach, &airloads.cl, &airloads.cd,
+                                 &airloads.cm, &airloads.lambda})
+        m->resize(stations, n);
+    }
     for (const auto& point : solution.sample(n)) {
       const BladeState state = system.bladeState(point);
       const auto tip = blade_.displacementAt(state.q, 1.0);
@@ -722,12 +746,22 @@ class Evaluator {
       out.tip_lag.push_back(tip.v);
       out.tip_torsion.push_back(tip.phi);
       const auto sections = system.airloadsAt(point);
+      const auto k = static_cast<Eigen::Index>(out.psi.size() - 1);
       for (std::size_t j = 0; j < sections.size(); ++j) {
         const double xj = airloads_.stations()[j];
         const double li = inflow_->inducedLambda(xj, point.psi);
         induced_power += airloads_.weights()[j] * sections[j].out_of_plane * li;
         lambda_i_sum += li;
         ++lambda_i_count;
+        if (options_.keep_airloads) {
+          const auto row = static_cast<Eigen::Index>(j);
+          airloads.alpha(row, k) = sections[j].alpha;
+          airloads.mach(row, k) = sections[j].mach;
+          airloads.cl(row, k) = sections[j].coefficients.cl;
+          airloads.cd(row, k) = sections[j].coefficients.cd;
+          airloads.cm(row, k) = sections[j].coefficients.cm;
+          airloads.lambda(row, k) = inflow_->lambda(xj, point.psi);
+        }
       }
     }
     out.trim.beta0 = rotor_.precone + loads::mean(out.tip_flap);
@@ -741,6 +775,8 @@ class Evaluator {
       out.wake.iterations = wake_->wake().iterations;
       out.wake.rms_change = wake_->wake().rms_change;
       out.wake.geometry = wake_->wake().geometry;
+      if (circulation_)
+        out.wake.disk_mean_lambda_i = wake_->meanInflowBetweenBlades(inflowState(x, &*circulation_));
       fitLinearInflow(out.inflow);
     }
     if (const auto* drees = dynamic_cast<const inflow::DreesInflow*>(inflow_.get())) {
@@ -758,7 +794,10 @@ class Evaluator {
     p.cp = p.cq;  // power = torque x Omega, Omega = 1 in model units
     p.cp_induced = rotor_.blades * induced_power / static_cast<double>(n) / kappa;
     const double mu = rotor_.flight.advance_ratio;
-    const double lambda = inflow::solveMomentumInflow(p.ct, mu, op.shaft_tilt).lambda;
+    const inflow::MomentumSolution momentum = inflow::solveMomentumInflow(p.ct, mu, op.shaft_tilt);
+    const double lambda = momentum.lambda;
+    if (out.wake.used)
+      out.wake.momentum_lambda_i = momentum.induced_lambda;
     const double ideal = p.ct * p.ct / (2.0 * std::sqrt(mu * mu + lambda * lambda));
     p.induced_power_factor = ideal > 0.0 ? p.cp_induced / ideal : 0.0;
   }

@@ -23,6 +23,13 @@ namespace {
 using std::numbers::pi;
 constexpr double kTwoPi = 2.0 * pi;
 
+// Segments per wake step of the near-wake trailers as the tip-vortex markers see them (the
+// blades see near_wake_substeps): the markers lie on the tip trailer's path, a core or more from
+// the others. One per step (10 deg) left the hover evaluation's wake unconverged (RMS change
+// 6e-3 R after 100 iterations); two give the baseline's and hover's results of four within 0.1 %
+// in a quarter less time.
+constexpr int kMarkerNearWakeSubsteps = 2;
+
 std::size_t toSize(int n) {
   return static_cast<std::size_t>(n);
 }
@@ -94,7 +101,7 @@ struct Setup {
   int azimuths = 0, nodes = 0, free_nodes = 0, blades = 0, groups = 0;
   int stations = 0, grid_azimuths = 0, trailers = 0;
   int sheet_first = 0;  // first wake node of the sheet (near-wake cut)
-  int near_first = 0;   // first station boundary with a near-wake trailer
+  int near_first = 0;   // first node of the near-wake lattice with a trailer
   // NearWake::Trailers with a cut beyond age 0: the near-wake trailers stand for every blade's
   // tip vortex and sheet before the cut, at the blades and at the markers alike.
   bool near_trailers = false;
@@ -104,6 +111,7 @@ struct Setup {
   Eigen::Vector3d free_stream = Eigen::Vector3d::Zero();
   Eigen::Vector3d convection = Eigen::Vector3d::Zero();  // V_inf + (0, 0, -lambda_0)
   std::vector<double> boundary;        // station boundaries: root cut-out, midpoints, tip radius
+  NearWakeLattice lattice;             // the near-wake trailers' own lifting line
   std::vector<double> trailer_radius;  // lumped sheet trailers: the middles of their bands
   std::vector<int> sheet_group;        // the band of station boundary m < stations (sheetBands)
   std::vector<double> tables;
@@ -118,20 +126,24 @@ struct Setup {
   Eigen::MatrixXd gamma;            // its bound circulation
   Eigen::MatrixXd height;           // its blade heights (empty: the shaft plane)
 
-  // The trailed circulation Gamma_(m-1) - Gamma_m of station boundary m (the root -Gamma_0, the
-  // tip +Gamma_last), released at azimuth psi: linear between the grid's azimuths.
+  // The circulation trailed from node m of the near-wake lattice (NearWakeLattice::trailed),
+  // released at azimuth psi: linear between the grid's azimuths.
   double trailedCirculation(int m, double psi) const {
     const AzimuthWeights w = azimuthWeights(station_psi, psi);
-    const auto bound = [&](int j) {
-      const auto row = static_cast<Eigen::Index>(j);
-      return w.w0 * gamma(row, static_cast<Eigen::Index>(w.k0)) +
-             w.w1 * gamma(row, static_cast<Eigen::Index>(w.k1));
-    };
-    return (m > 0 ? bound(m - 1) : 0.0) - (m < stations ? bound(m) : 0.0);
+    const auto row = lattice.trailed.row(m);
+    return w.w0 * row.dot(gamma.col(static_cast<Eigen::Index>(w.k0))) +
+           w.w1 * row.dot(gamma.col(static_cast<Eigen::Index>(w.k1)));
   }
-  // The core of a near-wake trailer of that age: the tip vortex's, grown alike.
+  // The core of a near-wake trailer of that age as the tip-vortex markers and the other blades
+  // see it: the tip vortex's, grown alike.
   double nearTrailerCore(double age) const {
     return coreRadius(core0, config->settings.core_growth_delta, config->viscosity, age);
+  }
+  // The core of the reference blade's own trailer from lattice node m at that age, seen at its
+  // own lattice points: the lattice's initial core, grown alike.
+  double ownTrailerCore(int m, double age) const {
+    return coreRadius(lattice.core[toSize(m)], config->settings.core_growth_delta,
+                      config->viscosity, age);
   }
 
   std::size_t at(int i, int j) const { return toSize(i * nodes + j); }
@@ -199,8 +211,8 @@ struct Setup {
 
   // emit(start, end, boundary m, release azimuth, age at the segment's middle) for the near-wake
   // trailers (NearWake::Trailers) of the blade at azimuth phi whose tip-vortex markers are
-  // tip_markers: every station boundary m = 0 .. stations from age 0 to the cut (node
-  // sheet_first), near_wake_substeps segments per wake step. A trailer point keeps its release
+  // tip_markers: every node m of the near-wake lattice from near_first on, from age 0 to the cut
+  // (node sheet_first), `substeps` segments per wake step. A trailer point keeps its release
   // radius: in the plane it moves only along the circle the blade came on, by the free stream's
   // tangential component, so that it lags the blade by U_T times its age (U_T = rho + mu sin psi;
   // ahead of the blade in reverse flow); the free stream's radial component is left out, since
@@ -208,13 +220,13 @@ struct Setup {
   // points. In height it follows the rigid wake plus the tip vortex's vertical distortion scaled
   // by its radius, like the sheet.
   template <class Emit>
-  void emitNearTrailers(double phi, const std::vector<Eigen::Vector3d>& tip_markers,
+  void emitNearTrailers(double phi, const std::vector<Eigen::Vector3d>& tip_markers, int substeps,
                         Emit&& emit) const {
     const double r_tip = config->tip_radius;
-    const int substeps = config->near_wake_substeps, steps = sheet_first * substeps;
+    const int steps = sheet_first * substeps;
     const double h = dpsi / substeps;
-    for (int m = near_first; m <= stations; ++m) {
-      const double rho = boundary[toSize(m)], scale = rho / r_tip;
+    for (int m = near_first; m < toInt(lattice.node.size()); ++m) {
+      const double rho = lattice.node[toSize(m)], scale = rho / r_tip;
       const auto point = [&](int step) {
         const int j = std::min(step / substeps, nodes - 2);
         const double f = static_cast<double>(step - j * substeps) / substeps, age = step * h;
@@ -277,10 +289,12 @@ Setup makeSetup(const FreeWakeConfig& config, numerics::ThreadPool* pool, int az
   s.free_stream = {state.mu, 0.0, -state.mu * std::tan(state.shaft_tilt)};
   s.convection = s.free_stream - Eigen::Vector3d(0.0, 0.0, lambda0);
   s.boundary = stationBoundaries(grid.x, config.root_cutout, config.tip_radius);
+  s.lattice = nearWakeLattice(grid.x, config.root_cutout, config.tip_radius,
+                              config.near_wake_panels, config.near_wake_core_spacing);
   // Near-wake trailers where the slowest tangential speed, rho - mu, reaches near_wake_min_speed.
   s.near_first = 0;
-  while (s.near_first <= s.stations &&
-         s.boundary[toSize(s.near_first)] - state.mu < config.near_wake_min_speed)
+  while (s.near_first < toInt(s.lattice.node.size()) &&
+         s.lattice.node[toSize(s.near_first)] - state.mu < config.near_wake_min_speed)
     ++s.near_first;
   const SheetBands bands = sheetBands(grid.x, config.root_cutout, config.tip_radius, s.trailers);
   s.trailer_radius = bands.radius;
@@ -323,6 +337,36 @@ Setup makeSetup(const FreeWakeConfig& config, numerics::ThreadPool* pool, int az
   return s;
 }
 
+// Appends to `segments` the elements of the blade at grid azimuth i of geometry r as the
+// tip-vortex markers see them: its tip vortex (from the cut with near-wake trailers), its
+// near-wake trailers (with the tip vortex's core, in kMarkerNearWakeSubsteps segments per wake
+// step) and its sheet up to node sheet_last in segments of sheet_stride steps. The bound vortices
+// are s.fixed's.
+void addWakeOfBlade(const Setup& s, const std::vector<Eigen::Vector3d>& r, int i, int sheet_last,
+                    int sheet_stride, std::vector<Eigen::Vector3d>& tip, SegmentBuffer& segments) {
+  for (int j = s.near_trailers ? s.sheet_first : 0; j + 1 < s.nodes; ++j) {
+    segments.add(r[s.at(i, j)], r[s.at(i, j + 1)], s.tip_gamma[toSize(i * (s.nodes - 1) + j)],
+                 s.segment_core[toSize(j)]);
+  }
+  tip.assign(r.begin() + static_cast<std::ptrdiff_t>(s.at(i, 0)),
+             r.begin() + static_cast<std::ptrdiff_t>(s.at(i, 0) + toSize(s.nodes)));
+  if (s.near_trailers) {
+    s.emitNearTrailers(i * s.dpsi, tip, kMarkerNearWakeSubsteps,
+                       [&](const Eigen::Vector3d& a, const Eigen::Vector3d& e, int m,
+                           double psi_release, double age) {
+                         segments.add(a, e, s.trailedCirculation(m, psi_release),
+                                      s.nearTrailerCore(age));
+                       });
+  }
+  s.emitSheet(i * s.dpsi, tip, s.sheet_first, sheet_last, sheet_stride,
+              [&](const Eigen::Vector3d& a, const Eigen::Vector3d& e,
+                  const WakeInfluence::StrengthRef& ref, double core) {
+                const double gamma = evaluate(ref, s.tables);
+                if (gamma != 0.0)
+                  segments.add(a, e, gamma, core);
+              });
+}
+
 // v_induced at the free markers of geometry r: out[i * free_nodes + j].
 void markerVelocities(const Setup& s, const std::vector<Eigen::Vector3d>& r,
                       std::vector<Eigen::Vector3d>& out) {
@@ -336,27 +380,7 @@ void markerVelocities(const Setup& s, const std::vector<Eigen::Vector3d>& r,
     points.clear();
     for (int b = 0; b < s.blades; ++b) {
       const int i = g + b * s.groups;
-      for (int j = s.near_trailers ? s.sheet_first : 0; j + 1 < s.nodes; ++j) {
-        segments.add(r[s.at(i, j)], r[s.at(i, j + 1)], s.tip_gamma[toSize(i * (s.nodes - 1) + j)],
-                     s.segment_core[toSize(j)]);
-      }
-      tip.assign(r.begin() + static_cast<std::ptrdiff_t>(s.at(i, 0)),
-                 r.begin() + static_cast<std::ptrdiff_t>(s.at(i, 0) + toSize(s.nodes)));
-      if (s.near_trailers) {
-        s.emitNearTrailers(i * s.dpsi, tip,
-                           [&](const Eigen::Vector3d& a, const Eigen::Vector3d& e, int m,
-                               double psi_release, double age) {
-                             segments.add(a, e, s.trailedCirculation(m, psi_release),
-                                          s.nearTrailerCore(age));
-                           });
-      }
-      s.emitSheet(i * s.dpsi, tip, s.sheet_first, s.sheet_last_free, s.sheet_stride,
-                  [&](const Eigen::Vector3d& a, const Eigen::Vector3d& e,
-                      const WakeInfluence::StrengthRef& ref, double core) {
-                    const double gamma = evaluate(ref, s.tables);
-                    if (gamma != 0.0)
-                      segments.add(a, e, gamma, core);
-                  });
+      addWakeOfBlade(s, r, i, s.sheet_last_free, s.sheet_stride, tip, segments);
       for (int j = 0; j < s.free_nodes; ++j)
         points.add(r[s.at(i, j)]);
     }
@@ -460,42 +484,57 @@ void markersAt(const Setup& s, const TipVortexGeometry& geometry, double phi,
   out[0] = s.tip(phi);
 }
 
-// The rows of WakeInfluence::near for the blade points at grid azimuth k (see emitNearTrailers):
-// lambda_i(x_j, psi_k) = -sum over segments of w_z(j, segment) * strength, a segment's strength
-// the boundary's Gamma_(m-1) - Gamma_m interpolated at its release azimuth. The reference
-// blade's own trailers keep the tip vortex's core (grown with age); others' see the blade core.
+// The rows of WakeInfluence::near for the blade at grid azimuth k (see emitNearTrailers): the
+// near wake's lambda_i at the lattice points of the reference blade, -sum over segments of w_z *
+// strength, interpolated to the stations (NearWakeLattice::to_stations); a segment's strength is
+// its node's trailed circulation (NearWakeLattice::trailed, linear in the stations' Gamma)
+// interpolated at its release azimuth. The reference blade's own trailers have the lattice's
+// cores, the other blades' the blade core.
 void addNearWakeRows(const Setup& s, const TipVortexGeometry& geometry, const CirculationGrid& grid,
-                     std::size_t k, const PointBuffer& points, Eigen::MatrixXd& near) {
+                     std::size_t k, Eigen::MatrixXd& near) {
   SegmentBuffer segments;
-  std::vector<std::pair<int, AzimuthWeights>> sources;  // boundary m, release azimuth weights
+  std::vector<std::pair<int, AzimuthWeights>> sources;  // lattice node m, release azimuth weights
   std::vector<Eigen::Vector3d> tip;
   for (int b = 0; b < s.blades; ++b) {
     const double phi = grid.psi[k] + kTwoPi * b / s.blades;
     markersAt(s, geometry, phi, tip);
-    s.emitNearTrailers(phi, tip,
+    s.emitNearTrailers(phi, tip, s.config->near_wake_substeps,
                        [&](const Eigen::Vector3d& a, const Eigen::Vector3d& e, int m,
                            double psi_release, double age) {
-                         const double core = s.nearTrailerCore(age);
-                         segments.add(a, e, 1.0, b == 0 ? core : std::max(core, s.blade_core));
+                         const double core =
+                             b == 0 ? s.ownTrailerCore(m, age)
+                                    : std::max(s.nearTrailerCore(age), s.blade_core);
+                         segments.add(a, e, 1.0, core);
                          sources.emplace_back(m, azimuthWeights(grid.psi, psi_release));
                        });
   }
+  PointBuffer points;
+  for (const double x : s.lattice.point)
+    points.add(s.bladePoint(x, grid.psi[k]));
   Eigen::MatrixXd w;
   axialInfluence(segments, points, w);
+  // At the stations, per unit strength of each segment: lambda_i = -to_stations w; gathered per
+  // release azimuth kk and lattice node (by_node[kk]), then mapped to the stations' circulation.
+  const Eigen::MatrixXd at_stations = -(s.lattice.to_stations * w);
   const auto nx = static_cast<Eigen::Index>(grid.x.size());
-  const auto row0 = static_cast<Eigen::Index>(k) * nx;
+  const auto nodes = static_cast<Eigen::Index>(s.lattice.node.size());
+  std::vector<Eigen::MatrixXd> by_node(grid.psi.size());
   for (std::size_t q = 0; q < sources.size(); ++q) {
     const auto [m, weights] = sources[q];
-    const auto column = static_cast<Eigen::Index>(q);
     for (const auto& [kk, weight] : {std::pair{weights.k0, weights.w0}, {weights.k1, weights.w1}}) {
-      const auto col0 = static_cast<Eigen::Index>(kk) * nx;
-      for (Eigen::Index j = 0; j < nx; ++j) {
-        const double value = -w(j, column) * weight;
-        if (m > 0)
-          near(row0 + j, col0 + m - 1) += value;  // + Gamma_(m-1)
-        if (m < nx)
-          near(row0 + j, col0 + m) -= value;  // - Gamma_m
-      }
+      if (weight == 0.0)
+        continue;
+      Eigen::MatrixXd& block = by_node[kk];
+      if (block.size() == 0)
+        block = Eigen::MatrixXd::Zero(nx, nodes);
+      block.col(m) += weight * at_stations.col(static_cast<Eigen::Index>(q));
+    }
+  }
+  const auto row0 = static_cast<Eigen::Index>(k) * nx;
+  for (std::size_t kk = 0; kk < by_node.size(); ++kk) {
+    if (by_node[kk].size() != 0) {
+      near.block(row0, static_cast<Eigen::Index>(kk) * nx, nx, nx).noalias() +=
+          by_node[kk] * s.lattice.trailed;
     }
   }
 }
@@ -548,7 +587,7 @@ WakeInfluence buildInfluence(const Setup& s, const TipVortexGeometry& geometry,
         points.add(s.bladePoint(x, psi));
       axialInfluence(segments, points, influence.axial[k]);
       if (trailers)
-        addNearWakeRows(s, geometry, grid, k, points, influence.near);
+        addNearWakeRows(s, geometry, grid, k, influence.near);
     }
   };
   if (s.pool != nullptr)
@@ -606,6 +645,13 @@ void FreeWakeConfig::validate(const std::string& source) const {
     throw InputError(source, "near_wake_substeps",
                      "must be at least 1 (got " + std::to_string(near_wake_substeps) + ")");
   }
+  if (near_wake_panels < 1) {
+    throw InputError(source, "near_wake_panels",
+                     "must be at least 1 (got " + std::to_string(near_wake_panels) + ")");
+  }
+  if (!(near_wake_core_spacing > 0.0 && near_wake_core_spacing <= 1.0)) {
+    throw InputError(source, "near_wake_core_spacing", "must be in (0, 1]");
+  }
   requireNonnegative(source, "bound_core_chords", bound_core_chords);
   requireNonnegative(source, "blade_core_chords", blade_core_chords);
   requireNonnegative(source, "far_wake_turns", far_wake_turns);
@@ -657,6 +703,61 @@ std::vector<double> stationBoundaries(const std::vector<double>& x, double root_
     boundary.push_back(0.5 * (x[j] + x[j + 1]));
   boundary.push_back(tip_radius);
   return boundary;
+}
+
+namespace {
+
+// The matrix (to.size() x from.size()) that interpolates values at the increasing radii `from`
+// linearly to the radii `to`, holding the end values beyond them.
+Eigen::MatrixXd linearInterpolation(const std::vector<double>& from, const std::vector<double>& to) {
+  Eigen::MatrixXd p = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(to.size()),
+                                            static_cast<Eigen::Index>(from.size()));
+  for (std::size_t i = 0; i < to.size(); ++i) {
+    const auto row = static_cast<Eigen::Index>(i);
+    if (from.size() == 1 || to[i] <= from.front()) {
+      p(row, 0) = 1.0;
+      continue;
+    }
+    if (to[i] >= from.back()) {
+      p(row, static_cast<Eigen::Index>(from.size() - 1)) = 1.0;
+      continue;
+    }
+    const auto upper = static_cast<std::size_t>(
+        std::upper_bound(from.begin(), from.end(), to[i]) - from.begin());
+    const double t = (to[i] - from[upper - 1]) / (from[upper] - from[upper - 1]);
+    p(row, static_cast<Eigen::Index>(upper - 1)) = 1.0 - t;
+    p(row, static_cast<Eigen::Index>(upper)) = t;
+  }
+  return p;
+}
+
+}  // namespace
+
+NearWakeLattice nearWakeLattice(const std::vector<double>& x, double root_cutout,
+                                double tip_radius, int panels, double core_spacing) {
+  if (x.empty() || panels < 1 || !(root_cutout < tip_radius) || !(core_spacing > 0.0))
+    throw std::logic_error("nearWakeLattice: needs stations, panels >= 1, a span and a core");
+  NearWakeLattice lattice;
+  const double middle = 0.5 * (root_cutout + tip_radius), half = 0.5 * (tip_radius - root_cutout);
+  for (int n = 0; n <= panels; ++n)
+    lattice.node.push_back(middle - half * std::cos(pi * n / panels));
+  lattice.node.front() = root_cutout;
+  lattice.node.back() = tip_radius;
+  for (int n = 0; n < panels; ++n) {
+    lattice.point.push_back(0.5 * (lattice.node[toSize(n)] + lattice.node[toSize(n + 1)]));
+  }
+  for (int n = 0; n <= panels; ++n) {
+    const double left = n > 0 ? lattice.node[toSize(n)] - lattice.node[toSize(n - 1)] : 1e300;
+    const double right = n < panels ? lattice.node[toSize(n + 1)] - lattice.node[toSize(n)] : 1e300;
+    lattice.core.push_back(core_spacing * std::min(left, right));
+  }
+  const Eigen::MatrixXd at_points = linearInterpolation(x, lattice.point);
+  const auto p = static_cast<Eigen::Index>(panels);
+  lattice.trailed = Eigen::MatrixXd::Zero(p + 1, static_cast<Eigen::Index>(x.size()));
+  lattice.trailed.topRows(p) -= at_points;
+  lattice.trailed.bottomRows(p) += at_points;
+  lattice.to_stations = linearInterpolation(lattice.point, x);
+  return lattice;
 }
 
 SheetBands sheetBands(const std::vector<double>& x, double root_cutout, double tip_radius,
@@ -850,6 +951,47 @@ FreeWakeSolution FreeWake::solve(const InflowState& state, const TipVortexGeomet
   if (!solution.induced_lambda.allFinite())
     throwDiverged(state, solution.iterations, "non-finite inflow at the blade");
   return solution;
+}
+
+double FreeWake::meanInflowBetweenBlades(const InflowState& state,
+                                         const TipVortexGeometry& geometry, int radii) const {
+  const std::string source = "free wake";
+  state.validate(source);
+  if (!state.circulation)
+    throw InputError(source, "circulation", "the mean inflow needs the bound circulation");
+  checkGrid(*state.circulation, config_, source);
+  if (!fitsGrid(geometry) || azimuths_ % state.blades != 0 || radii < 1)
+    throw InputError(source, "geometry", "not a geometry of this wake's grid, or no radii");
+  const MomentumSolution momentum = solveMomentumInflowOrThrow(state, MomentumOptions{});
+  const Setup s = makeSetup(config_, pool_, azimuths_, free_nodes_, nodes_, state,
+                            momentum.induced_lambda, config_.sheet_trailers);
+  SegmentBuffer segments;
+  PointBuffer points;
+  VelocityBuffer velocity;
+  std::vector<Eigen::Vector3d> tip;
+  double sum = 0.0, area = 0.0;
+  const double dr = config_.tip_radius / radii;
+  for (int g = 0; g < s.groups; ++g) {
+    segments = s.fixed[toSize(g)];
+    points.clear();
+    for (int b = 0; b < s.blades; ++b) {
+      const int i = g + b * s.groups;
+      addWakeOfBlade(s, geometry.markers, i, s.nodes - 1, 1, tip, segments);
+      const double between = (i + 0.5 * s.groups) * s.dpsi;
+      for (int n = 0; n < radii; ++n)
+        points.add(s.bladePoint((n + 0.5) * dr, between));
+    }
+    inducedVelocity(segments, points, velocity, s.pool);
+    std::size_t p = 0;
+    for (int b = 0; b < s.blades; ++b) {
+      for (int n = 0; n < radii; ++n) {
+        const double weight = (n + 0.5) * dr;
+        sum -= weight * velocity.at(p++).z();
+        area += weight;
+      }
+    }
+  }
+  return sum / area;
 }
 
 void writeTipVortexCsv(std::ostream& out, const TipVortexGeometry& geometry) {

@@ -45,6 +45,7 @@ void FreeWakeInflow::update(const InflowState& state, double tolerance) {
   x_ = state.circulation->x;
   psi_ = state.circulation->psi;
   induced_ = solution_->induced_lambda;
+  induced_for_ = *state.circulation;
 }
 
 void FreeWakeInflow::updateFrozenGeometry(const InflowState& state) {
@@ -53,9 +54,19 @@ void FreeWakeInflow::updateFrozenGeometry(const InflowState& state) {
     throw InputError("free wake", "circulation", "a frozen-geometry update needs the circulation");
   if (solution_->geometry.empty())
     throw InputError("free wake", "circulation", "no wake geometry to freeze yet");
-  Eigen::MatrixXd induced = solution_->inducedInflow(*state.circulation);
+  const CirculationGrid& circulation = *state.circulation;
+  const auto same = [](const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+    return a.rows() == b.rows() && a.cols() == b.cols() && a == b;
+  };
+  const bool unchanged = induced_for_ &&
+                         induced_for_->x == circulation.x && induced_for_->psi == circulation.psi &&
+                         same(induced_for_->gamma, circulation.gamma) &&
+                         same(induced_for_->induced, circulation.induced) &&
+                         same(induced_for_->sensitivity, circulation.sensitivity);
+  Eigen::MatrixXd induced = unchanged ? induced_ : solution_->inducedInflow(circulation);
   momentum_ = solveMomentumInflowOrThrow(state, momentum_options_);
   induced_ = std::move(induced);
+  induced_for_ = circulation;
   uses_wake_ = true;
   through_flow_ = state.mu * std::tan(state.shaft_tilt);
   x_ = state.circulation->x;
@@ -73,6 +84,7 @@ void FreeWakeInflow::resume(std::shared_ptr<const FreeWakeSolution> solution,
   }
   const std::shared_ptr<const FreeWakeSolution> kept = std::move(solution_);
   solution_ = std::move(solution);
+  induced_for_.reset();
   try {
     updateFrozenGeometry(state);
   } catch (...) {

@@ -62,6 +62,20 @@ struct EvaluationOptions {
   // circulation under-relaxed (rotor_evaluation.cpp, coupleWake). The first plain coupling cannot
   // converge (the change is measured from the second), so below 2 the second attempt always runs.
   int plain_wake_couplings = 10;
+  // Keep the sectional airloads of the converged solution (Evaluation::airloads); off by default,
+  // since an optimizer's cache holds thousands of evaluations.
+  bool keep_airloads = false;
+};
+
+// Sectional airloads of the reference blade at the evaluation's output azimuths (Evaluation::psi)
+// and its airload stations, for comparison with test data: value(j, k) at r[j], psi[k].
+struct SectionalAirloads {
+  std::vector<double> r;                 // r/R of the airload stations
+  Eigen::MatrixXd alpha;                 // airfoil angle of attack, rad
+  Eigen::MatrixXd mach;                  // local Mach number
+  Eigen::MatrixXd cl, cd, cm;            // section coefficients (cm about the quarter chord)
+  Eigen::MatrixXd lambda;                // total inflow ratio, positive down (shaft axes)
+  bool empty() const { return r.empty(); }
 };
 
 struct TrimSummary {
@@ -91,6 +105,11 @@ struct WakeSummary {
   int iterations = 0;          // relaxation iterations of the last wake solve
   double rms_change = 0.0;     // RMS marker change of the last relaxation iteration, R
   double inflow_change = 0.0;  // max |d lambda_i| / max |lambda_i| between the last couplings
+  // The time-mean induced inflow over the disk midway between the blades
+  // (FreeWake::meanInflowBetweenBlades), and momentum theory's (Glauert's) lambda_i at the
+  // trimmed thrust and shaft tilt: the wake's mass flux against the momentum estimate.
+  double disk_mean_lambda_i = 0.0;
+  double momentum_lambda_i = 0.0;
   inflow::TipVortexGeometry geometry;  // the converged tip vortex of the reference blade
 };
 
@@ -108,6 +127,7 @@ struct Evaluation {
   std::vector<double> psi;                                // rad, azimuth_steps equally spaced
   std::vector<loads::LoadVector> hub_loads;               // fixed frame, model units
   std::vector<double> tip_flap, tip_lag, tip_torsion;     // w/R, v/R, phi (rad) at the tip
+  SectionalAirloads airloads;  // with EvaluationOptions::keep_airloads, else empty
   response::SolverReport response;                        // the last periodic solve
   std::shared_ptr<const EvaluationWarmStart> warm_start;  // set when converged
 };

@@ -121,6 +121,11 @@ struct FreeWakeConfig {
   double near_wake_cut = std::numbers::pi / 6.0;
   NearWake near_wake = NearWake::TipVortex;
   int near_wake_substeps = 4;  // segments per wake step of the near-wake trailers
+  // The near-wake trailers' own lifting line (nearWakeLattice): panels between the root cut-out
+  // and the tip, and the initial core of the reference blade's own trailers as a fraction of the
+  // narrower panel beside each trailer.
+  int near_wake_panels = 20;
+  double near_wake_core_spacing = 0.25;
   // Near-wake trailers only at the station boundaries rho whose slowest tangential speed over the
   // revolution, rho - mu (Omega R), is at least this; inboard of them the near wake is cut. A
   // lifting line's trailers are not a model of the slow root sections (U_T near 0, reverse flow,
@@ -224,6 +229,15 @@ class FreeWake {
   FreeWakeSolution solve(const InflowState& state, const TipVortexGeometry* warm_start = nullptr,
                          std::optional<double> tolerance = std::nullopt) const;
 
+  // The time-mean induced inflow lambda_i = -w, area-weighted over the disk, at points midway
+  // between neighbouring blades: at every wake azimuth step, `radii` equal rings from the axis
+  // to the tip at the azimuth halfway to the next blade, on the surface the blades sweep
+  // (CirculationGrid::height). Every element of every blade acts there, the near wakes through
+  // the tip vortex's core, the bound vortices through theirs. Momentum theory's mean inflow
+  // (Glauert's CT / (2 sqrt(mu^2 + lambda^2))) is its estimate: the blades' own sampled mean
+  // lies above it. state and geometry as for solve()'s result (InputError otherwise).
+  double meanInflowBetweenBlades(const InflowState& state, const TipVortexGeometry& geometry,
+                                 int radii = 40) const;
   // Whether `geometry` is a finite geometry on this wake's grid (what solve() can start from).
   bool fitsGrid(const TipVortexGeometry& geometry) const;
   const FreeWakeConfig& config() const { return config_; }
@@ -241,6 +255,26 @@ class FreeWake {
 // cut-out, the midpoints between neighbouring stations, the tip radius (x.size() + 1 values).
 std::vector<double> stationBoundaries(const std::vector<double>& x, double root_cutout,
                                       double tip_radius);
+
+// The lifting line of the near-wake trailers (NearWake::Trailers), its own rather than the
+// airload stations', so that it converges as a discrete lifting line whatever the stations
+// (Gauss points cluster at the ends of their segments, 0.002 R apart there): trailers at the
+// `panels` + 1 nodes of a full-cosine spacing between the root cut-out and the tip, collocation
+// points at the panel middles (half a panel from the nearest trailer, so outside its core), the
+// reference blade's own trailer cores `core_spacing` times the narrower adjacent panel. The
+// circulation at the points is interpolated linearly from the stations' (held beyond the end
+// stations); node m trails Gamma(point m - 1) - Gamma(point m) (the root -Gamma(point 0), the tip
+// +Gamma(last point)); the inflow at the points is interpolated back to the stations.
+struct NearWakeLattice {
+  std::vector<double> node;     // trailer radii, root cut-out to tip (panels + 1)
+  std::vector<double> point;    // collocation radii, the panel middles (panels)
+  std::vector<double> core;     // initial core of the own trailer at each node
+  Eigen::MatrixXd trailed;      // (panels + 1) x stations: trailed circulation per station Gamma
+  Eigen::MatrixXd to_stations;  // stations x panels: point values interpolated to the stations
+};
+// logic_error without stations, panels < 1, an empty span or core_spacing <= 0.
+NearWakeLattice nearWakeLattice(const std::vector<double>& x, double root_cutout,
+                                double tip_radius, int panels, double core_spacing);
 
 // The inboard sheet lumped into `trailers` bands of equal width between root_cutout and
 // tip_radius: band q's trailer at its middle (radius[q]), and the band each station boundary

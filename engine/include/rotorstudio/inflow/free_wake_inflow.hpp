@@ -44,7 +44,10 @@ class FreeWakeInflow : public InflowModel {
   // configuration's: a looser one for a circulation that is itself a first guess.
   void update(const InflowState& state, double tolerance);
   // As update() with the geometry frozen: needs state.circulation on the grid of the last wake
-  // solve (InputError otherwise, or if there is no wake solution yet).
+  // solve (InputError otherwise, or if there is no wake solution yet). The induced inflow is
+  // re-evaluated only for a circulation other than the one it was last evaluated for (a trim at
+  // a frozen wake changes only the through-flow: with the near wake's implicit step each
+  // re-evaluation is a dense LU of the grid's size).
   void updateFrozenGeometry(const InflowState& state);
   // Adopts `solution` (a converged solve of a wake with this grid: InputError if its geometry's
   // grid differs or it has no influence coefficients), then updateFrozenGeometry(state).
@@ -53,7 +56,8 @@ class FreeWakeInflow : public InflowModel {
   double inducedLambda(double x, double psi) const override;
   void lambdas(double psi, const std::vector<double>& x, std::vector<double>& out) const override;
   // Whether the wake resolves the blade's own tip vortex next to the blade (it does not when
-  // NearWake::Cut leaves the near wake to the blade-element model).
+  // NearWake::Cut leaves the near wake to the blade-element model): then the airloads apply no
+  // tip-loss factor.
   bool resolvesTipVortex() const override { return wake_.config().near_wake != NearWake::Cut; }
 
   // Whether the values come from the wake (false: uniform momentum or not updated yet).
@@ -63,8 +67,16 @@ class FreeWakeInflow : public InflowModel {
   // The same, shared (never null): what resume() takes.
   std::shared_ptr<const FreeWakeSolution> sharedWake() const { return solution_; }
   const MomentumSolution& momentum() const { return momentum_; }
+  // FreeWake::meanInflowBetweenBlades on the last wake's geometry for `state` (its circulation);
+  // InputError before the first wake solve.
+  double meanInflowBetweenBlades(const InflowState& state) const {
+    return wake_.meanInflowBetweenBlades(state, solution_->geometry);
+  }
   // The next wake solve starts from the prescribed wake instead of the last geometry.
-  void resetWake() { solution_ = std::make_shared<const FreeWakeSolution>(); }
+  void resetWake() {
+    solution_ = std::make_shared<const FreeWakeSolution>();
+    induced_for_.reset();
+  }
 
  private:
   // The induced inflow at x on the grid azimuth interpolation w (linear in x, clamped at the end
@@ -75,6 +87,8 @@ class FreeWakeInflow : public InflowModel {
   MomentumOptions momentum_options_;
   MomentumSolution momentum_;
   std::shared_ptr<const FreeWakeSolution> solution_ = std::make_shared<const FreeWakeSolution>();
+  // The circulation induced_ was evaluated for on solution_ (none: evaluate again).
+  std::optional<CirculationGrid> induced_for_;
   bool uses_wake_ = false;
   double through_flow_ = 0.0;
   std::vector<double> x_, psi_;
