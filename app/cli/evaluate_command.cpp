@@ -16,6 +16,7 @@
 #include "rotorstudio/input_error.hpp"
 #include "rotorstudio/loads/load_vector.hpp"
 #include "rotorstudio/model/design_vector.hpp"
+#include "rotorstudio/model/number_list.hpp"
 #include "rotorstudio/numerics/thread_pool.hpp"
 #include "rotorstudio/optim/objectives.hpp"
 
@@ -27,7 +28,7 @@ constexpr double kDeg = 180.0 / std::numbers::pi;
 
 struct EvaluateOptions {
   RotorOptions rotor;
-  std::string inflow, aerodynamics, trim, wake_geometry, airloads;
+  std::string inflow, aerodynamics, trim, wake_geometry, airloads, controls;
   int max_trim_iterations = aeroelastic::EvaluationOptions{}.max_trim_iterations;
   int threads = 1;
   bool json = false;
@@ -54,7 +55,17 @@ int runEvaluate(const EvaluateOptions& o) {
   model::RotorSpec rotor = o.rotor.load();
   choose("--inflow", o.inflow, model::kInflowNames, rotor.analysis.inflow);
   choose("--aerodynamics", o.aerodynamics, model::kAerodynamicsNames, rotor.analysis.aerodynamics);
-  choose("--trim", o.trim, {"propulsive", "wind_tunnel"}, rotor.flight.trim);
+  const bool file_flies_controls = rotor.flight.trim == model::TrimKind::None;
+  choose("--trim", o.trim, {"propulsive", "wind_tunnel", "none"}, rotor.flight.trim);
+  if (!o.controls.empty()) {
+    if (rotor.flight.trim != model::TrimKind::None)
+      throw InputError("--controls", "", "needs --trim none (or a rotor file with trim \"none\")");
+    const std::vector<double> deg = model::parseNumberList(
+        o.controls, "--controls", {"theta0_deg", "theta1c_deg", "theta1s_deg"});
+    rotor.flight.controls = {deg[0] / kDeg, deg[1] / kDeg, deg[2] / kDeg};
+  } else if (rotor.flight.trim == model::TrimKind::None && !file_flies_controls) {
+    throw InputError("--trim", "", "none needs --controls theta0,theta1c,theta1s (deg)");
+  }
   if (o.max_trim_iterations < 1)
     throw InputError("--max-trim-iterations", "", "must be at least 1");
   if (o.threads < 1 || o.threads > 256)
@@ -94,8 +105,10 @@ int runEvaluate(const EvaluateOptions& o) {
   if (o.json) {
     std::cout << out.dump(2) << '\n';
   } else {
-    std::printf("%s: %s in %d trim iterations, %.0f ms\n", rotor.name.c_str(),
-                e.converged ? "trimmed" : ("NOT trimmed (" + e.failure + ")").c_str(),
+    const bool fixed = rotor.flight.trim == model::TrimKind::None;
+    const std::string state = e.converged ? (fixed ? "converged at the fixed controls" : "trimmed")
+                                          : "NOT converged (" + e.failure + ")";
+    std::printf("%s: %s in %d trim iterations, %.0f ms\n", rotor.name.c_str(), state.c_str(),
                 e.trim_iterations, e.wall_ms);
     std::printf("trim: theta0 %.3f, theta1c %.3f, theta1s %.3f, shaft tilt %.3f, roll %.3f deg\n",
                 e.trim.controls.theta0 * kDeg, e.trim.controls.theta1c * kDeg,
@@ -120,7 +133,10 @@ void addEvaluateCommand(CLI::App& app, CommandRunner& runner) {
   options->rotor.addTo(*cmd);
   cmd->add_option("--inflow", options->inflow, "uniform | linear | free_wake");
   cmd->add_option("--aerodynamics", options->aerodynamics, "quasi_steady | unsteady");
-  cmd->add_option("--trim", options->trim, "propulsive | wind_tunnel");
+  cmd->add_option("--trim", options->trim,
+                  "propulsive | wind_tunnel | none (the rotor file's flight.controls)");
+  cmd->add_option("--controls", options->controls,
+                  "With --trim none: theta0 (at the root), theta1c, theta1s in degrees");
   cmd->add_option("--max-trim-iterations", options->max_trim_iterations,
                   "Trim iteration cap (exit code 1 when the trim has not converged by then)");
   cmd->add_option("--threads", options->threads,

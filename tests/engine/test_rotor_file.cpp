@@ -90,6 +90,26 @@ TEST(RotorFile, WriteThenParseRoundTrips) {
   EXPECT_NEAR(back.airfoil.alpha1, r.airfoil.alpha1, 1e-16);
 }
 
+// Fixed controls (trim "none"): flight.controls round-trip in degrees, are required with that
+// trim and range-checked with the key named.
+TEST(RotorFile, FixedControlsRoundTripAndAreRequiredWithoutTrim) {
+  auto r = test::baselineRotor();
+  r.flight.trim = model::TrimKind::None;
+  r.flight.controls = {0.21, -0.01, 0.03};
+  const auto back = model::parseRotor(model::writeRotor(r), "roundtrip");
+  EXPECT_EQ(back.flight.trim, model::TrimKind::None);
+  EXPECT_NEAR(back.flight.controls.theta0, 0.21, 1e-15);
+  EXPECT_NEAR(back.flight.controls.theta1c, -0.01, 1e-15);
+  EXPECT_NEAR(back.flight.controls.theta1s, 0.03, 1e-15);
+  const auto missing = errorAfter([](json& j) {
+    j["flight"]["trim"] = "none";
+    j["flight"].erase("controls");
+  });
+  EXPECT_EQ(missing.key(), "flight.controls");
+  EXPECT_EQ(errorAfter([](json& j) { j["flight"]["controls"] = {{"theta0_deg", 90.0}}; }).key(),
+            "flight.controls.theta0_deg");
+}
+
 TEST(RotorFile, MissingKeyIsNamed) {
   const auto e = errorAfter([](json& j) { j.erase("lock_number"); });
   EXPECT_EQ(e.source(), "broken.rotor.json");

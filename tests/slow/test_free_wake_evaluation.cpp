@@ -226,7 +226,7 @@ TEST(FreeWakeEvaluation, TwoThreadsGiveTheSameEvaluation) {
 TEST(FreeWakeEvaluation, ADivergingResponseIsAFailedEvaluationNotAnException) {
   // A light blade (mass 0.84) that a quick case-III run met: the periodic response diverged to a
   // non-finite state, which used to escape as an exception and end the whole GA run. Since the
-  // FET Jacobian has the axial rates' Coriolis terms (session 18) the response converges there
+  // FET Jacobian has the axial rates' Coriolis terms (engine 0.3.8) the response converges there
   // and the evaluation fails in the wake instead (its relaxation at an RMS change of 0.012 R
   // after 100 iterations); a better solver may trim it. A failure names the part that failed.
   const auto rotor = freeWakeRotor(
@@ -240,4 +240,35 @@ TEST(FreeWakeEvaluation, ADivergingResponseIsAFailedEvaluationNotAnException) {
   }
   for (const double f : e.vibratory.normalized)
     EXPECT_FALSE(std::isnan(f));
+}
+
+// Fixed controls (flight.trim "none", flight.controls), as rotor test data are given: flying the
+// controls a wind-tunnel trim found reproduces its thrust, flapping and 4/rev loads, without a
+// trim iteration.
+TEST(FixedControls, FlyingTheTrimmedControlsReproducesTheTrimmedState) {
+  auto rotor = test::baselineRotor();
+  rotor.flight.trim = model::TrimKind::WindTunnel;
+  rotor.flight.shaft_tilt = 5.0 * std::numbers::pi / 180.0;
+  const aeroelastic::Evaluation trimmed = aeroelastic::evaluateRotor(rotor);
+  ASSERT_TRUE(trimmed.converged) << trimmed.failure;
+  rotor.flight.trim = model::TrimKind::None;
+  rotor.flight.controls = {trimmed.trim.controls.theta0, trimmed.trim.controls.theta1c,
+                           trimmed.trim.controls.theta1s};
+  const aeroelastic::Evaluation fixed = aeroelastic::evaluateRotor(rotor);
+  ASSERT_TRUE(fixed.converged) << fixed.failure;
+  EXPECT_EQ(fixed.trim_iterations, 0);
+  EXPECT_DOUBLE_EQ(fixed.trim.controls.theta0, trimmed.trim.controls.theta0);
+  EXPECT_NEAR(fixed.trim.ct, trimmed.trim.ct, 1e-6 * trimmed.trim.ct);
+  EXPECT_NEAR(fixed.trim.beta1c, trimmed.trim.beta1c, 1e-6);
+  EXPECT_NEAR(fixed.trim.beta1s, trimmed.trim.beta1s, 1e-6);
+  for (std::size_t c = 0; c < 6; ++c) {
+    EXPECT_NEAR(fixed.vibratory.normalized[c], trimmed.vibratory.normalized[c],
+                1e-5 * trimmed.vibratory.normalized[c])
+        << c;
+  }
+  // More collective, more thrust: the controls are flown, not trimmed away.
+  rotor.flight.controls.theta0 += 1.0 * std::numbers::pi / 180.0;
+  const aeroelastic::Evaluation more = aeroelastic::evaluateRotor(rotor);
+  ASSERT_TRUE(more.converged) << more.failure;
+  EXPECT_GT(more.trim.ct, 1.05 * trimmed.trim.ct);
 }

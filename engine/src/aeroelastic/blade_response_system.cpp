@@ -515,7 +515,7 @@ response::ModalResidual BladeResponseSystem::residual(const response::ModalPoint
   // dq/dp = dq'/dp' = dq''/dp'' = T = Phi + E C a'(p), and u' also moves with p, u'' with p and
   // p'. Through the Coriolis force on the lag DOFs (dS/dq' on the axial columns) and the radial
   // inertia (dS/dq''), those two are the flap-lag Coriolis coupling of the foreshortening
-  // (2 w' w'-dot). Left out up to session 18, with T from the structural stiffness's axial rows
+  // (2 w' w'-dot). Left out up to engine 0.3.8, with T from the structural stiffness's axial rows
   // (the same without centre-of-mass offsets): at some designs of the paper's bounds the FET's
   // Newton iteration then contracted at only 0.7 per correction (an evaluation took 2 to 4 s).
   const structure::AxialRateTangents axial =

@@ -29,21 +29,22 @@ namespace rotorstudio::aeroelastic {
 namespace {
 
 // The trim state theta0, theta1c, theta1s, alpha_s, phi_s, T_tr. Propulsive trim solves for all
-// six; wind-tunnel trim for the first three at the rotor file's shaft tilt.
+// six; wind-tunnel trim for the first three at the rotor file's shaft tilt; no trim (TrimKind::
+// None) flies the rotor file's controls at its shaft tilt and solves for nothing.
 using TrimVector = Eigen::Matrix<double, 6, 1>;
 constexpr double kMaxAngleStep = 0.035;    // rad (2 deg) per trim iteration
 constexpr int kWarmJacobianInterval = 20;  // FET Jacobian reuse from a warm start
 constexpr int kColdJacobianInterval = 3;   // and from rest (slow convergence rebuilds)
 // FET tangents at about 12 points per revolution (FetOptions::tangent_stride): at the preset's
 // 12 x 7 quadrature points every 7th, one per time element, at 16 x 7 every 9th, at 8 x 7 every
-// 4th. 14 up to session 17: 12 take one response solve fewer at the baseline (10 against 11)
+// 4th. 14 up to engine 0.3.8: 12 take one response solve fewer at the baseline (10 against 11)
 // and the same trim iterations over the 16 linear-inflow corners of the paper's bounds (89),
 // the same solves with quasi-steady aerodynamics and the free wake. With 8 time elements every
 // 8th (7 points) had left the cold solve of a corner stalling.
 constexpr int kTangentSamples = 12;
 // The first Jacobian of a solve from rest at about 7 (FetOptions::first_jacobian_tangent_
 // stride): the same corrections at the baseline and the 16 corners (89 trim iterations, 169
-// solves either way), 2.7 ms less for the baseline (session 17).
+// solves either way), 2.7 ms less for the baseline (engine 0.3.8).
 constexpr int kFirstTangentSamples = 7;
 constexpr int kTipFlapSamples = 36;     // for the wind-tunnel trim's flapping
 constexpr int kSteadySamples = 9;       // per blade, for the trim's steady hub loads
@@ -52,7 +53,7 @@ constexpr int kAccelerationPasses = 3;  // equilibrium recovery of p'' for the o
 // trimmed baseline with 1 instead of 3 moves by 8e-7 deg, its 4/rev loads by 1.5e-7 (2 passes:
 // 4e-9 deg, 5e-10), some 200 times below what the steady loads' sampling at kSteadySamples
 // azimuths per blade leaves (the baseline's trim 1.6e-4 deg, its 4/rev loads 2e-5 from 36 per
-// blade; docs/performance.md, session 17).
+// blade; docs/performance.md, engine 0.3.8).
 constexpr int kSteadyAccelerationPasses = 1;
 constexpr double kWakeInflowTolerance = 2e-3;    // change of lambda_i between couplings / peak
 constexpr double kCouplingTrimTolerance = 1e-5;  // trims inside the wake coupling (/ weight)
@@ -61,7 +62,7 @@ constexpr int kMaxRelaxedCouplings = 20;         // and its wake solves at most
 // The first coupling's wake is solved for the circulation of the uniform-inflow trim, a first
 // guess: converged only to this multiple of the rotor file's tolerance (docs/free_wake.md); the
 // second coupling's, for a circulation that still moves by percents, to the second multiple
-// (docs/performance.md, session 19). The coupling converges only on a wake solved to the full
+// (docs/performance.md, engine 0.3.8). The coupling converges only on a wake solved to the full
 // tolerance.
 constexpr double kFirstCouplingLooseness = 10.0;
 constexpr double kSecondCouplingLooseness = 5.0;
@@ -74,19 +75,19 @@ constexpr double wakeLooseness(int coupling) {
 // response's relative error), between the FET tolerance and kLoosestTrimSolve. A step that
 // lands within the trim tolerance from a response looser than that tolerance is re-solved at
 // the full FET tolerance before it is accepted. 3e-2 is about the trim Jacobian's own error (the
-// baseline's trim residual falls by 25-45 times per iteration): against 1e-3 (session 17) the
+// baseline's trim residual falls by 25-45 times per iteration): against 1e-3 (engine 0.3.8) the
 // baseline takes 6 iterations and 11 solves instead of 5 and 10 in 1 ms less, a warm-started nearby
 // design 12 % less time, the 16 linear-inflow corners of the paper's bounds 89 iterations
 // against 84 in 2 % less time.
 constexpr double kTrimForcing = 3e-2;
-// 1e-4 since session 18 (1e-5 before; 1e-4 was then also the columns' tolerance): the
+// 1e-4 since engine 0.3.8 (1e-5 before; 1e-4 was then also the columns' tolerance): the
 // baseline's first two trim steps took one correction fewer each (48.4 against 51.3 ms, the same
 // 5 iterations; the trimmed loads moved by 1e-11); over the 16 corners of the paper's bounds 3
 // trim iterations more, in 1 % less time (linear and uniform inflow, wind-tunnel trim; quasi-
 // steady the same time); the free-wake baseline a solve more in 2 % less time.
 constexpr double kLoosestTrimSolve = 1e-4;
 // An evaluation's first solve, from rest or warm-started, to 1e-6 instead of the FET tolerance
-// (session 18). From rest it is the trim Jacobian's base: its error enters a column as the
+// (engine 0.3.8). From rest it is the trim Jacobian's base: its error enters a column as the
 // base's remaining correction over the response's change by the column's step, some 4e-3 of the
 // response, so 1e-6 leaves 3e-4 of a column, below the column's own error; the corners of the
 // paper's bounds took 2 to 4 corrections fewer (one tangent build fewer where convergence had
@@ -101,7 +102,7 @@ constexpr double kStartingSolveTolerance = 1e-6;
 // contraction rate. The trim Jacobian is some 4 % off at the solution anyway (its columns are taken
 // at the start). Over the 32 linear-inflow corners of the paper's bounds the trims took 166
 // iterations against 158 with 3e-6 (two corrections, engine 0.3.7), for four residual assemblies
-// fewer per cold evaluation (docs/performance.md). 1e-4 up to session 18: with the looser solve
+// fewer per cold evaluation (docs/performance.md). 1e-4 up to engine 0.3.8: with the looser solve
 // from rest (kStartingSolveTolerance) the estimate from the cached rate (0.013 instead of
 // 0.008) asked two of the baseline's four columns for a second correction.
 constexpr double kJacobianColumnTolerance = 3e-4;
@@ -185,6 +186,10 @@ class Evaluator {
     x << start.theta0, start.theta1c, start.theta1s, start.shaft_tilt, 0.0, 0.0;
     if (!propulsive())
       x(3) = rotor_.flight.shaft_tilt;
+    if (fixedControls()) {
+      const model::FixedControls& c = rotor_.flight.controls;
+      x.head<3>() << c.theta0, c.theta1c, c.theta1s;
+    }
     const auto& warm = options_.warm_start;
     const bool use_warm = warm && warm->jacobian.rows() == unknowns() && warm->response &&
                           warm->response->size() == static_cast<Eigen::Index>(basis_.modes.size());
@@ -311,7 +316,9 @@ class Evaluator {
   // full FET tolerance; false, with `current` left without a solution and failure_ set, when
   // that solve fails.
   bool trimmed(const TrimVector& x, Solve& current, double tolerance) {
-    const auto within = [&] { return current.residual.cwiseAbs().maxCoeff() < tolerance; };
+    const auto within = [&] {
+      return current.residual.size() == 0 || current.residual.cwiseAbs().maxCoeff() < tolerance;
+    };
     if (!within())
       return false;
     if (current.tolerance > tolerance)
@@ -564,11 +571,15 @@ class Evaluator {
   }
 
   bool propulsive() const { return rotor_.flight.trim == model::TrimKind::Propulsive; }
-  Eigen::Index unknowns() const { return propulsive() ? 6 : 3; }
+  bool fixedControls() const { return rotor_.flight.trim == model::TrimKind::None; }
+  Eigen::Index unknowns() const { return propulsive() ? 6 : fixedControls() ? 0 : 3; }
 
   // Propulsive: the six vehicle equilibrium equations over the weight. Wind tunnel: the thrust
-  // error over the target and the tip-path-plane tilt (first-harmonic tip flap, rad).
+  // error over the target and the tip-path-plane tilt (first-harmonic tip flap, rad). No trim:
+  // none.
   Eigen::VectorXd trimResidual(const Solve& s, const TrimVector& x) const {
+    if (fixedControls())
+      return Eigen::VectorXd(0);
     if (propulsive()) {
       const auto e = trim_.residual(s.steady, toOperatingPoint(x), x(5));
       return Eigen::Map<const Eigen::VectorXd>(e.data(), 6);
@@ -608,7 +619,7 @@ class Evaluator {
       return s;
     }
     s.steady = steadyHubLoads(system, solution);
-    if (!propulsive())
+    if (rotor_.flight.trim == model::TrimKind::WindTunnel)
       s.tip_flap_1p = tipFlapHarmonic(system, solution);
     s.residual = trimResidual(s, x);
     s.tolerance = looseness * fet_warm_.options().tolerance;

@@ -1,9 +1,12 @@
 #include "rotorstudio/model/design_vector.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <sstream>
+#include <string>
+#include <vector>
 
 #include "rotorstudio/input_error.hpp"
+#include "rotorstudio/model/number_list.hpp"
 
 namespace rotorstudio::model {
 
@@ -48,33 +51,15 @@ RotorSpec applyDesign(const RotorSpec& rotor, const DesignVector& x, const std::
 }
 
 DesignVector parseDesign(const std::string& text, const std::string& source) {
+  const std::vector<std::string> names(kDesignVariableNames.begin(), kDesignVariableNames.end());
+  const std::vector<double> list = parseNumberList(text, source, names);
   std::array<double, 4> values{};
-  std::istringstream in(text);
-  std::string item;
-  std::size_t n = 0;
-  while (std::getline(in, item, ',')) {
-    if (n == values.size())
-      throw InputError(source, "", "expected four numbers EIy,EIz,GJ,mass");
-    std::size_t used = 0;
-    try {
-      values[n] = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != item.size()) {
-      throw InputError(source, kDesignVariableNames[n], "\"" + item + "\" is not a number");
-    }
-    ++n;
-  }
-  if (n != values.size())
-    throw InputError(source, "", "expected four numbers EIy,EIz,GJ,mass");
-  const auto design = DesignVector::fromArray(values);
+  std::copy(list.begin(), list.end(), values.begin());
   for (std::size_t i = 0; i < values.size(); ++i) {
-    if (!std::isfinite(values[i]) || !(values[i] > 0.0)) {
+    if (!(values[i] > 0.0))
       throw InputError(source, kDesignVariableNames[i], "must be a positive finite number");
-    }
   }
-  return design;
+  return DesignVector::fromArray(values);
 }
 
 }  // namespace rotorstudio::model

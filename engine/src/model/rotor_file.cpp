@@ -20,7 +20,7 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 // Enum spellings, indexed by the enum's value; parse and write both use these tables.
 constexpr std::initializer_list<const char*> kRootTypes = {"cantilever", "flap_hinge",
                                                            "flap_lag_hinge"};
-constexpr std::initializer_list<const char*> kTrimKinds = {"propulsive", "wind_tunnel"};
+constexpr std::initializer_list<const char*> kTrimKinds = {"propulsive", "wind_tunnel", "none"};
 
 template <typename Enum>
 const char* nameOf(std::initializer_list<const char*> names, Enum value) {
@@ -101,6 +101,15 @@ FlightCondition readFlight(const JsonReader& r) {
     r.fail("ct_over_sigma", "must be at most 0.2 (beyond stall)");
   f.trim = static_cast<TrimKind>(r.choice("trim", kTrimKinds));
   f.shaft_tilt = r.numberIn("shaft_tilt_deg", -30.0, 30.0, true, 0.0) * kDeg;
+  if (r.has("controls")) {
+    const JsonReader c = r.object("controls");
+    f.controls.theta0 = c.numberIn("theta0_deg", -20.0, 40.0, true, 0.0) * kDeg;
+    f.controls.theta1c = c.numberIn("theta1c_deg", -20.0, 20.0, true, 0.0) * kDeg;
+    f.controls.theta1s = c.numberIn("theta1s_deg", -20.0, 20.0, true, 0.0) * kDeg;
+  } else if (f.trim == TrimKind::None) {
+    r.fail("controls", "missing: trim \"none\" flies the controls theta0_deg, theta1c_deg, "
+                       "theta1s_deg given here");
+  }
   if (r.has("fuselage")) {
     const JsonReader fu = r.object("fuselage");
     f.fuselage.flat_plate_area_ratio =
@@ -255,6 +264,10 @@ std::string writeRotor(const RotorSpec& r) {
                       {"ct_over_sigma", r.flight.ct_over_sigma},
                       {"trim", nameOf(kTrimKinds, r.flight.trim)},
                       {"shaft_tilt_deg", r.flight.shaft_tilt / kDeg},
+                      {"controls",
+                       {{"theta0_deg", r.flight.controls.theta0 / kDeg},
+                        {"theta1c_deg", r.flight.controls.theta1c / kDeg},
+                        {"theta1s_deg", r.flight.controls.theta1s / kDeg}}},
                       {"fuselage",
                        {{"flat_plate_area_ratio", r.flight.fuselage.flat_plate_area_ratio},
                         {"cg_below_hub", r.flight.fuselage.cg_below_hub},

@@ -13,7 +13,7 @@
 
 // The scalar arithmetic of the section physics is forced inline into its callers: as calls,
 // every Dual<18> result (152 bytes) went through memory, and the beam's tangents took 5 % and its
-// forces 13 % longer (BM_ForceVector, session 17).
+// forces 13 % longer (BM_ForceVector, engine 0.3.8).
 #define ROTORSTUDIO_ALWAYS_INLINE [[gnu::always_inline]] inline
 
 namespace rotorstudio::structure::detail {

@@ -4,7 +4,18 @@
 
 namespace rotorstudio::model {
 
-enum class TrimKind { Propulsive, WindTunnel };
+// Propulsive: vehicle equilibrium (controls, shaft tilt and roll, tail rotor). WindTunnel:
+// thrust and zero first-harmonic flapping at the given shaft tilt. None: the controls as given
+// (FixedControls), as rotor test data are; nothing is trimmed.
+enum class TrimKind { Propulsive, WindTunnel, None };
+
+// The blade pitch with TrimKind::None, rad: theta = theta0 + theta_tw(x) + theta1c cos psi +
+// theta1s sin psi, theta0 at the root (as the trim reports it).
+struct FixedControls {
+  double theta0 = 0.0;
+  double theta1c = 0.0;
+  double theta1s = 0.0;
+};
 
 struct Fuselage {
   double flat_plate_area_ratio = 0.01;  // f / (pi R^2)
@@ -16,7 +27,8 @@ struct FlightCondition {
   double advance_ratio = 0.3;   // mu = V / (Omega R)
   double ct_over_sigma = 0.07;  // thrust (propulsive: weight) coefficient over solidity
   TrimKind trim = TrimKind::Propulsive;
-  double shaft_tilt = 0.0;  // forward shaft tilt alpha_s (wind-tunnel trim only)
+  double shaft_tilt = 0.0;  // forward shaft tilt alpha_s (wind-tunnel and no trim)
+  FixedControls controls;   // TrimKind::None only
   Fuselage fuselage;
   double tail_rotor_arm = 1.2;  // tail-rotor shaft aft of the main-rotor shaft
 };
