@@ -14,20 +14,28 @@
 
 using namespace rotorstudio;
 
-class DesignCorner : public ::testing::TestWithParam<std::tuple<int, model::Aerodynamics>> {};
+namespace {
 
-TEST_P(DesignCorner, Trims) {
-  auto rotor = test::baselineRotor();
-  rotor.analysis.aerodynamics = std::get<1>(GetParam());
-  const int corner = std::get<0>(GetParam());
+// The design at corner `corner` (bit i: variable i at its upper bound) of the paper's bounds.
+model::DesignVector cornerDesign(const model::RotorSpec& rotor, int corner) {
   const auto base = model::baselineDesign(rotor).asArray();
   const std::array<double, 4> spread = {0.3, 0.3, 0.3, 0.2};
   std::array<double, 4> x{};
   for (std::size_t i = 0; i < 4; ++i) {
     x[i] = base[i] * (1.0 + ((corner >> i) & 1 ? spread[i] : -spread[i]));
   }
+  return model::DesignVector::fromArray(x);
+}
+
+}  // namespace
+
+class DesignCorner : public ::testing::TestWithParam<std::tuple<int, model::Aerodynamics>> {};
+
+TEST_P(DesignCorner, Trims) {
+  auto rotor = test::baselineRotor();
+  rotor.analysis.aerodynamics = std::get<1>(GetParam());
   const auto e = aeroelastic::evaluateRotor(
-      model::applyDesign(rotor, model::DesignVector::fromArray(x), "corner"));
+      model::applyDesign(rotor, cornerDesign(rotor, std::get<0>(GetParam())), "corner"));
   ASSERT_TRUE(e.converged) << e.failure;
   for (const double r : e.trim.residual)
     EXPECT_LT(std::abs(r), 1e-8);
@@ -41,3 +49,24 @@ INSTANTIATE_TEST_SUITE_P(PaperBounds, DesignCorner,
                          ::testing::Combine(::testing::Range(0, 16),
                                             ::testing::Values(model::Aerodynamics::QuasiSteady,
                                                               model::Aerodynamics::Unsteady)));
+
+// Case III's model at every corner: the free wake (every blade's own near wake included) and
+// unsteady aerodynamics, from cold. At engine 0.4.0 all 16 converge in the plain coupling (8-9
+// couplings) with induced power factors 1.48-1.50.
+class FreeWakeDesignCorner : public ::testing::TestWithParam<int> {};
+
+TEST_P(FreeWakeDesignCorner, TrimsWithTheWakeCoupled) {
+  auto rotor = test::baselineRotor();
+  rotor.analysis.inflow = model::InflowKind::FreeWake;
+  const auto e =
+      aeroelastic::evaluateRotor(model::applyDesign(rotor, cornerDesign(rotor, GetParam()), "corner"));
+  ASSERT_TRUE(e.converged) << e.failure;
+  EXPECT_LT(e.wake.inflow_change, 2e-3);
+  EXPECT_GE(e.performance.induced_power_factor, 1.0);
+  for (const double f : e.vibratory.normalized) {
+    EXPECT_TRUE(std::isfinite(f));
+    EXPECT_GT(f, 0.0);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(PaperBounds, FreeWakeDesignCorner, ::testing::Range(0, 16));
