@@ -26,8 +26,8 @@ constexpr double kTwoPi = 2.0 * pi;
 // Segments per wake step of the near-wake trailers as the tip-vortex markers see them (the
 // blades see near_wake_substeps): the markers lie on the tip trailer's path, a core or more from
 // the others. One per step (10 deg) left the hover evaluation's wake unconverged (RMS change
-// 6e-3 R after 100 iterations); two give the baseline's and hover's results of four within 0.1 %
-// in a quarter less time.
+// 6e-3 R after 100 iterations); two give the baseline's and hover's induced power of four within
+// 0.1 % in about a sixth less time.
 constexpr int kMarkerNearWakeSubsteps = 2;
 
 std::size_t toSize(int n) {
@@ -209,7 +209,7 @@ struct Setup {
     }
   }
 
-  // emit(start, end, boundary m, release azimuth, age at the segment's middle) for the near-wake
+  // emit(start, end, lattice node m, release azimuth, age at the segment's middle) for the near-wake
   // trailers (NearWake::Trailers) of the blade at azimuth phi whose tip-vortex markers are
   // tip_markers: every node m of the near-wake lattice from near_first on, from age 0 to the cut
   // (node sheet_first), `substeps` segments per wake step. A trailer point keeps its release
@@ -550,7 +550,6 @@ WakeInfluence buildInfluence(const Setup& s, const TipVortexGeometry& geometry,
   const std::size_t na = grid.psi.size();
   influence.axial.resize(na);
   influence.source.resize(na);
-  const FreeWakeConfig& config = *s.config;
   const bool trailers = s.near_trailers;
   if (trailers) {
     const auto n = static_cast<Eigen::Index>(grid.x.size() * na);
@@ -573,8 +572,7 @@ WakeInfluence buildInfluence(const Setup& s, const TipVortexGeometry& geometry,
       for (int b = 0; b < s.blades; ++b) {
         const double phi = psi + kTwoPi * b / s.blades;
         markersAt(s, geometry, phi, tip);
-        const bool cut = trailers || (b == 0 && config.near_wake == NearWake::Cut);
-        for (int j = cut ? s.sheet_first : 0; j + 1 < s.nodes; ++j) {
+        for (int j = trailers ? s.sheet_first : 0; j + 1 < s.nodes; ++j) {
           add(tip[toSize(j)], tip[toSize(j + 1)], s.azimuth.at(phi - (j + 0.5) * s.dpsi, 0),
               s.segment_core[toSize(j)]);
         }

@@ -92,19 +92,17 @@ namespace rotorstudio::inflow {
 
 // What the blade sees of the wake between its trailing edge and the near-wake cut.
 enum class NearWake {
-  // Every blade's tip vortex from age 0; the inboard sheet only from the cut.
+  // Every blade's tip vortex from age 0; the inboard sheet only from the cut (a lumped near
+  // wake, kept for the hover checks that compare it).
   TipVortex,
-  // Nothing of the reference blade's own wake before the cut (its tip vortex starts there like its
-  // sheet); the blade-element model's tip loss stands in for it. Other blades as TipVortex.
-  Cut,
-  // Every blade's trailed vorticity at all the station boundaries (Gamma_(m-1) - Gamma_m, the
-  // root -Gamma_0 and the tip +Gamma_last) from age 0 to the cut, in near_wake_substeps segments
-  // per wake step, each following the tip vortex's distortion scaled by its radius (as the
-  // sheet); the rolled-up tip vortex and the sheet from the cut on, for the blades and for the
-  // tip-vortex markers alike (the markers before the cut trace the tip trailer's path and carry
-  // no vortex of their own). The discrete lifting line:
-  // it resolves the tip loss, and, with the circulation's sensitivity, it is solved implicitly
-  // with the blade's response (WakeInfluence::implicitInflow).
+  // Every blade's trailed vorticity from the nodes of the near-wake lattice (nearWakeLattice)
+  // from age 0 to the cut, in near_wake_substeps segments per wake step, each following the tip
+  // vortex's distortion scaled by its radius (as the sheet); the rolled-up tip vortex and the
+  // sheet from the cut on, for the blades and for the tip-vortex markers alike (the markers
+  // before the cut trace the tip trailer's path and carry no vortex of their own). The discrete
+  // lifting line: it resolves the tip loss, and, with the circulation's sensitivity, it is
+  // solved implicitly with the blade's response (WakeInfluence::implicitInflow). What the
+  // evaluation uses.
   Trailers,
 };
 
@@ -120,16 +118,16 @@ struct FreeWakeConfig {
   // lies before it is chosen by near_wake.
   double near_wake_cut = std::numbers::pi / 6.0;
   NearWake near_wake = NearWake::TipVortex;
-  int near_wake_substeps = 4;  // segments per wake step of the near-wake trailers
+  int near_wake_substeps = 4;  // segments per wake step of the near-wake trailers at the blades
   // The near-wake trailers' own lifting line (nearWakeLattice): panels between the root cut-out
   // and the tip, and the initial core of the reference blade's own trailers as a fraction of the
   // narrower panel beside each trailer.
   int near_wake_panels = 20;
   double near_wake_core_spacing = 0.25;
-  // Near-wake trailers only at the station boundaries rho whose slowest tangential speed over the
-  // revolution, rho - mu (Omega R), is at least this; inboard of them the near wake is cut. A
-  // lifting line's trailers are not a model of the slow root sections (U_T near 0, reverse flow,
-  // reduced frequencies above 1), where the implicit step does not converge (docs/free_wake.md).
+  // Near-wake trailers only at the lattice nodes rho whose slowest tangential speed over the
+  // revolution, rho - mu (Omega R), is at least this; inboard of them the near wake is cut. The
+  // evaluation takes 0, the whole span: on the lattice the implicit step converges there too
+  // (on the airload stations' boundaries it had not, with unsteady aerodynamics).
   double near_wake_min_speed = 0.2;
   int sheet_trailers = 5;  // lumped trailers of the inboard sheet
   // The sheet acts on the blades over the whole wake length and on the tip-vortex markers up to

@@ -55,10 +55,9 @@ class FreeWakeInflow : public InflowModel {
   double lambda(double x, double psi) const override;
   double inducedLambda(double x, double psi) const override;
   void lambdas(double psi, const std::vector<double>& x, std::vector<double>& out) const override;
-  // Whether the wake resolves the blade's own tip vortex next to the blade (it does not when
-  // NearWake::Cut leaves the near wake to the blade-element model): then the airloads apply no
-  // tip-loss factor.
-  bool resolvesTipVortex() const override { return wake_.config().near_wake != NearWake::Cut; }
+  // The wake resolves the blade's own tip vortex next to the blade (every NearWake has it), so
+  // the airloads apply no tip-loss factor.
+  bool resolvesTipVortex() const override { return true; }
 
   // Whether the values come from the wake (false: uniform momentum or not updated yet).
   bool usesWake() const { return uses_wake_; }
