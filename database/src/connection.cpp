@@ -54,8 +54,31 @@ void Connection::configure(int busy_timeout_ms) {
 }
 
 Connection::~Connection() {
-  if (db_)
-    sqlite3_close_v2(db_);
+  close();
+}
+
+void Connection::close() noexcept {
+  if (!db_)
+    return;
+  try {
+    checkpoint();
+  } catch (const DatabaseError&) {  // the file stays consistent: the WAL keeps what is not copied
+  }
+  sqlite3_close_v2(db_);
+  db_ = nullptr;
+}
+
+bool Connection::checkpoint() {
+  if (read_only_)
+    return true;
+  int wal_frames = 0, copied = 0;
+  const int rc =
+      sqlite3_wal_checkpoint_v2(db_, nullptr, SQLITE_CHECKPOINT_TRUNCATE, &wal_frames, &copied);
+  if (rc == SQLITE_BUSY)
+    return false;
+  if (rc != SQLITE_OK)
+    fail("cannot copy the WAL into the file");
+  return true;
 }
 
 Connection::Connection(Connection&& other) noexcept
@@ -65,8 +88,7 @@ Connection::Connection(Connection&& other) noexcept
 
 Connection& Connection::operator=(Connection&& other) noexcept {
   if (this != &other) {
-    if (db_)
-      sqlite3_close_v2(db_);
+    close();
     path_ = std::move(other.path_);
     db_ = std::exchange(other.db_, nullptr);
     read_only_ = other.read_only_;

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <ctime>
 
+#include "rotorstudio/database/run_owner.hpp"
 #include "rotorstudio/database/session_schema.hpp"
 #include "rotorstudio/database/statement.hpp"
 #include "rotorstudio/input_error.hpp"
@@ -93,6 +94,37 @@ const char* statusName(optim::GaStatus s) {
   return optim::toString(s);
 }
 
+// Removes, unless dismissed, the `-wal` and `-shm` files of `path` that were not there when it
+// was made: SQLite creates them beside a WAL-mode file opened only to be refused. Declared
+// before the connections it outlives.
+class SidecarCleanup {
+ public:
+  explicit SidecarCleanup(const fs::path& path) {
+    for (std::size_t i = 0; i < kSuffixes.size(); ++i) {
+      files_[i] = path.string() + kSuffixes[i];
+      existed_[i] = fs::exists(files_[i]);
+    }
+  }
+  ~SidecarCleanup() {
+    if (dismissed_)
+      return;
+    std::error_code ignored;
+    for (std::size_t i = 0; i < kSuffixes.size(); ++i) {
+      if (!existed_[i])
+        fs::remove(files_[i], ignored);
+    }
+  }
+  SidecarCleanup(const SidecarCleanup&) = delete;
+  SidecarCleanup& operator=(const SidecarCleanup&) = delete;
+  void dismiss() { dismissed_ = true; }
+
+ private:
+  static constexpr std::array<const char*, 2> kSuffixes = {"-wal", "-shm"};
+  std::array<std::string, 2> files_;
+  std::array<bool, 2> existed_{};
+  bool dismissed_ = false;
+};
+
 }  // namespace
 
 Session Session::create(const fs::path& path, const study::StudySpec& spec) {
@@ -102,6 +134,7 @@ Session Session::create(const fs::path& path, const study::StudySpec& spec) {
                         "a file; open it to add runs)");
   Connection db(path, Connection::Mode::Create);
   migrate(db);
+  const int schema = schemaVersion(db);
   Statement(db,
             "INSERT INTO study(id, name, definition, created_at, engine_version) "
             "VALUES (1, ?, ?, ?, ?)")
@@ -110,7 +143,7 @@ Session Session::create(const fs::path& path, const study::StudySpec& spec) {
       .bind(3, now())
       .bind(4, std::string(kVersion))
       .run();
-  return Session(std::move(db));
+  return Session(std::move(db), schema);
 }
 
 Session Session::open(const fs::path& path, bool read_only) {
@@ -118,26 +151,33 @@ Session Session::open(const fs::path& path, bool read_only) {
     throw DatabaseError(path.string() + ": no such file");
   if (!fs::is_regular_file(path))
     throw DatabaseError(path.string() + ": not a file");
+  SidecarCleanup cleanup(path);
+  const bool writable = ::access(path.c_str(), W_OK) == 0;
+  read_only = read_only || !writable;
   // Checked through a read-only connection first: a read-write one switches the file to WAL,
   // which must not happen to a file that is refused.
   {
     Connection probe(path, Connection::Mode::ReadOnly);
     checkSession(probe);
-    if (schemaVersion(probe) == 0)
+    const int version = schemaVersion(probe);
+    if (version == 0)
       throw DatabaseError(path.string() + ": an empty database, not a study session");
-    if ((read_only || ::access(path.c_str(), W_OK) != 0) && schemaVersion(probe) < kSchemaVersion)
+    if (read_only && version < kOldestReadOnlyVersion)
       throw DatabaseError(path.string() + ": an older session (schema version " +
-                          std::to_string(schemaVersion(probe)) +
+                          std::to_string(version) +
                           ") that must be upgraded, but the file is read-only");
   }
-  const bool writable = ::access(path.c_str(), W_OK) == 0;
-  Connection db(path,
-                read_only || !writable ? Connection::Mode::ReadOnly : Connection::Mode::ReadWrite);
+  Connection db(path, read_only ? Connection::Mode::ReadOnly : Connection::Mode::ReadWrite);
   if (!db.readOnly())
     migrate(db);
   if (db.queryInteger("SELECT count(*) FROM study") != 1)
     throw DatabaseError(path.string() + ": the session has no study definition");
-  return Session(std::move(db));
+  const int schema = schemaVersion(db);
+  Session session(std::move(db), schema);
+  if (!session.readOnly())
+    session.markInterrupted();
+  cleanup.dismiss();
+  return session;
 }
 
 study::StudySpec Session::study() {
@@ -149,15 +189,32 @@ study::StudySpec Session::study() {
 
 long long Session::beginRun(const study::StudySpec& run_study, const std::string& model_key) {
   Statement(db_,
-            "INSERT INTO runs(definition, seed, model_key, status, started_at, engine_version) "
-            "VALUES (?, ?, ?, 'running', ?, ?)")
+            "INSERT INTO runs(definition, seed, model_key, status, started_at, engine_version, "
+            "owner) VALUES (?, ?, ?, 'running', ?, ?, ?)")
       .bind(1, study::writeStudy(run_study))
       .bind(2, static_cast<long long>(run_study.ga.seed))
       .bind(3, model_key)
       .bind(4, now())
       .bind(5, std::string(kVersion))
+      .bind(6, RunOwner::self().text())
       .run();
   return db_.queryInteger("SELECT last_insert_rowid()");
+}
+
+void Session::takeOverRun(long long id) {
+  const RunRecord r = run(id);
+  if (r.status == "running") {
+    const std::optional<RunOwner> owner = RunOwner::parse(r.owner);
+    throw DatabaseError(path().string() + ": run " + std::to_string(id) +
+                        " is being written by " +
+                        (owner ? "process " + std::to_string(owner->pid) + " on " + owner->host
+                               : std::string("another process")) +
+                        "; it can be resumed once that process ends");
+  }
+  Statement(db_, "UPDATE runs SET status = 'running', owner = ?, failure = NULL WHERE id = ?")
+      .bind(1, RunOwner::self().text())
+      .bind(2, id)
+      .run();
 }
 
 void Session::storeEvaluation(const std::string& model_key, const study::DesignResult& r) {
@@ -235,23 +292,53 @@ void Session::recordGeneration(long long run, const study::StudyProgress& p) {
 
 void Session::finishRun(long long run, const study::StudyResult& r) {
   Statement(db_,
-            "UPDATE runs SET status = ?, finished_at = ?, baseline_objective = ?, "
-            "best_objective = ?, best_design = ?, evaluations = ?, computed = ?, wall_s = ? "
-            "WHERE id = ?")
-      .bind(1, std::string(statusName(r.ga.status)))
-      .bind(2, now())
-      .bind(3, r.baseline_objective)
-      .bind(4, r.best_objective)
-      .bindBlob(5, designValues(r.best.design))
-      .bind(6, static_cast<long long>(r.ga.evaluations))
-      .bind(7, static_cast<long long>(r.computed))
-      .bind(8, r.wall_s)
-      .bind(9, run)
+            "UPDATE runs SET baseline_objective = ?, best_objective = ?, best_design = ?, "
+            "evaluations = ?, computed = ?, wall_s = ? WHERE id = ?")
+      .bind(1, r.baseline_objective)
+      .bind(2, r.best_objective)
+      .bindBlob(3, designValues(r.best.design))
+      .bind(4, static_cast<long long>(r.ga.evaluations))
+      .bind(5, static_cast<long long>(r.computed))
+      .bind(6, r.wall_s)
+      .bind(7, run)
       .run();
+  endRun(run, statusName(r.ga.status), "");
 }
 
-void Session::markInterrupted() {
-  db_.execute("UPDATE runs SET status = 'interrupted' WHERE status = 'running'");
+void Session::failRun(long long run, const std::string& reason) {
+  endRun(run, "failed", reason);
+}
+
+void Session::endRun(long long run, const std::string& status, const std::string& failure) {
+  Statement q(db_,
+              "UPDATE runs SET status = ?, failure = ?, finished_at = ?, owner = NULL "
+              "WHERE id = ?");
+  q.bind(1, status);
+  if (failure.empty())
+    q.bindNull(2);
+  else
+    q.bind(2, failure);
+  q.bind(3, now()).bind(4, run).run();
+  db_.checkpoint();
+}
+
+int Session::markInterrupted() {
+  std::vector<long long> gone;
+  {
+    Statement q(db_, "SELECT id, coalesce(owner, '') FROM runs WHERE status = 'running'");
+    while (q.step()) {
+      if (runningRunLiveness(q.text(1)) == Liveness::Gone)
+        gone.push_back(q.integer(0));
+    }
+  }
+  for (const long long id : gone) {
+    Statement(db_, "UPDATE runs SET status = 'interrupted', owner = NULL WHERE id = ?")
+        .bind(1, id)
+        .run();
+  }
+  if (!gone.empty())
+    db_.checkpoint();
+  return static_cast<int>(gone.size());
 }
 
 void Session::backupTo(const fs::path& target) {
@@ -288,8 +375,10 @@ RunRecord Session::run(long long id) {
               "SELECT id, status, seed, model_key, baseline_objective, best_objective, "
               "best_design, evaluations, computed, wall_s, started_at, "
               "coalesce(finished_at, ''), engine_version, definition, "
-              "(SELECT coalesce(max(generation), -1) FROM generations WHERE run_id = runs.id) "
-              "FROM runs WHERE id = ?");
+              "(SELECT coalesce(max(generation), -1) FROM generations WHERE run_id = runs.id), " +
+                  std::string(schema_ >= 3 ? "coalesce(failure, ''), coalesce(owner, '') "
+                                           : "'', '' ") +
+                  "FROM runs WHERE id = ?");
   q.bind(1, id);
   if (!q.step())
     throw DatabaseError(path().string() + ": no run " + std::to_string(id));
@@ -312,6 +401,12 @@ RunRecord Session::run(long long id) {
   r.population = s.ga.population;
   r.generations = s.ga.generations;
   r.last_generation = static_cast<int>(q.integer(14));
+  r.failure = q.text(15);
+  r.owner = q.text(16);
+  if (r.status == "running" && runningRunLiveness(r.owner) == Liveness::Gone) {
+    r.status = "interrupted";
+    r.owner.clear();
+  }
   return r;
 }
 

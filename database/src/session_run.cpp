@@ -18,9 +18,9 @@ struct EarlierWork {
 
 // Executes `runner` as run `id` of the session, recording as it goes. The stored computed count
 // and wall time add `earlier` to this process's (a resumed run keeps its history).
-RunOutcome record(Session& session, long long id, study::StudyRunner& runner,
-                  const study::StudyObserver& observe, std::stop_token stop,
-                  EarlierWork earlier = {}) {
+RunOutcome recordRun(Session& session, long long id, study::StudyRunner& runner,
+                     const study::StudyObserver& observe, std::stop_token stop,
+                     EarlierWork earlier) {
   const auto storeResponse = [&](const std::string& label, const model::DesignVector& x) {
     session.storeResponse(id, label, runner.modelKey(), x, runner.evaluateInDetail(x));
   };
@@ -46,6 +46,22 @@ RunOutcome record(Session& session, long long id, study::StudyRunner& runner,
   out.result.wall_s += earlier.wall_s;
   session.finishRun(id, out.result);
   return out;
+}
+
+// recordRun, and a run that cannot go on (the baseline does not converge, the file cannot be
+// written, ...) is marked failed with the reason before the exception goes on to the caller.
+RunOutcome record(Session& session, long long id, study::StudyRunner& runner,
+                  const study::StudyObserver& observe, std::stop_token stop,
+                  EarlierWork earlier = {}) {
+  try {
+    return recordRun(session, id, runner, observe, std::move(stop), earlier);
+  } catch (const std::exception& e) {
+    try {
+      session.failRun(id, e.what());
+    } catch (const std::exception&) {  // the file cannot take it either: the run stays as it was
+    }
+    throw;
+  }
 }
 
 }  // namespace
@@ -79,7 +95,8 @@ RunOutcome resumeRun(Session& session, long long run_id, std::optional<int> gene
     throw DatabaseError(session.path().string() + ": run " + std::to_string(run_id) +
                         " was computed with another model or engine version; it cannot be "
                         "replayed exactly");
-  Statement(session.connection(), "UPDATE runs SET definition = ?, status = 'running' WHERE id = ?")
+  session.takeOverRun(run_id);
+  Statement(session.connection(), "UPDATE runs SET definition = ? WHERE id = ?")
       .bind(1, study::writeStudy(spec))
       .bind(2, run_id)
       .run();

@@ -80,6 +80,10 @@ CREATE TABLE responses(
   tip_torsion BLOB NOT NULL,
   hub_loads BLOB NOT NULL,
   UNIQUE (run_id, label));
+)sql",
+    R"sql(
+ALTER TABLE runs ADD COLUMN failure TEXT;
+ALTER TABLE runs ADD COLUMN owner TEXT;
 )sql"};
 
 }  // namespace

@@ -2,6 +2,10 @@
 // Connection: one SQLite connection on the system libsqlite3, configured as every RotorStudio
 // connection must be (architecture.md of the design): WAL journal, synchronous=NORMAL,
 // foreign_keys=ON and a busy timeout. One connection per thread; not copyable.
+//
+// A read-write connection folds the WAL into the main file when it closes (checkpoint(), as
+// SQLite does by itself only when the last connection closes, and never when that last one is
+// read-only: the GUI's), so that a closed session's `.rotorstudy` file alone is the whole session.
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -35,6 +39,12 @@ class Connection {
   long long queryInteger(const std::string& sql);
   // Runs a query whose first row's first column is text.
   std::string queryText(const std::string& sql);
+  // Copies every committed transaction of the WAL into the main file and truncates the WAL
+  // (PRAGMA wal_checkpoint(TRUNCATE)), waiting up to the busy timeout for readers in the middle
+  // of a read. Returns false when a reader kept it from completing (the WAL then still holds
+  // what it could not copy: SQLite copies it at a later checkpoint); a no-op returning true on a
+  // read-only connection. Throws DatabaseError when SQLite fails otherwise.
+  bool checkpoint();
 
   bool readOnly() const { return read_only_; }
   const std::filesystem::path& path() const { return path_; }
@@ -42,6 +52,8 @@ class Connection {
 
  private:
   void configure(int busy_timeout_ms);
+  // checkpoint(), then sqlite3_close_v2 (no throw: a failed checkpoint leaves the WAL as it is).
+  void close() noexcept;
   [[noreturn]] void fail(const std::string& what) const;
   std::filesystem::path path_;
   sqlite3* db_ = nullptr;

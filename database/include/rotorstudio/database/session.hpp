@@ -7,6 +7,12 @@
 // Values are stored exactly: designs, genes and load vectors as blobs of doubles, objectives as
 // REAL (an infinite objective, a failed design, as NULL), so a stored evaluation replays bit for
 // bit. Every failure throws DatabaseError naming the file.
+//
+// A run's status: "running" while its process (RunOwner, stored in the row) writes it;
+// "interrupted" once that process is gone without finishing it (stored when a session is opened
+// read-write, reported so when read-only); "failed" (with the reason) when it could not go on;
+// else the GA's final status (completed, stopped, stalled). A finished or failed run is copied
+// from the WAL into the main file at once (Connection::checkpoint).
 #include <array>
 #include <cstdint>
 #include <filesystem>
@@ -24,7 +30,9 @@ namespace rotorstudio::database {
 
 struct RunRecord {
   long long id = 0;
-  std::string status;  // running (or interrupted, if no process finished it), completed, ...
+  std::string status;   // see above
+  std::string failure;  // why a failed run could not go on (empty otherwise)
+  std::string owner;    // RunOwner::text() of the process writing a running run (else empty)
   std::uint64_t seed = 0;
   int population = 0;
   int generations = 0;       // requested
@@ -58,6 +66,7 @@ struct ResponseRecord {
 class Session {
  public:
   // A new session file for `study`; refuses a path that exists (nothing is overwritten).
+  // Opening a file that is refused leaves no `-wal` or `-shm` file beside it that was not there.
   static Session create(const std::filesystem::path& path, const study::StudySpec& study);
   // An existing session, read-write (migrated to the current schema if older) or read-only. A
   // file that cannot be written is opened read-only. Refuses files that are not sessions, are
@@ -71,15 +80,22 @@ class Session {
   // The study as the session was created with.
   study::StudySpec study();
 
-  // A new run of `run_study` (its settings as they will run), status "running".
+  // A new run of `run_study` (its settings as they will run), status "running", owned by this
+  // process.
   long long beginRun(const study::StudySpec& run_study, const std::string& model_key);
+  // Run `run` goes on in this process (a resume): status "running", owned by this process.
+  // Refuses (DatabaseError) a run that another live process, or one on another host, is running.
+  void takeOverRun(long long run);
   // One generation of a run in one transaction: its statistics and best, every individual, and
   // every evaluation of its batch (the cache). Replaces a generation already stored (a replay).
   void recordGeneration(long long run, const study::StudyProgress& progress);
   // The run's final status and summary.
   void finishRun(long long run, const study::StudyResult& result);
-  // Marks runs still "running" (no process finished them) as "interrupted".
-  void markInterrupted();
+  // The run could not go on: status "failed" with `reason`.
+  void failRun(long long run, const std::string& reason);
+  // Marks the runs still "running" whose process is gone as "interrupted" (Session::open does,
+  // read-write); returns how many.
+  int markInterrupted();
   // Writes a copy of the whole session to a new file at `target` (Save As) with SQLite's online
   // backup API: a consistent snapshot even while a run writes through another connection, and
   // it works on a read-only session. Refuses a target that exists; on failure nothing is left at
@@ -105,8 +121,11 @@ class Session {
   std::vector<ResponseRecord> responses(std::optional<long long> run);
 
  private:
-  explicit Session(Connection db) : db_(std::move(db)) {}
+  Session(Connection db, int schema) : db_(std::move(db)), schema_(schema) {}
+  // Stores the end of a run (status, finish time, no owner) and copies the WAL into the file.
+  void endRun(long long run, const std::string& status, const std::string& failure);
   Connection db_;
+  int schema_;  // the file's schema version (a read-only one may be older than kSchemaVersion)
 };
 
 }  // namespace rotorstudio::database

@@ -9,12 +9,17 @@
 // individuals (genes and fitness of every member of every generation), evaluations (the cache:
 // design, model key, convergence, trim, steady and normalised hub loads, cost).
 // Version 2: responses (azimuthal tip responses and hub loads of the designs a user looks at).
+// Version 3: runs.failure (why a failed run could not go on) and runs.owner (the process writing
+// a running run, run_owner.hpp). A version-2 file opens read-only as it is: readers take the two
+// columns as empty.
 #include "rotorstudio/database/connection.hpp"
 
 namespace rotorstudio::database {
 
 inline constexpr long long kApplicationId = 0x524F5453;  // "ROTS"
-inline constexpr int kSchemaVersion = 2;
+inline constexpr int kSchemaVersion = 3;
+// The oldest version a read-only connection reads without upgrading the file.
+inline constexpr int kOldestReadOnlyVersion = 2;
 
 // The file's schema version (0 for an empty database).
 int schemaVersion(Connection& db);

@@ -1,0 +1,89 @@
+// A run whose process is gone is not "running" (issue 35, item 2): a process that began a run and
+// was killed (SIGKILL, no chance to write anything) leaves a run that the next opening of the
+// session marks "interrupted", read-write (stored) or read-only (as read); a run whose process
+// is alive stays "running".
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <string>
+
+#include "rotorstudio/database/session.hpp"
+#include "rotorstudio/model/rotor_file.hpp"
+#include "rotorstudio/study/study_spec.hpp"
+
+namespace fs = std::filesystem;
+using namespace rotorstudio;
+using database::Session;
+
+namespace {
+
+fs::path freshPath(const std::string& name) {
+  const auto dir = fs::temp_directory_path() / "rotorstudio-liveness-tests";
+  fs::create_directories(dir);
+  const auto p = dir / name;
+  for (const char* suffix : {"", "-wal", "-shm"})
+    fs::remove(p.string() + suffix);
+  return p;
+}
+
+study::StudySpec smallStudy() {
+  study::StudySpec s;
+  s.name = "liveness test";
+  s.rotor = model::readRotorFile(std::string(ROTORSTUDIO_SOURCE_DIR) +
+                                 "/resources/rotors/bo105-like.rotor.json");
+  s.variables = study::paperBounds(s.baseline());
+  s.ga.population = 3;
+  s.ga.generations = 1;
+  return s;
+}
+
+// A child process begins a run in the session at `path` and is killed with SIGKILL.
+void beginRunAndGetKilled(const fs::path& path) {
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    {
+      auto s = Session::open(path);
+      s.beginRun(smallStudy(), "key");
+    }
+    ::raise(SIGKILL);
+    ::_exit(3);  // not reached
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
+}
+
+std::string storedStatus(Session& s, long long run) {
+  return s.connection().queryText("SELECT status FROM runs WHERE id = " + std::to_string(run));
+}
+
+}  // namespace
+
+TEST(RunLiveness, AKilledProcessesRunIsInterruptedWhenTheSessionIsOpened) {
+  const auto path = freshPath("killed.rotorstudy");
+  { Session::create(path, smallStudy()); }
+  beginRunAndGetKilled(path);
+  {
+    auto read_only = Session::open(path, true);
+    ASSERT_EQ(read_only.runs().size(), 1u);
+    EXPECT_EQ(read_only.runs()[0].status, "interrupted");
+    EXPECT_EQ(storedStatus(read_only, 1), "running");  // a read-only opening writes nothing
+  }
+  auto opened = Session::open(path);
+  EXPECT_EQ(storedStatus(opened, 1), "interrupted");
+  EXPECT_EQ(opened.run(1).status, "interrupted");
+}
+
+TEST(RunLiveness, ARunOfALiveProcessStaysRunning) {
+  const auto path = freshPath("alive.rotorstudy");
+  auto writer = Session::create(path, smallStudy());
+  const long long run = writer.beginRun(smallStudy(), "key");
+  auto other = Session::open(path);
+  EXPECT_EQ(other.run(run).status, "running");
+  EXPECT_EQ(storedStatus(other, run), "running");
+}
