@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <chrono>
+#include <exception>
 #include <mutex>
 #include <span>
 #include <stdexcept>
 
-#include "rotorstudio/input_error.hpp"
 #include "rotorstudio/model/design_vector.hpp"
 #include "rotorstudio/numerics/thread_pool.hpp"
 
@@ -37,10 +37,15 @@ aeroelastic::Evaluation StudyRunner::evaluateFrom(const model::DesignVector& x, 
 
 aeroelastic::Evaluation StudyRunner::evaluateInDetail(const model::DesignVector& x) const {
   const bool warm = baseline_evaluation_ && baseline_evaluation_->warm_start;
-  aeroelastic::Evaluation e = evaluateFrom(x, warm);
-  if (!e.converged && warm)
-    e = evaluateFrom(x, false);
-  return e;
+  if (!warm)
+    return evaluateFrom(x, false);
+  try {
+    aeroelastic::Evaluation e = evaluateFrom(x, true);
+    if (e.converged)
+      return e;
+  } catch (const std::exception&) {  // retried from rest, which throws what it finds itself
+  }
+  return evaluateFrom(x, false);
 }
 
 const DesignResult& StudyRunner::baseline() {
@@ -74,7 +79,10 @@ DesignResult StudyRunner::evaluate(const model::DesignVector& x, bool* computed)
   DesignResult r;
   try {
     r = toDesignResult(x, evaluateInDetail(x));
-  } catch (const InputError& e) {  // a design the model refuses (for example a zero stiffness)
+  } catch (const std::exception& e) {
+    // A design the model refuses (InputError: a zero stiffness) or one the engine cannot solve
+    // (a static equilibrium that does not converge, a singular matrix, ...): a failed candidate.
+    r = DesignResult{};
     r.design = x;
     r.failure = e.what();
   }

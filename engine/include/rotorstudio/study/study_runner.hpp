@@ -10,8 +10,9 @@
 // bit-identical for any thread count.
 // Cache: identical designs (bit for bit, same model) are evaluated once; a cache passed in (for
 // example filled from a session database) serves a resumed run.
-// Failures: a design whose evaluation fails (trim or response not converged, bad design) gets an
-// infinite objective and its reason is kept in its DesignResult; the run goes on.
+// Failures: a design whose evaluation fails (trim or response not converged, bad design, any
+// exception the engine throws for it) gets an infinite objective and its reason is kept in its
+// DesignResult; the run goes on. Only the baseline's failure ends a run (no objective without it).
 // Stop: the token is checked before every evaluation, so a stop takes effect within one
 // evaluation per thread; the result is then the last complete generation (status Stopped).
 #include <functional>
@@ -70,13 +71,16 @@ class StudyRunner {
   // The baseline design's result (evaluated on first use, from rest). Throws std::runtime_error
   // when the baseline itself does not converge: no objective can be formed then.
   const DesignResult& baseline();
-  // One design with the run's model (cache first; warm-started from the baseline). `computed`,
-  // if given, says whether it was evaluated now rather than served by the cache.
+  // One design with the run's model (cache first; warm-started from the baseline). Never throws
+  // for the design: an exception of its evaluation is a failed result with the exception's
+  // message as its reason. `computed`, if given, says whether it was evaluated now rather than
+  // served by the cache.
   DesignResult evaluate(const model::DesignVector& x, bool* computed = nullptr);
   // The baseline's full evaluation (responses over azimuth included), from baseline().
   const aeroelastic::Evaluation& baselineEvaluation();
   // The full aeroelastic evaluation of a design (responses over azimuth included), not cached:
-  // what a user looks at (plots, reports).
+  // what a user looks at (plots, reports). Warm-started from the baseline; a warm start that does
+  // not converge or throws is retried from rest, whose exceptions go to the caller.
   aeroelastic::Evaluation evaluateInDetail(const model::DesignVector& x) const;
 
   StudyResult run(const StudyObserver& observe = {}, std::stop_token stop = {});
