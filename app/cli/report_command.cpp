@@ -36,6 +36,7 @@ nlohmann::json number(double v) {
 nlohmann::json runJson(const database::RunRecord& r) {
   return {{"id", r.id},
           {"status", r.status},
+          {"failure", r.failure},
           {"seed", r.seed},
           {"population", r.population},
           {"generations", r.generations},
@@ -107,6 +108,16 @@ void writeCsv(database::Session& session, const std::vector<database::RunRecord>
   }
 }
 
+// The line under a run that did not finish by itself: why it failed, or that it was interrupted.
+void printWhy(const database::RunRecord& r) {
+  if (r.status == "interrupted")
+    std::printf("      interrupted: its process ended before finishing it (optimize --resume --run "
+                "%lld continues it)\n",
+                r.id);
+  if (!r.failure.empty())
+    std::printf("      failed: %s\n", r.failure.c_str());
+}
+
 int runReport(const ReportOptions& o) {
   auto session = database::Session::open(o.db, true);
   std::vector<database::RunRecord> runs;
@@ -140,12 +151,15 @@ int runReport(const ReportOptions& o) {
       std::printf("%4lld  %-11s %6llu %4d %4d/%-4d %11lld %10.5f\n", r.id, r.status.c_str(),
                   static_cast<unsigned long long>(r.seed), r.population, r.last_generation,
                   r.generations, r.evaluations, r.best_objective);
+      printWhy(r);
     }
     return 0;
   }
-  std::printf("run %lld (%s), seed %llu\n%4s %10s %10s %10s %6s %11s\n", runs.front().id,
-              runs.front().status.c_str(), static_cast<unsigned long long>(runs.front().seed),
-              "gen", "best", "mean", "worst", "failed", "evaluations");
+  std::printf("run %lld (%s), seed %llu\n", runs.front().id, runs.front().status.c_str(),
+              static_cast<unsigned long long>(runs.front().seed));
+  printWhy(runs.front());
+  std::printf("%4s %10s %10s %10s %6s %11s\n", "gen", "best", "mean", "worst", "failed",
+              "evaluations");
   for (const auto& g : session.generations(*o.run)) {
     std::printf("%4d %10.5f %10.5f %10.5f %6d %11lld\n", g.generation, g.best, g.mean, g.worst,
                 g.failed, g.evaluations);

@@ -1,7 +1,8 @@
 // Sessions in the main window: Save As writes a copy (database backup) that reopens with the
 // same runs; reopening restores the rotor and the settings of the newest run; a run that was
 // stopped is offered for resuming and resumes to completion; the recent-files list follows the
-// sessions used, and a corrupt one gives a message (no crash) and leaves the list.
+// sessions used, and a corrupt one gives a message (no crash) and leaves the list. A run whose
+// process is gone shows as interrupted, in the list and in the message on opening.
 #include <QAction>
 #include <QFile>
 #include <QMenu>
@@ -14,7 +15,9 @@
 
 #include <stop_token>
 
+#include "rotorstudio/database/run_owner.hpp"
 #include "rotorstudio/database/session_run.hpp"
+#include "rotorstudio/database/statement.hpp"
 #include "rotorstudio/ui/main_window.hpp"
 #include "rotorstudio/ui/recent_files.hpp"
 #include "rotorstudio/ui/rotor_document.hpp"
@@ -119,6 +122,32 @@ class TestSessions : public QObject {
     QVERIFY2(window.runsList()->item(0)->text().contains(QStringLiteral("completed, gen. 2/2")),
              qPrintable(window.runsList()->item(0)->text()));
     QVERIFY(!window.resumeButton()->isEnabled());  // finished now
+  }
+
+  // The run's owner is this process as it would be if it had started at another time: a process
+  // id given again by the system, the owner gone.
+  void aRunWhoseProcessIsGoneShowsAsInterrupted() {
+    const QString path = dir_.filePath(QStringLiteral("killed.rotorstudy"));
+    {
+      const auto spec = rotorstudio::ui::testing::shortStudy(4, 2);
+      auto session = rotorstudio::database::Session::create(path.toStdString(), spec);
+      const long long run = session.beginRun(spec, "key");
+      rotorstudio::database::RunOwner gone = rotorstudio::database::RunOwner::self();
+      gone.start_ticks += 1;
+      rotorstudio::database::Statement(session.connection(),
+                                       "UPDATE runs SET owner = ? WHERE id = ?")
+          .bind(1, gone.text())
+          .bind(2, run)
+          .run();
+    }
+    MainWindow window;
+    QVERIFY(window.openSession(path));
+    QCOMPARE(window.runsList()->count(), 1);
+    QVERIFY2(runTexts(window).at(0).contains(QStringLiteral("interrupted")),
+             qPrintable(runTexts(window).at(0)));
+    QVERIFY2(window.message().contains(QStringLiteral("interrupted")), qPrintable(window.message()));
+    window.runsList()->selectRun(1);
+    QVERIFY(window.resumeButton()->isEnabled());
   }
 
   void recentFilesFollowTheSessionsUsed() {

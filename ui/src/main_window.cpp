@@ -321,7 +321,18 @@ bool MainWindow::openSession(const QString& path) {
       runs_list_->count() > 0
           ? runs_list_->item(runs_list_->count() - 1)->data(Qt::UserRole).toLongLong()
           : 0;
-  showMessage(tr("Opened %1: %n run(s)", nullptr, runs_list_->count()).arg(path));
+  QString opened = tr("Opened %1: %n run(s)", nullptr, runs_list_->count()).arg(path);
+  if (session_) {
+    QStringList interrupted;
+    for (const database::RunRecord& run : session_->runs()) {
+      if (run.status == "interrupted")
+        interrupted << QString::number(run.id);
+    }
+    if (!interrupted.isEmpty())
+      opened += tr("; interrupted (their process ended before finishing them), to resume: run %1")
+                    .arg(interrupted.join(QStringLiteral(", ")));
+  }
+  showMessage(opened);
   runs_list_->selectRun(last);
   return true;
 }

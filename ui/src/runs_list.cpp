@@ -32,12 +32,17 @@ QString RunsList::describe(const database::RunRecord& run) {
   const QString best = std::isfinite(run.best_objective) && run.last_generation >= 0
                            ? c.toString(run.best_objective, 'f', 4)
                            : QStringLiteral("-");
-  return tr("Run %1: %2, gen. %3/%4, J %5")
-      .arg(run.id)
-      .arg(QString::fromStdString(run.status))
-      .arg(std::max(run.last_generation, 0))
-      .arg(run.generations)
-      .arg(best);
+  QString text = tr("Run %1: %2, gen. %3/%4, J %5")
+                     .arg(run.id)
+                     .arg(QString::fromStdString(run.status))
+                     .arg(std::max(run.last_generation, 0))
+                     .arg(run.generations)
+                     .arg(best);
+  if (run.status == "interrupted")
+    text += tr(" (its process ended without finishing it: resume it to go on)");
+  if (!run.failure.empty())
+    text += tr(" (%1)").arg(QString::fromStdString(run.failure));
+  return text;
 }
 
 void RunsList::setRuns(const std::vector<database::RunRecord>& runs) {
@@ -71,7 +76,7 @@ void RunsList::selectRun(long long id) {
 }
 
 bool RunsList::resumable(const database::RunRecord& run) {
-  return run.status != "completed" && run.status != "stalled";
+  return run.status != "completed" && run.status != "stalled" && run.status != "running";
 }
 
 bool RunsList::selectedRunResumable() const {

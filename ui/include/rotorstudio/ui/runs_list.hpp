@@ -1,6 +1,6 @@
 #pragma once
 // RunsList: the runs of the open session (database::Session::runs()), newest last, one line each
-// with its id, status, generations and best objective. Selecting a run emits runSelected with
+// with its id, status, generations and best objective (and why, for an interrupted or failed run). Selecting a run emits runSelected with
 // its id; the list holds copies of the records and reads nothing itself.
 #include <QListWidget>
 
@@ -24,8 +24,8 @@ class RunsList : public QListWidget {
   long long selectedRun() const;
   // Whether the selected run can be resumed (see resumable).
   bool selectedRunResumable() const;
-  // A run that did not finish: stopped, interrupted, failed, or still marked running (by a
-  // process that ended without finishing it). Completed and stalled runs are finished.
+  // A run that did not finish and that no process is writing: stopped, interrupted (its process
+  // is gone), failed. Completed and stalled runs are finished; a running one is being written.
   static bool resumable(const database::RunRecord& run);
   // The one-line text of a run.
   static QString describe(const database::RunRecord& run);
