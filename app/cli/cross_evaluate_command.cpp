@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "commands.hpp"
 #include "evaluation_json.hpp"
@@ -53,8 +54,10 @@ int runCrossEvaluate(const CrossEvaluateOptions& o) {
   const study::DesignResult result = study::toDesignResult(x, e);
   session.storeEvaluation(runner.modelKey(), result);
   session.storeResponse(o.run, "cross-evaluate " + o.inflow, runner.modelKey(), x, e);
-  const double minmax =
-      result.converged ? optim::minMaxObjective(result.normalized, baseline.normalized) : 0.0;
+  const std::optional<double> minmax =
+      result.converged
+          ? std::optional(optim::minMaxObjective(result.normalized, baseline.normalized))
+          : std::nullopt;
   nlohmann::json out = toJson(e, minmax);
   out["run_id"] = o.run;
   out["design"] = {x.EIy, x.EIz, x.GJ, x.mass};
@@ -64,12 +67,15 @@ int runCrossEvaluate(const CrossEvaluateOptions& o) {
   if (o.json) {
     std::cout << out.dump(2) << '\n';
   } else {
-    std::printf("run %lld best design [%.5g, %.5g, %.5g, %.4g] with %s inflow: %s, min-max %.4f\n",
-                o.run, x.EIy, x.EIz, x.GJ, x.mass, o.inflow.c_str(),
-                e.converged ? "trimmed" : ("NOT trimmed (" + e.failure + ")").c_str(), minmax);
-    std::printf("4/rev reductions against the baseline with the same inflow (%%):");
-    for (std::size_t i = 0; i < 6; ++i)
-      std::printf(" %s %.1f", loads::kLoadNames[i], reduction[i]);
+    std::printf("run %lld best design [%.5g, %.5g, %.5g, %.4g] with %s inflow: %s", o.run, x.EIy,
+                x.EIz, x.GJ, x.mass, o.inflow.c_str(),
+                e.converged ? "trimmed" : ("NOT trimmed (" + e.failure + ")").c_str());
+    if (minmax) {
+      std::printf(", min-max %.4f\n", *minmax);
+      std::printf("4/rev reductions against the baseline with the same inflow (%%):");
+      for (std::size_t i = 0; i < 6; ++i)
+        std::printf(" %s %.1f", loads::kLoadNames[i], reduction[i]);
+    }
     std::printf("\n");
   }
   return e.converged ? 0 : 1;

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iostream>
 #include <numbers>
+#include <optional>
 
 #include "commands.hpp"
 #include "evaluation_json.hpp"
@@ -65,16 +66,20 @@ int runEvaluate(const EvaluateOptions& o) {
   settings.pool = o.threads > 1 ? &pool : nullptr;  // one thread: the library default, exactly
   settings.keep_airloads = !o.airloads.empty();
   const aeroelastic::Evaluation e = aeroelastic::evaluateRotor(rotor, settings);
-  double minmax = 1.0;
-  if (!o.rotor.design.empty() && e.converged) {
-    // min-max is measured against the rotor's own baseline design with the same model.
-    model::RotorSpec baseline_rotor = o.rotor.loadBaseline();
-    baseline_rotor.analysis = rotor.analysis;
-    baseline_rotor.flight = rotor.flight;
-    const auto baseline = aeroelastic::evaluateRotor(baseline_rotor, settings);
-    if (!baseline.converged)
-      throw std::runtime_error("the baseline design did not converge: " + baseline.failure);
-    minmax = optim::minMaxObjective(e.vibratory.normalized, baseline.vibratory.normalized);
+  // min-max is measured against the rotor's own baseline design with the same model (1 for the
+  // baseline itself); a failed evaluation has no objective.
+  std::optional<double> minmax;
+  if (e.converged) {
+    minmax = 1.0;
+    if (!o.rotor.design.empty()) {
+      model::RotorSpec baseline_rotor = o.rotor.loadBaseline();
+      baseline_rotor.analysis = rotor.analysis;
+      baseline_rotor.flight = rotor.flight;
+      const auto baseline = aeroelastic::evaluateRotor(baseline_rotor, settings);
+      if (!baseline.converged)
+        throw std::runtime_error("the baseline design did not converge: " + baseline.failure);
+      minmax = optim::minMaxObjective(e.vibratory.normalized, baseline.vibratory.normalized);
+    }
   }
   const nlohmann::json out = toJson(e, minmax);
   if (!o.wake_geometry.empty()) {
@@ -105,8 +110,11 @@ int runEvaluate(const EvaluateOptions& o) {
     for (std::size_t i = 0; i < 6; ++i) {
       std::printf(" %s %.4f", loads::kLoadNames[i], e.vibratory.normalized[i]);
     }
-    std::printf("\nobjectives: euclidean %.4f, minmax %.4f\n",
-                out["objectives"]["euclidean"].get<double>(), minmax);
+    std::printf("\n");
+    if (minmax) {
+      std::printf("objectives: euclidean %.4f, minmax %.4f\n",
+                  out["objectives"]["euclidean"].get<double>(), *minmax);
+    }
   }
   return e.converged ? 0 : 1;
 }

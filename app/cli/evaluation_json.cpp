@@ -17,7 +17,7 @@ nlohmann::json loadsJson(const loads::LoadVector& v) {
   return j;
 }
 
-nlohmann::json toJson(const aeroelastic::Evaluation& e, double minmax) {
+nlohmann::json toJson(const aeroelastic::Evaluation& e, std::optional<double> minmax) {
   const auto& c = e.trim.controls;
   nlohmann::json vib;
   for (std::size_t i = 0; i < 6; ++i) {
@@ -36,7 +36,7 @@ nlohmann::json toJson(const aeroelastic::Evaluation& e, double minmax) {
   std::vector<double> torsion_deg;
   for (double t : e.tip_torsion)
     torsion_deg.push_back(t * kDeg);
-  return {{"converged", e.converged},
+  nlohmann::json out = {{"converged", e.converged},
           {"failure", e.failure},
           {"iterations", e.trim_iterations},
           {"response_solves", e.response_solves},
@@ -83,9 +83,12 @@ nlohmann::json toJson(const aeroelastic::Evaluation& e, double minmax) {
            {{"psi_deg", psi_deg},
             {"flap", e.tip_flap},
             {"lag", e.tip_lag},
-            {"torsion_deg", torsion_deg}}},
-          {"objectives",
-           {{"euclidean", optim::euclideanObjective(e.vibratory.normalized)}, {"minmax", minmax}}}};
+            {"torsion_deg", torsion_deg}}}};
+  if (minmax) {
+    out["objectives"] = {{"euclidean", optim::euclideanObjective(e.vibratory.normalized)},
+                         {"minmax", *minmax}};
+  }
+  return out;
 }
 
 }  // namespace rotorstudio::cli

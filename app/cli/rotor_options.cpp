@@ -34,8 +34,6 @@ model::RotorSpec RotorOptions::loadBaseline() const {
   } else {
     rotor = model::readRotorFile(rotor_file);
   }
-  if (!design.empty())
-    rotor = model::applyDesign(rotor, model::parseDesign(design, "--design"), "--design");
   return rotor;
 }
 

@@ -107,3 +107,32 @@ TEST(CliEvaluate, AirloadsCsvHasOneRowPerAzimuthAndStation) {
   const auto bad = runCli("evaluate --airloads /nonexistent-folder/airloads.csv");
   EXPECT_EQ(bad.exit_code, 2) << bad.err;
 }
+
+// A design is measured against the rotor's baseline design (as a study does): min-max is the
+// largest ratio of its 4/rev loads to the baseline's, not 1 (its own loads); a failed
+// evaluation has no objective, in the JSON document or in the text.
+TEST(CliEvaluate, ADesignsMinMaxIsAgainstTheBaseline) {
+  const auto baseline = runCli("evaluate --json --aerodynamics quasi_steady");
+  const auto design =
+      runCli("evaluate --json --aerodynamics quasi_steady --design 0.0124,0.0306,0.00633,1.16");
+  ASSERT_EQ(baseline.exit_code, 0) << baseline.err;
+  ASSERT_EQ(design.exit_code, 0) << design.err;
+  const json b = json::parse(baseline.out), d = json::parse(design.out);
+  double largest = 0.0;
+  for (const char* key : {"Fx", "Fy", "Fz", "Mx", "My", "Mz"}) {
+    largest = std::max(largest, d["hub_loads"]["vibratory"][key]["normalized"].get<double>() /
+                                    b["hub_loads"]["vibratory"][key]["normalized"].get<double>());
+  }
+  EXPECT_NEAR(d["objectives"]["minmax"].get<double>(), largest, 1e-12);
+  EXPECT_GT(std::abs(largest - 1.0), 1e-3);
+}
+
+TEST(CliEvaluate, AFailedEvaluationPrintsNoObjective) {
+  const auto j = runCli("evaluate --json --aerodynamics quasi_steady --max-trim-iterations 1");
+  EXPECT_EQ(j.exit_code, 1) << j.err;
+  EXPECT_FALSE(json::parse(j.out).contains("objectives")) << j.out;
+  const auto text = runCli("evaluate --aerodynamics quasi_steady --max-trim-iterations 1");
+  EXPECT_EQ(text.exit_code, 1) << text.err;
+  EXPECT_EQ(text.out.find("objectives"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("NOT trimmed"), std::string::npos) << text.out;
+}
