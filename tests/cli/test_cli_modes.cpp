@@ -115,3 +115,10 @@ TEST(CliModes, BadFlagsExitTwo) {
   expectBadInput("modes --sweep 0:1:0", "--sweep");
   expectBadInput("modes --frobnicate", "--frobnicate");
 }
+
+TEST(CliModes, AMisspelledKeyExitsTwoNamingTheNearestKey) {
+  const auto typo =
+      brokenRotor("typo.rotor.json", [](json& j) { j["analysis"]["structural_dampng"] = 0.01; });
+  expectBadInput("modes --rotor " + typo, typo + ": analysis.structural_dampng: unknown key; did "
+                                                 "you mean 'structural_damping'?");
+}

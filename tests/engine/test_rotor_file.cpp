@@ -251,3 +251,32 @@ TEST(DesignVector, ParsesFourPositiveNumbers) {
     EXPECT_EQ(e.key(), "GJ");
   }
 }
+
+// A misspelled or unknown key is refused with its path and the nearest known key (issue 35,
+// item 9), in every object of the file; "x-..." keys and an "extensions" object hold notes.
+TEST(RotorFile, UnknownKeysAreRefusedWithTheNearestKnownKey) {
+  const InputError typo =
+      errorAfter([](json& j) { j["analysis"]["structural_dampng"] = 0.01; });
+  EXPECT_EQ(typo.source(), "broken.rotor.json");
+  EXPECT_EQ(typo.key(), "analysis.structural_dampng");
+  EXPECT_NE(typo.problem().find("did you mean 'structural_damping'?"), std::string::npos)
+      << typo.what();
+  EXPECT_EQ(errorAfter([](json& j) { j["sections"][1]["EIY"] = 0.01; }).key(), "sections[1].EIY");
+  EXPECT_EQ(errorAfter([](json& j) { j["radius"] = 4.9; }).key(), "radius");
+  EXPECT_NE(std::string(errorAfter([](json& j) { j["radius"] = 4.9; }).what()).find("radius_m"),
+            std::string::npos);
+  EXPECT_EQ(errorAfter([](json& j) { j["flight"]["fuselage"]["cg_below"] = 0.2; }).key(),
+            "flight.fuselage.cg_below");
+  EXPECT_EQ(errorAfter([](json& j) { j["analysis"]["free_wake"]["wake_turn"] = 3; }).key(),
+            "analysis.free_wake.wake_turn");
+  EXPECT_EQ(errorAfter([](json& j) { j["root"]["hinge"] = 0.1; }).key(), "root.hinge");
+  EXPECT_EQ(errorAfter([](json& j) { j["airfoil"]["cl_alpha"] = 6.0; }).key(), "airfoil.cl_alpha");
+  EXPECT_EQ(errorAfter([](json& j) { j["extensions"] = "a note"; }).key(), "extensions");
+
+  json notes = baselineJson();
+  notes["x-author"] = "a user";
+  notes["extensions"] = {{"project", "rotor A"}, {"anything", {1, 2, 3}}};
+  notes["sections"][0]["x-source"] = "measured";
+  notes["analysis"]["free_wake"]["x-why"] = "default";
+  EXPECT_NO_THROW(model::parseRotor(notes.dump(), "notes.rotor.json"));
+}

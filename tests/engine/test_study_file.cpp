@@ -243,3 +243,31 @@ TEST(DesignResult, FailedDesignsHaveAnInfiniteObjective) {
   EXPECT_DOUBLE_EQ(reduction[0], 50.0);
   EXPECT_DOUBLE_EQ(reduction[5], -100.0);
 }
+
+// A misspelled or unknown key of a study file is refused with the nearest known key (issue 35,
+// item 9); "x-..." keys and an "extensions" object hold notes.
+TEST(StudyFile, UnknownKeysAreRefusedWithTheNearestKnownKey) {
+  const auto expectRefused = [](const json& d, const std::string& key, const std::string& near) {
+    const std::string message = failure(d);
+    EXPECT_NE(message.find("test.study.json: " + key + ": unknown key"), std::string::npos)
+        << message;
+    EXPECT_NE(message.find("did you mean '" + near + "'?"), std::string::npos) << message;
+  };
+  json d = caseTwo();
+  d["ga"]["populaton"] = 10;
+  expectRefused(d, "ga.populaton", "population");
+  d = caseTwo();
+  d["objectve"] = {{"kind", "minmax"}};
+  expectRefused(d, "objectve", "objective");
+  d = caseTwo();
+  d["variables"][2]["uper"] = 0.007;
+  expectRefused(d, "variables[2].uper", "upper");
+  d = caseTwo();
+  d["model"]["inflw"] = "linear";
+  expectRefused(d, "model.inflw", "inflow");
+  d = caseTwo();
+  d["x-note"] = "case II as in the paper";
+  d["extensions"] = {{"owner", "a user"}};
+  d["ga"]["x-why"] = "small";
+  EXPECT_EQ(failure(d), "");
+}

@@ -1,7 +1,9 @@
 #include "json_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <vector>
 
 #include "rotorstudio/input_error.hpp"
 
@@ -16,6 +18,23 @@ std::string formatNumber(double v) {
   std::ostringstream s;
   s << v;
   return s.str();
+}
+
+// The number of single-character insertions, deletions and substitutions from a to b.
+std::size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j)
+    row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
 }
 }  // namespace
 
@@ -123,6 +142,35 @@ int JsonReader::choice(const std::string& key, std::initializer_list<const char*
 int JsonReader::choice(const std::string& key, std::initializer_list<const char*> names,
                        int fallback) const {
   return has(key) ? choice(key, names) : fallback;
+}
+
+void JsonReader::refuseUnknownKeys(std::initializer_list<const char*> known) const {
+  for (const auto& [key, value] : object_.items()) {
+    if (key.starts_with("x-"))
+      continue;
+    if (key == "extensions") {
+      if (!value.is_object())
+        fail(key, "expected an object (of notes), got " + typeName(value));
+      continue;
+    }
+    const char* nearest = nullptr;
+    std::size_t best = 0;
+    for (const char* name : known) {
+      if (key == name) {
+        nearest = nullptr;
+        best = 0;
+        break;
+      }
+      const std::size_t d = editDistance(key, name);
+      if (!nearest || d < best) {
+        nearest = name;
+        best = d;
+      }
+    }
+    if (nearest)
+      fail(key, std::string("unknown key; did you mean '") + nearest +
+                    "'? (notes go in keys starting with \"x-\" or in an \"extensions\" object)");
+  }
 }
 
 JsonReader JsonReader::object(const std::string& key) const {

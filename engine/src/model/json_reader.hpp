@@ -29,6 +29,9 @@ class JsonReader {
   // A string that must be one of `names`; returns the index of the match.
   int choice(const std::string& key, std::initializer_list<const char*> names) const;
   int choice(const std::string& key, std::initializer_list<const char*> names, int fallback) const;
+  // Refuses (InputError) a key of the object that is not in `known`, naming the nearest known
+  // key; keys starting with "x-" and an "extensions" object (a user's notes) are let through.
+  void refuseUnknownKeys(std::initializer_list<const char*> known) const;
   JsonReader object(const std::string& key) const;
   const nlohmann::json& array(const std::string& key) const;
   // The reader of element i of an array value `key`.

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "json_reader.hpp"
+#include "rotor_file_keys.hpp"
 #include "rotorstudio/input_error.hpp"
 
 namespace rotorstudio::model {
@@ -28,6 +29,7 @@ const char* nameOf(std::initializer_list<const char*> names, Enum value) {
 }
 
 RootCondition readRoot(const JsonReader& r) {
+  r.refuseUnknownKeys(keys::kRoot);
   RootCondition root;
   root.type = static_cast<RootType>(r.choice("type", kRootTypes));
   root.offset = r.numberIn("offset", 0.0, 1.0, false, 0.0);
@@ -44,6 +46,7 @@ RootCondition readRoot(const JsonReader& r) {
 }
 
 aero::Airfoil readAirfoil(const JsonReader& r) {
+  r.refuseUnknownKeys(keys::kAirfoil);
   aero::Airfoil a;
   a.lift_slope = r.number("lift_slope", Bound::Positive);
   a.cd0 = r.number("cd0", Bound::NonNegative);
@@ -56,6 +59,7 @@ aero::Airfoil readAirfoil(const JsonReader& r) {
 }
 
 SectionProperties readSection(const JsonReader& r) {
+  r.refuseUnknownKeys(keys::kSection);
   SectionProperties s;
   s.x = r.number("x");
   s.EIy = r.number("EIy", Bound::Positive);
@@ -92,6 +96,7 @@ std::vector<SectionProperties> readSections(const JsonReader& top) {
 }
 
 FlightCondition readFlight(const JsonReader& r) {
+  r.refuseUnknownKeys(keys::kFlight);
   FlightCondition f;
   f.advance_ratio = r.numberIn("advance_ratio", 0.0, 0.6, true, f.advance_ratio);
   if (!r.has("advance_ratio"))
@@ -103,6 +108,7 @@ FlightCondition readFlight(const JsonReader& r) {
   f.shaft_tilt = r.numberIn("shaft_tilt_deg", -30.0, 30.0, true, 0.0) * kDeg;
   if (r.has("fuselage")) {
     const JsonReader fu = r.object("fuselage");
+    fu.refuseUnknownKeys(keys::kFuselage);
     f.fuselage.flat_plate_area_ratio =
         fu.number("flat_plate_area_ratio", Bound::NonNegative, f.fuselage.flat_plate_area_ratio);
     f.fuselage.cg_below_hub = fu.number("cg_below_hub", Bound::Any, f.fuselage.cg_below_hub);
@@ -113,6 +119,7 @@ FlightCondition readFlight(const JsonReader& r) {
 }
 
 FreeWakeSettings readFreeWake(const JsonReader& r) {
+  r.refuseUnknownKeys(keys::kFreeWake);
   FreeWakeSettings w;
   w.dpsi = r.numberIn("dpsi_deg", 1.0, 30.0, true, w.dpsi / kDeg) * kDeg;
   w.wake_turns = r.numberIn("wake_turns", 0.25, 20.0, true, w.wake_turns);
@@ -127,6 +134,7 @@ FreeWakeSettings readFreeWake(const JsonReader& r) {
 }
 
 AnalysisSettings readAnalysis(const JsonReader& r) {
+  r.refuseUnknownKeys(keys::kAnalysis);
   AnalysisSettings a;
   a.modes = r.integer("modes", 1, 60, a.modes);
   a.elements = r.integer("elements", 1, 100, a.elements);
@@ -168,6 +176,7 @@ RotorSpec parseRotor(std::string_view text, const std::string& source) {
     top.fail("format",
              "unknown format \"" + top.text("format") + "\" (expected \"" + kRotorFormat + "\")");
   }
+  top.refuseUnknownKeys(keys::kRotor);
   RotorSpec r;
   r.name = top.text("name");
   r.blades = top.integer("blades", 1, 12);

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "model/json_reader.hpp"
+#include "study_file_keys.hpp"
 #include "rotorstudio/input_error.hpp"
 #include "rotorstudio/model/rotor_file.hpp"
 
@@ -62,6 +63,7 @@ model::RotorSpec readRotor(const JsonReader& top, const json& document, const st
 }
 
 void readModel(const JsonReader& r, model::AnalysisSettings& a) {
+  r.refuseUnknownKeys(keys::kModel);
   a.inflow = static_cast<model::InflowKind>(
       r.choice("inflow", model::kInflowNames, static_cast<int>(a.inflow)));
   a.aerodynamics = static_cast<model::Aerodynamics>(
@@ -73,6 +75,7 @@ void readVariables(const JsonReader& top, StudySpec& s) {
   std::array<bool, 4> seen{};
   for (std::size_t i = 0; i < list.size(); ++i) {
     const JsonReader v = top.element("variables", i);
+    v.refuseUnknownKeys(keys::kVariable);
     const auto k = static_cast<std::size_t>(v.choice("name", kVariables));
     if (seen[k])
       v.fail("name", std::string("\"") + kVariables.begin()[k] + "\" is listed twice");
@@ -87,6 +90,7 @@ void readVariables(const JsonReader& top, StudySpec& s) {
 }
 
 ObjectiveSpec readObjective(const JsonReader& r) {
+  r.refuseUnknownKeys(keys::kObjective);
   ObjectiveSpec o;
   o.kind = static_cast<ObjectiveKind>(r.choice("kind", kObjectives));
   if (o.kind == ObjectiveKind::Euclidean) {
@@ -107,6 +111,7 @@ ObjectiveSpec readObjective(const JsonReader& r) {
 }
 
 optim::GaSettings readGa(const JsonReader& r, int& threads) {
+  r.refuseUnknownKeys(keys::kGa);
   optim::GaSettings g;
   g.population = r.integer("population", 2, 100000, g.population);
   g.generations = r.integer("generations", 0, 100000, g.generations);
@@ -160,6 +165,7 @@ StudySpec parseStudy(std::string_view text, const std::string& source,
     top.fail("format",
              "unknown format \"" + top.text("format") + "\" (expected \"" + kStudyFormat + "\")");
   }
+  top.refuseUnknownKeys(keys::kStudy);
   StudySpec s;
   s.name = top.has("name") ? top.text("name") : "";
   s.rotor = readRotor(top, document, source, resolve);

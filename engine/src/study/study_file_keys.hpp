@@ -1,0 +1,24 @@
+#pragma once
+// The keys each object of a study file (`rotorstudio.study/1`) may hold, one list per object: the
+// reader refuses any other key (JsonReader::refuseUnknownKeys) but those starting with "x-" and
+// an "extensions" object, which hold a user's notes. An inline rotor is a rotor file's object
+// (model/rotor_file_keys.hpp).
+#include <initializer_list>
+
+namespace rotorstudio::study::keys {
+
+inline constexpr std::initializer_list<const char*> kStudy = {
+    "format", "name", "rotor", "model", "variables", "objective", "ga"};
+
+inline constexpr std::initializer_list<const char*> kModel = {"inflow", "aerodynamics"};
+
+inline constexpr std::initializer_list<const char*> kVariable = {"name", "active", "lower",
+                                                                 "upper"};
+
+inline constexpr std::initializer_list<const char*> kObjective = {"kind", "weights", "utopia"};
+
+inline constexpr std::initializer_list<const char*> kGa = {
+    "population", "generations",       "crossover_rate", "mutation_rate", "operators",
+    "tournament", "elitism",           "stall_generations", "seed",       "threads"};
+
+}  // namespace rotorstudio::study::keys
