@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <iostream>
 #include <sstream>
+#include <vector>
 
 #include "commands.hpp"
 #include "rotor_options.hpp"
@@ -52,6 +53,10 @@ int runModes(const ModesOptions& o) {
   const model::RotorSpec rotor = o.rotor.load();
   const structure::BladeModel blade(rotor);
   const auto basis = structure::computeModes(blade, rotor.analysis.modes, o.omega_ratio);
+  std::vector<double> frequencies;
+  for (const auto& m : basis.modes)
+    frequencies.push_back(m.frequency);
+  structure::requirePhysical(frequencies, o.omega_ratio);
 
   nlohmann::json out;
   out["rotor"] = rotor.name;
@@ -73,6 +78,7 @@ int runModes(const ModesOptions& o) {
   if (!o.sweep.empty()) {
     const Sweep s = parseSweep(o.sweep);
     for (const auto& p : structure::fanSweep(blade, rotor.analysis.modes, s.from, s.to, s.step)) {
+      structure::requirePhysical(p.frequencies, p.omega_ratio);
       nlohmann::json kinds = nlohmann::json::array();
       for (const auto k : p.kinds)
         kinds.push_back(structure::toString(k));

@@ -122,3 +122,10 @@ TEST(CliModes, AMisspelledKeyExitsTwoNamingTheNearestKey) {
   expectBadInput("modes --rotor " + typo, typo + ": analysis.structural_dampng: unknown key; did "
                                                  "you mean 'structural_damping'?");
 }
+
+TEST(CliModes, AStiffnessBeyondAnyRotorsRangeExitsTwo) {
+  const auto absurd =
+      brokenRotor("absurd.rotor.json", [](json& j) { j["sections"][0]["EIy"] = 1e300; });
+  expectBadInput("modes --rotor " + absurd, absurd + ": sections[0].EIy: must be at most 10000");
+  expectBadInput("modes --design 1e300,0.0268,0.00615,1", "EIy");
+}

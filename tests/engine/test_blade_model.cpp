@@ -303,3 +303,17 @@ TEST(BladeModel, ReducedAxialForceMatchesTheFullOne) {
   EXPECT_THROW(blade.reducedAxialForce(Eigen::VectorXd::Zero(3), Eigen::MatrixXd::Zero(3, 2)),
                std::invalid_argument);
 }
+
+// A negative (divergent) or non-finite frequency is not a result to show (issue 35, item 7);
+// zero up to round-off is a rigid-body mode.
+TEST(RequirePhysical, RefusesNegativeAndNonFiniteFrequencies) {
+  EXPECT_NO_THROW(structure::requirePhysical({0.0, -1e-9, 1.12, 3.4}, 1.0));
+  try {
+    structure::requirePhysical({0.7, -2.7e145, 3.4}, 1.0);
+    ADD_FAILURE() << "a negative frequency was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("mode 2"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(structure::requirePhysical({0.7, std::nan("")}, 0.5), std::runtime_error);
+  EXPECT_THROW(structure::requirePhysical({HUGE_VAL}, 0.5), std::runtime_error);
+}

@@ -280,3 +280,29 @@ TEST(RotorFile, UnknownKeysAreRefusedWithTheNearestKnownKey) {
   notes["analysis"]["free_wake"]["x-why"] = "default";
   EXPECT_NO_THROW(model::parseRotor(notes.dump(), "notes.rotor.json"));
 }
+
+// Values beyond any rotor's range are refused by the reader with the key named (issue 35,
+// item 7): a flap stiffness of 1e300 gave mode frequencies of -2.7e145 /rev with exit 0, a
+// radius of 1e308 was reported later as "tip_mach ... (got inf)".
+TEST(RotorFile, ValuesBeyondAnyRotorsRangeAreRefused) {
+  const auto expectRefused = [](const std::function<void(json&)>& edit, const std::string& key) {
+    const InputError e = errorAfter(edit);
+    EXPECT_EQ(e.key(), key) << e.what();
+    EXPECT_NE(e.problem().find("beyond any rotor's range"), std::string::npos) << e.what();
+  };
+  expectRefused([](json& j) { j["sections"][0]["EIy"] = 1e300; }, "sections[0].EIy");
+  expectRefused([](json& j) { j["sections"][1]["EIz"] = 2e4; }, "sections[1].EIz");
+  expectRefused([](json& j) { j["sections"][0]["GJ"] = 1e5; }, "sections[0].GJ");
+  expectRefused([](json& j) { j["sections"][0]["EA"] = 1e9; }, "sections[0].EA");
+  expectRefused([](json& j) { j["sections"][1]["mass"] = 1e6; }, "sections[1].mass");
+  expectRefused([](json& j) { j["radius_m"] = 1e308; }, "radius_m");
+  expectRefused([](json& j) { j["omega_rad_s"] = 1e6; }, "omega_rad_s");
+  expectRefused([](json& j) { j["reference_mass_kg_per_m"] = 1e7; }, "reference_mass_kg_per_m");
+  // The largest values allowed still read.
+  json stiff = baselineJson();
+  for (auto& s : stiff["sections"]) {
+    s["EIy"] = 1e4;
+    s["EA"] = 1e7;
+  }
+  EXPECT_NO_THROW(model::parseRotor(stiff.dump(), "stiff.rotor.json"));
+}

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "rotorstudio/input_error.hpp"
+#include "rotorstudio/model/rotor_file.hpp"
 
 namespace rotorstudio::model {
 
@@ -44,6 +45,7 @@ RotorSpec applyDesign(const RotorSpec& rotor, const DesignVector& x, const std::
     s.GJ *= wanted[2] / base[2];
     s.mass *= wanted[3] / base[3];
   }
+  validateRotor(out, source);  // a design beyond any rotor's range is refused like such a file
   return out;
 }
 

@@ -84,6 +84,15 @@ double JsonReader::number(const std::string& key, Bound bound, double fallback) 
   return has(key) ? checkNumber(key, object_.at(key), bound) : fallback;
 }
 
+double JsonReader::positiveUpTo(const std::string& key, double max) const {
+  const double v = number(key, Bound::Positive);
+  if (v > max) {
+    fail(key, "must be at most " + formatNumber(max) + " (got " + formatNumber(v) +
+                  "): beyond any rotor's range");
+  }
+  return v;
+}
+
 double JsonReader::numberIn(const std::string& key, double lo, double hi, bool closed,
                             double fallback) const {
   const double v = number(key, Bound::Any, fallback);

@@ -20,6 +20,9 @@ class JsonReader {
 
   double number(const std::string& key, Bound bound = Bound::Any) const;
   double number(const std::string& key, Bound bound, double fallback) const;
+  // A required positive number at most `max` (the largest any rotor has; beyond it the model
+  // is asked what no blade is).
+  double positiveUpTo(const std::string& key, double max) const;
   // A number in [lo, hi) (or [lo, hi] when `closed`).
   double numberIn(const std::string& key, double lo, double hi, bool closed, double fallback) const;
   int integer(const std::string& key, int lo, int hi) const;

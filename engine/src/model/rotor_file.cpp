@@ -18,6 +18,17 @@ namespace {
 using nlohmann::json;
 constexpr double kDeg = std::numbers::pi / 180.0;
 
+// The largest values any rotor has (the baseline's in brackets), beyond which an input is a
+// mistake, not a design: the model would be asked for frequencies of 1e145 /rev or a tip speed
+// of 1e308 m/s. Section values are nondimensional (stiffness over m0 Omega^2 R^4, EA over
+// m0 Omega^2 R^2, mass over m0).
+constexpr double kMaxBendingStiffness = 1e4;  // EIy, EIz, GJ (0.0108, 0.0268, 0.00615)
+constexpr double kMaxAxialStiffness = 1e7;    // EA (400)
+constexpr double kMaxMassRatio = 1e3;         // mass (1)
+constexpr double kMaxRadiusM = 100.0;         // radius_m (4.94)
+constexpr double kMaxOmegaRadS = 1e4;         // omega_rad_s (40.1)
+constexpr double kMaxReferenceMass = 1e4;     // reference_mass_kg_per_m (6.46)
+
 // Enum spellings, indexed by the enum's value; parse and write both use these tables.
 constexpr std::initializer_list<const char*> kRootTypes = {"cantilever", "flap_hinge",
                                                            "flap_lag_hinge"};
@@ -62,11 +73,11 @@ SectionProperties readSection(const JsonReader& r) {
   r.refuseUnknownKeys(keys::kSection);
   SectionProperties s;
   s.x = r.number("x");
-  s.EIy = r.number("EIy", Bound::Positive);
-  s.EIz = r.number("EIz", Bound::Positive);
-  s.GJ = r.number("GJ", Bound::Positive);
-  s.EA = r.number("EA", Bound::Positive);
-  s.mass = r.number("mass", Bound::Positive);
+  s.EIy = r.positiveUpTo("EIy", kMaxBendingStiffness);
+  s.EIz = r.positiveUpTo("EIz", kMaxBendingStiffness);
+  s.GJ = r.positiveUpTo("GJ", kMaxBendingStiffness);
+  s.EA = r.positiveUpTo("EA", kMaxAxialStiffness);
+  s.mass = r.positiveUpTo("mass", kMaxMassRatio);
   s.km1 = r.number("km1", Bound::NonNegative);
   s.km2 = r.number("km2", Bound::NonNegative);
   if (s.km1 == 0.0 && s.km2 == 0.0)
@@ -180,9 +191,9 @@ RotorSpec parseRotor(std::string_view text, const std::string& source) {
   RotorSpec r;
   r.name = top.text("name");
   r.blades = top.integer("blades", 1, 12);
-  r.radius_m = top.number("radius_m", Bound::Positive);
-  r.omega_rad_s = top.number("omega_rad_s", Bound::Positive);
-  r.reference_mass_kg_per_m = top.number("reference_mass_kg_per_m", Bound::Positive);
+  r.radius_m = top.positiveUpTo("radius_m", kMaxRadiusM);
+  r.omega_rad_s = top.positiveUpTo("omega_rad_s", kMaxOmegaRadS);
+  r.reference_mass_kg_per_m = top.positiveUpTo("reference_mass_kg_per_m", kMaxReferenceMass);
   r.lock_number = top.number("lock_number", Bound::Positive);
   r.solidity = top.number("solidity", Bound::Positive);
   r.chord_over_radius = top.number("chord_over_radius", Bound::Positive);

@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 namespace rotorstudio::structure {
@@ -96,6 +97,22 @@ ModalBasis computeModes(const BladeModel& blade, int count, double omega_ratio) 
     basis.modes.push_back(std::move(mode));
   }
   return basis;
+}
+
+void requirePhysical(const std::vector<double>& frequencies, double omega_ratio) {
+  // A rigid-body mode (a hinged blade at rest) is zero up to the eigensolver's round-off.
+  constexpr double kRoundOff = 1e-6;
+  for (std::size_t i = 0; i < frequencies.size(); ++i) {
+    const double f = frequencies[i];
+    if (std::isfinite(f) && f >= -kRoundOff)
+      continue;
+    std::ostringstream text;
+    text << "mode " << i + 1 << " at " << omega_ratio << " x the rotor speed has the frequency "
+         << f << " /rev: "
+         << (std::isfinite(f) ? "it diverges (omega^2 < 0)" : "the eigenproblem broke down")
+         << "; no physical modes for this blade";
+    throw std::runtime_error(text.str());
+  }
 }
 
 std::vector<FanPoint> fanSweep(const BladeModel& blade, int count, double from, double to,

@@ -28,7 +28,9 @@ inline constexpr std::array<const char*, 4> kDesignVariableNames = {"EIy", "EIz"
 DesignVector baselineDesign(const RotorSpec& rotor);
 
 // The rotor with its blade properties scaled to the design X (every value must be positive and
-// finite; throws InputError with `source` and the variable's name otherwise).
+// finite; throws InputError with `source` and the variable's name otherwise). The scaled rotor
+// is checked by the rotor file's rules (validateRotor): a section value beyond any rotor's range
+// is refused with its key.
 RotorSpec applyDesign(const RotorSpec& rotor, const DesignVector& x, const std::string& source);
 
 // Parses "EIy,EIz,GJ,mass" (four comma-separated numbers); throws InputError naming `source`.

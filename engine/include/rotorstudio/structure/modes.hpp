@@ -37,6 +37,11 @@ struct ModalBasis {
 // DOFs). Throws std::runtime_error if the eigenproblem fails.
 ModalBasis computeModes(const BladeModel& blade, int count, double omega_ratio = 1.0);
 
+// Throws std::runtime_error naming the first of `frequencies` (per rev, mode 1 first, at rotor
+// speed omega_ratio) that is not finite or is negative beyond round-off (a divergent mode, or a
+// blade beyond what the model resolves): a result that must not be shown as a success.
+void requirePhysical(const std::vector<double>& frequencies, double omega_ratio);
+
 struct FanPoint {
   double omega_ratio = 1.0;
   std::vector<double> frequencies;  // per nominal rev
