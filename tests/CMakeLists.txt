@@ -49,6 +49,10 @@ if(ROTORSTUDIO_GUI)
     set_tests_properties(ui.${name} PROPERTIES LABELS ui TIMEOUT 120
       ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
   endforeach()
+  # The app's own command line: this test runs the built binary.
+  add_dependencies(ui_test_gui_command_line rotorstudio)
+  target_compile_definitions(ui_test_gui_command_line PRIVATE
+    ROTORSTUDIO_GUI_BINARY="$<TARGET_FILE:rotorstudio>")
 endif()
 
 # Report figures (rotorstudio_report): PNG charts rendered offscreen.

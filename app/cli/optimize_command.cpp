@@ -2,6 +2,7 @@
 // progress line per generation on stderr and the result on stdout.
 #include <nlohmann/json.hpp>
 
+#include <climits>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -36,8 +37,9 @@ study::StudySpec loadStudy(const OptimizeOptions& o) {
   study::StudySpec s = o.study.empty() ? study::presetStudy(o.case_number, resources::find)
                                        : study::readStudyFile(o.study);
   if (o.seed) {
-    if (*o.seed < 0)
-      throw InputError("--seed", "", "must be a non-negative integer");
+    // What a study file's ga.seed takes; CLI11 saturates a longer number at 2^63 - 1.
+    if (*o.seed < 0 || *o.seed > INT_MAX)
+      throw InputError("--seed", "", "must be an integer in [0, 2147483647]");
     s.ga.seed = static_cast<std::uint64_t>(*o.seed);
   }
   if (o.population)

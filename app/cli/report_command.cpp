@@ -70,9 +70,27 @@ std::ofstream openCsv(const std::filesystem::path& path) {
   return out;
 }
 
+// The folder the CSV files go to: `dir` itself, created if missing, but never its parents (a
+// mistyped path must not leave a tree of folders behind). InputError naming `dir` otherwise.
+void prepareFolder(const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::is_directory(dir, ec))
+    return;
+  if (fs::exists(dir, ec))
+    throw InputError(dir.string(), "(folder)", "exists and is not a folder");
+  const fs::path parent = dir.has_parent_path() ? dir.parent_path() : fs::path(".");
+  if (!fs::is_directory(parent, ec))
+    throw InputError(dir.string(), "(folder)",
+                     "cannot create the folder: " + parent.string() +
+                         " is not an existing folder (only the named folder is created)");
+  if (!fs::create_directory(dir, ec) && ec)
+    throw InputError(dir.string(), "(folder)", "cannot create the folder: " + ec.message());
+}
+
 void writeCsv(database::Session& session, const std::vector<database::RunRecord>& runs,
               const std::filesystem::path& dir) {
-  std::filesystem::create_directories(dir);
+  prepareFolder(dir);
   auto table = openCsv(dir / "runs.csv");
   table << "run,status,seed,population,generations,last_generation,evaluations,best_objective,"
            "EIy,EIz,GJ,mass\n";

@@ -27,15 +27,18 @@ namespace {
 
 constexpr int kDemoTimeoutMs = 300'000;
 
-// With no display server, a screenshot still renders on Qt's offscreen platform.
+// With no display server, a screenshot still renders, and --help and --version still print, on
+// Qt's offscreen platform (QApplication aborts without a display otherwise).
 void chooseOffscreenWithoutDisplay(int argc, char** argv) {
-  bool screenshot = false;
+  bool needs_no_window = false;
   for (int i = 1; i < argc; ++i) {
-    if (QByteArray(argv[i]).startsWith("--screenshot"))
-      screenshot = true;
+    const QByteArray arg(argv[i]);
+    if (arg.startsWith("--screenshot") || arg == "--help" || arg == "-h" || arg == "-?" ||
+        arg == "--help-all" || arg == "--version" || arg == "-v")
+      needs_no_window = true;
   }
   const bool display = std::getenv("DISPLAY") || std::getenv("WAYLAND_DISPLAY");
-  if (screenshot && !display && !std::getenv("QT_QPA_PLATFORM")) {
+  if (needs_no_window && !display && !std::getenv("QT_QPA_PLATFORM")) {
     setenv("QT_QPA_PLATFORM", "offscreen", 0);
   }
 }

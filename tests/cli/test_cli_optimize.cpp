@@ -55,3 +55,16 @@ TEST(CliOptimize, BadFlagsAndStudiesExitTwoWithOneLine) {
   }
   std::filesystem::remove_all(dir);
 }
+
+// A seed beyond the study file's range [0, 2^31 - 1] is refused, not clamped (issue 35, item 10:
+// 99999999999999999999999 ran as seed 9223372036854775807).
+TEST(CliOptimize, ASeedOutOfRangeIsRefused) {
+  for (const char* seed : {"99999999999999999999999", "2147483648"}) {
+    const auto r = runCli(std::string("optimize --case 2 --population 2 --generations 0 --seed ") +
+                          seed);
+    EXPECT_EQ(r.exit_code, 2) << seed << ": " << r.err;
+    EXPECT_NE(r.err.find("--seed"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("2147483647"), std::string::npos) << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+  }
+}

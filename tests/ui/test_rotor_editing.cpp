@@ -5,6 +5,7 @@
 #include <QAction>
 #include <QCheckBox>
 #include <QDoubleSpinBox>
+#include <QLineEdit>
 #include <QSpinBox>
 #include <QTableView>
 #include <QTemporaryDir>
@@ -111,6 +112,27 @@ class TestRotorEditing : public QObject {
     QVERIFY2(window.rotorPanel()->message().contains(QStringLiteral("flap_spring")),
              qPrintable(window.rotorPanel()->message()));
     QCOMPARE(window.rotorDocument()->undoStack()->count(), 0);
+  }
+
+  // A table cell typed to a refused value and committed with Enter says why (issue 35, item 10:
+  // EIy 0 and Enter did nothing), and the rotor keeps its value.
+  void aRefusedCellSaysWhyOnEnter() {
+    MainWindow window;
+    window.show();
+    QVERIFY(window.showTab(QStringLiteral("rotor")));
+    QTableView* table = window.rotorPanel()->table();
+    const double before = window.rotorDocument()->rotor().sections[0].EIy;
+    const QModelIndex cell = table->model()->index(0, 1);  // EIy at the root
+    table->setCurrentIndex(cell);
+    table->edit(cell);
+    auto* line = table->viewport()->findChild<QLineEdit*>();
+    QVERIFY(line != nullptr);
+    line->selectAll();
+    QTest::keyClicks(line, QStringLiteral("0"));
+    QTest::keyClick(line, Qt::Key_Return);  // the view commits the editor's data queued
+    QTRY_VERIFY2(window.rotorPanel()->message().contains(QStringLiteral("sections[0].EIy")),
+                 qPrintable(window.rotorPanel()->message()));
+    QCOMPARE(window.rotorDocument()->rotor().sections[0].EIy, before);
   }
 
   void anImportSetsTheBoundsAboutItsBaseline() {

@@ -66,6 +66,18 @@ class TestSettingsPanel : public QObject {
     QCOMPARE(s->variables[3].upper, 1.1);
   }
 
+  // Case II's name says "linear (Drees) inflow": a run with the inflow changed is named after
+  // its own settings (issue 35, item 10).
+  void theStudyIsNamedAfterItsSettings() {
+    SettingsPanel panel(shortStudy(4, 1));
+    panel.inflowBox()->setCurrentText(QStringLiteral("uniform"));
+    panel.aerodynamicsBox()->setCurrentText(QStringLiteral("quasi_steady"));
+    const auto s = panel.study();
+    QVERIFY(s.has_value());
+    QCOMPARE(QString::fromStdString(s->name),
+             QStringLiteral("min-max objective, uniform inflow, quasi-steady aerodynamics"));
+  }
+
   void freeWakeCanBeChosenAndSaysWhatItCosts() {
     SettingsPanel panel(shortStudy(4, 1));
     QComboBox* inflow = panel.inflowBox();

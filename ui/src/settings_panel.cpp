@@ -170,6 +170,7 @@ std::optional<study::StudySpec> SettingsPanel::study(QString* error) const {
   s.rotor.analysis.aerodynamics = selected<model::Aerodynamics>(aerodynamics_);
   for (std::size_t k = 0; k < 4; ++k)
     s.variables[k] = variables_[k]->spec();
+  s.name = study::settingsName(s);
   try {
     study::validateStudy(s, "settings");
   } catch (const InputError& e) {

@@ -18,6 +18,16 @@ std::array<VariableSpec, 4> paperBounds(const model::DesignVector& baseline) {
   return v;
 }
 
+std::string settingsName(const StudySpec& s) {
+  constexpr std::array<const char*, 3> kObjectives = {"Euclidean", "min-max", "weighted"};
+  constexpr std::array<const char*, 3> kInflows = {"uniform", "linear (Drees)", "free-wake"};
+  constexpr std::array<const char*, 2> kAerodynamics = {"quasi-steady", "unsteady"};
+  const auto& a = s.rotor.analysis;
+  return std::string(kObjectives.at(static_cast<std::size_t>(s.objective.kind))) +
+         " objective, " + kInflows.at(static_cast<std::size_t>(a.inflow)) + " inflow, " +
+         kAerodynamics.at(static_cast<std::size_t>(a.aerodynamics)) + " aerodynamics";
+}
+
 void validateStudy(const StudySpec& s, const std::string& source) {
   model::validateRotor(s.rotor, source);
   bool any_active = false;

@@ -49,6 +49,11 @@ struct StudySpec {
 // mass, all four active.
 std::array<VariableSpec, 4> paperBounds(const model::DesignVector& baseline);
 
+// A name that says what the study's settings are: "min-max objective, uniform inflow,
+// quasi-steady aerodynamics" (the GUI names its runs so: a preset's name, such as case II's
+// "... linear (Drees) inflow", would be wrong once its inflow is changed).
+std::string settingsName(const StudySpec& study);
+
 // Checks what parsing enforces on a study built in code (for example after an edit in the GUI):
 // the rotor (validateRotor), every bound finite and positive with lower <= upper, at least one
 // active variable, the baseline inside the bounds of fixed variables irrelevant, weights finite
