@@ -1,15 +1,19 @@
 // rotorstudio-cli: the headless front end of the engine (docs/interfaces.md of the design).
 // Exit codes: 0 success; 1 the computation failed; 2 bad usage or bad input, with a one-line
-// message on stderr naming the file, the key and the problem.
+// message on stderr naming the file, the key and the problem (printable: quoted bytes escaped;
+// --verbose adds the list of a damaged session's problems).
 #include <CLI/CLI.hpp>
 
 #include <exception>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "rotorstudio/database/connection.hpp"
 #include "rotorstudio/input_error.hpp"
 #include "rotorstudio/numerics/heap_retention.hpp"
+#include "rotorstudio/printable_text.hpp"
 #include "rotorstudio/version.hpp"
 
 int main(int argc, char** argv) {
@@ -17,8 +21,16 @@ int main(int argc, char** argv) {
   CLI::App app{"RotorStudio: helicopter rotor aeroelastic analysis and vibration optimization",
                "rotorstudio-cli"};
   app.set_version_flag("--version", std::string("rotorstudio-cli ") + rotorstudio::kVersion);
+  bool verbose = false;
+  app.add_flag("--verbose", verbose,
+               "On an error with several problems (a damaged session), list every one");
+  app.fallthrough();  // --verbose also after the command's own options
   rotorstudio::cli::CommandRunner runner;
   rotorstudio::cli::register_commands(app, runner);
+  // Every message goes out printable (a quoted binary byte escaped) and on one line.
+  const auto fail = [](const std::string& message) {
+    std::cerr << "rotorstudio-cli: " << rotorstudio::printableText(message) << '\n';
+  };
 
   try {
     app.parse(argc, argv);
@@ -32,7 +44,7 @@ int main(int argc, char** argv) {
     std::cout << app.version() << '\n';
     return 0;
   } catch (const CLI::ParseError& e) {
-    std::cerr << "rotorstudio-cli: " << e.what() << " (see rotorstudio-cli --help)\n";
+    fail(std::string(e.what()) + " (see rotorstudio-cli --help)");
     return 2;
   }
 
@@ -43,13 +55,19 @@ int main(int argc, char** argv) {
   try {
     return runner.run();
   } catch (const rotorstudio::InputError& e) {
-    std::cerr << "rotorstudio-cli: " << e.what() << '\n';
+    fail(e.what());
     return 2;
   } catch (const rotorstudio::database::DatabaseError& e) {  // a file that is not a usable session
-    std::cerr << "rotorstudio-cli: " << e.what() << '\n';
+    if (e.details().size() > 1 && !verbose) {
+      fail(std::string(e.what()) + " (rotorstudio-cli --verbose lists them)");
+    } else {
+      fail(e.what());
+      for (const std::string& problem : verbose ? e.details() : std::vector<std::string>{})
+        std::cerr << "  " << rotorstudio::printableText(problem) << '\n';
+    }
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "rotorstudio-cli: computation failed: " << e.what() << '\n';
+    fail(std::string("computation failed: ") + e.what());
     return 1;
   }
 }

@@ -1,6 +1,7 @@
 #include "rotorstudio/database/session_schema.hpp"
 
 #include <array>
+#include <sstream>
 #include <string>
 
 #include "rotorstudio/database/statement.hpp"
@@ -117,9 +118,26 @@ void checkSession(Connection& db) {
     throw DatabaseError(file + ": written by a newer RotorStudio (schema version " +
                         std::to_string(version) + ", this version reads up to " +
                         std::to_string(kSchemaVersion) + ")");
-  const std::string check = db.queryText("PRAGMA quick_check");
-  if (check != "ok")
-    throw DatabaseError(file + ": the database is damaged (" + check + ")");
+  // quick_check gives "ok", or up to 100 problems, in rows of one or more lines each.
+  std::vector<std::string> problems;
+  {
+    Statement check(db, "PRAGMA quick_check");
+    while (check.step()) {
+      std::istringstream lines(check.text(0));
+      for (std::string line; std::getline(lines, line);) {
+        if (!line.empty() && line != "ok" && !line.starts_with("*** in database"))
+          problems.push_back(line);
+      }
+    }
+  }
+  if (!problems.empty()) {
+    const std::string more =
+        problems.size() > 1 ? " (and " + std::to_string(problems.size() - 1) +
+                                  " more problems)"
+                            : "";
+    throw DatabaseError(file + ": the database is damaged: " + problems.front() + more,
+                        problems);
+  }
 }
 
 }  // namespace rotorstudio::database

@@ -1,5 +1,7 @@
 #include "rotorstudio/input_error.hpp"
 
+#include "rotorstudio/printable_text.hpp"
+
 namespace rotorstudio {
 
 std::string InputError::compose(const std::string& source, const std::string& key,
@@ -7,7 +9,7 @@ std::string InputError::compose(const std::string& source, const std::string& ke
   std::string out = source.empty() ? std::string("input") : source;
   if (!key.empty())
     out += ": " + key;
-  return out + ": " + problem;
+  return printableText(out + ": " + problem);
 }
 
 }  // namespace rotorstudio

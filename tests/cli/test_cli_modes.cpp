@@ -129,3 +129,23 @@ TEST(CliModes, AStiffnessBeyondAnyRotorsRangeExitsTwo) {
   expectBadInput("modes --rotor " + absurd, absurd + ": sections[0].EIy: must be at most 10000");
   expectBadInput("modes --design 1e300,0.0268,0.00615,1", "EIy");
 }
+
+// A binary file given as a rotor file: refused on one line of valid UTF-8 (the JSON parser's
+// "last read" echoed its raw bytes).
+TEST(CliModes, ABinaryRotorFileIsRefusedInPrintableText) {
+  const auto path = fs::temp_directory_path() / "rotorstudio-cli-modes" / "binary.rotor.json";
+  fs::create_directories(path.parent_path());
+  {
+    std::ofstream out(path, std::ios::binary);
+    out << "\xff\xfe\x80\x01garbage\n\x1b[31m";
+  }
+  const auto r = runCli("modes --rotor " + path.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  for (const char c : r.err.substr(0, r.err.size() - 1)) {
+    const auto byte = static_cast<unsigned char>(c);
+    EXPECT_TRUE(byte >= 0x20 && byte < 0x7f) << "byte " << static_cast<int>(byte) << " in "
+                                             << r.err;
+  }
+  EXPECT_NE(r.err.find("\\xFF"), std::string::npos) << r.err;
+}

@@ -37,3 +37,33 @@ TEST(CliReport, CsvFolderIsCreatedAloneOrRefusedWithItsPath) {
   EXPECT_TRUE(fs::exists(dir / "csv" / "runs.csv"));
   fs::remove_all(dir);
 }
+
+// A damaged session: one line naming the first problem and the count (it was a 101-line dump);
+// --verbose lists every problem, one per line.
+TEST(CliReport, ADamagedSessionIsOneLineUnlessVerbose) {
+  const fs::path dir = fs::temp_directory_path() / "rotorstudio-cli-report-damaged";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path db = dir / "s.rotorstudy";
+  const auto made = runCli("optimize --case 2 --population 4 --generations 1 --db " + db.string());
+  ASSERT_EQ(made.exit_code, 0) << made.err;
+  {
+    std::fstream f(db, std::ios::in | std::ios::out | std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    for (std::size_t page = 2; page < bytes.size() / 4096; ++page) {
+      for (std::size_t k = 100; k < 4000; k += 37)
+        bytes[page * 4096 + k] = static_cast<char>(bytes[page * 4096 + k] ^ 0x5a);
+    }
+    f.seekp(0);
+    f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  }
+  const auto brief = runCli("report --db " + db.string());
+  EXPECT_EQ(brief.exit_code, 2);
+  EXPECT_EQ(std::count(brief.err.begin(), brief.err.end(), '\n'), 1) << brief.err;
+  EXPECT_NE(brief.err.find("the database is damaged: "), std::string::npos) << brief.err;
+  EXPECT_NE(brief.err.find("--verbose lists them"), std::string::npos) << brief.err;
+  const auto verbose = runCli("report --db " + db.string() + " --verbose");
+  EXPECT_EQ(verbose.exit_code, 2);
+  EXPECT_GT(std::count(verbose.err.begin(), verbose.err.end(), '\n'), 2) << verbose.err;
+  fs::remove_all(dir);
+}

@@ -1,6 +1,7 @@
 #pragma once
 // InputError: bad input from a user (a file, a key in it, a flag). Its message names the source
-// (file or flag), the key and the problem, in one line: "FILE: KEY: PROBLEM".
+// (file or flag), the key and the problem, in one line: "FILE: KEY: PROBLEM", printable
+// (printable_text.hpp: a quoted control or non-UTF-8 byte is escaped as \xHH).
 #include <stdexcept>
 #include <string>
 

@@ -9,15 +9,23 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 struct sqlite3;
 
 namespace rotorstudio::database {
 
-// A database error; the message names the file and what SQLite reported.
+// A database error; the message names the file and what SQLite reported, on one line. When
+// there were several problems (a damaged file's check), the message gives the first and their
+// count, and details() lists every one.
 class DatabaseError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit DatabaseError(const std::string& message, std::vector<std::string> details = {})
+      : std::runtime_error(message), details_(std::move(details)) {}
+  const std::vector<std::string>& details() const { return details_; }
+
+ private:
+  std::vector<std::string> details_;
 };
 
 class Connection {

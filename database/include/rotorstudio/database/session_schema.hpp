@@ -31,7 +31,8 @@ void migrate(Connection& db, int target = kSchemaVersion);
 
 // Refuses (DatabaseError naming the file) a database that is not a RotorStudio session (another
 // application id, or tables but no id), is from a newer schema version, or fails
-// PRAGMA quick_check.
+// PRAGMA quick_check (the message names the first problem and their count; details() lists
+// them).
 void checkSession(Connection& db);
 
 }  // namespace rotorstudio::database

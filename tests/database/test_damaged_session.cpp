@@ -1,0 +1,72 @@
+// A damaged session file is refused in one line (issue 35, item 11): the first problem SQLite's
+// check found and how many there are; DatabaseError::details() holds every one (what the CLI
+// prints with --verbose), not a hundred-line message.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <vector>
+
+#include "rotorstudio/database/session.hpp"
+#include "rotorstudio/model/rotor_file.hpp"
+
+namespace fs = std::filesystem;
+using namespace rotorstudio;
+
+namespace {
+
+// A session of one run with 40 generations, its pages (but the first two) scrambled.
+fs::path damagedSession() {
+  const auto dir = fs::temp_directory_path() / "rotorstudio-damaged-tests";
+  fs::create_directories(dir);
+  const auto path = dir / "damaged.rotorstudy";
+  for (const char* suffix : {"", "-wal", "-shm"})
+    fs::remove(path.string() + suffix);
+  study::StudySpec s;
+  s.name = "damaged";
+  s.rotor = model::readRotorFile(std::string(ROTORSTUDIO_SOURCE_DIR) +
+                                 "/resources/rotors/bo105-like.rotor.json");
+  s.variables = study::paperBounds(s.baseline());
+  {
+    auto session = database::Session::create(path, s);
+    const long long run = session.beginRun(s, "key");
+    for (int g = 0; g < 40; ++g) {
+      study::StudyProgress p;
+      p.generation = g;
+      p.best.design = {0.0108, 0.0268, 0.00615, 1.0};
+      p.report.best_genome = {0.0108, 0.0268, 0.00615, 1.0};
+      p.report.population.assign(20, {0.0108, 0.0268, 0.00615, 1.0});
+      p.report.fitness.assign(20, 1.0);
+      session.recordGeneration(run, p);
+    }
+  }
+  std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+  std::vector<char> bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  for (std::size_t page = 2; page < bytes.size() / 4096; ++page) {
+    for (std::size_t k = 100; k < 4000; k += 37)
+      bytes[page * 4096 + k] = static_cast<char>(bytes[page * 4096 + k] ^ 0x5a);
+  }
+  f.seekp(0);
+  f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  return path;
+}
+
+}  // namespace
+
+TEST(DamagedSession, IsRefusedInOneLineWithTheCount) {
+  const auto path = damagedSession();
+  try {
+    database::Session::open(path, true);
+    ADD_FAILURE() << "a damaged file was opened";
+  } catch (const database::DatabaseError& e) {
+    const std::string message = e.what();
+    EXPECT_EQ(std::count(message.begin(), message.end(), '\n'), 0) << message;
+    EXPECT_NE(message.find(path.string() + ": the database is damaged: "), std::string::npos)
+        << message;
+    EXPECT_NE(message.find(" more problems)"), std::string::npos) << message;
+    EXPECT_GT(e.details().size(), 2u);
+    EXPECT_NE(message.find(e.details().front()), std::string::npos) << message;
+  }
+}
