@@ -16,17 +16,9 @@
 #include "rotorstudio/ui/rotor_form.hpp"
 #include "rotorstudio/ui/rotor_value_key.hpp"
 #include "rotorstudio/ui/screenshot.hpp"
+#include "answer_question.hpp"
 
-// Answers the next modal question box with `button` once it is shown; sets *asked then.
-void answerNextQuestion(QMessageBox::StandardButton button, bool* asked) {
-  QTimer::singleShot(0, [button, asked] {
-    auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
-    if (box == nullptr)
-      return;  // no question: nothing to answer (a later close may still ask; the test checks)
-    *asked = true;
-    box->button(button)->click();
-  });
-}
+using rotorstudio::ui::testing::answerNextQuestion;
 
 class TestMainWindow : public QObject {
   Q_OBJECT

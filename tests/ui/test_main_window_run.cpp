@@ -10,6 +10,7 @@
 #include <QElapsedTimer>
 #include <QFile>
 #include <QLabel>
+#include <QMessageBox>
 #include <QPointer>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -30,10 +31,12 @@
 #include "rotorstudio/ui/runs_list.hpp"
 #include "rotorstudio/ui/settings_panel.hpp"
 #include "rotorstudio/ui/variable_editor.hpp"
+#include "answer_question.hpp"
 #include "short_study.hpp"
 
 using rotorstudio::ui::MainWindow;
 using rotorstudio::ui::RunController;
+using rotorstudio::ui::testing::answerNextQuestion;
 using rotorstudio::ui::testing::shortStudy;
 
 namespace {
@@ -141,9 +144,46 @@ class TestMainWindowRun : public QObject {
     QVERIFY(generations.wait(kRunTimeoutMs));
     QElapsedTimer clock;
     clock.start();
+    bool asked = false;
+    answerNextQuestion(QMessageBox::Discard, &asked);  // the run is in memory only
     QVERIFY(window.close());
+    QVERIFY(asked);
     QVERIFY(clock.elapsed() < 20'000);
     QVERIFY(thread.isNull() || thread->isFinished());
+  }
+
+  // A run with no session file exists only in memory: closing asks first, as for unsaved rotor
+  // edits (issue 35, item 3); Cancel keeps the window, Discard closes it. A run into a session
+  // file closes without a question.
+  void closingWithARunInMemoryOnlyAsksFirst() {
+    MainWindow window;
+    window.show();
+    window.settingsPanel()->setStudy(shortStudy(4, 1));
+    QSignalSpy finished(window.runController(), &RunController::finished);
+    QVERIFY(window.startRun());
+    QVERIFY(finished.wait(kRunTimeoutMs));
+    bool asked = false;
+    answerNextQuestion(QMessageBox::Cancel, &asked);
+    QVERIFY(!window.close());
+    QVERIFY(asked);
+    QVERIFY(window.isVisible());
+    asked = false;
+    answerNextQuestion(QMessageBox::Discard, &asked);
+    QVERIFY(window.close());
+    QVERIFY(asked);
+
+    QTemporaryDir dir;
+    MainWindow saved;
+    saved.show();
+    saved.settingsPanel()->setStudy(shortStudy(4, 1));
+    QVERIFY(saved.newSession(dir.filePath(QStringLiteral("s.rotorstudy"))));
+    QSignalSpy saved_finished(saved.runController(), &RunController::finished);
+    QVERIFY(saved.startRun());
+    QVERIFY(saved_finished.wait(kRunTimeoutMs));
+    asked = false;
+    answerNextQuestion(QMessageBox::Cancel, &asked);
+    QVERIFY(saved.close());
+    QVERIFY(!asked);
   }
 
   void aCorruptSessionFileShowsAnError() {

@@ -299,6 +299,7 @@ study::StudySpec MainWindow::attachSession(const QString& path) {
   session_path_ = path;
   recent_->add(path);
   reductions_.clear();
+  run_in_memory_ = false;  // its plots are cleared: what closing would lose is gone already
   clearPlots();
   refreshRuns();
   updateTitle();
@@ -403,6 +404,7 @@ bool MainWindow::newSession(const QString& path) {
   session_path_ = path;
   recent_->add(path);
   reductions_.clear();
+  run_in_memory_ = false;  // as in attachSession
   runs_list_->clear();
   clearPlots();
   updateTitle();
@@ -435,6 +437,7 @@ bool MainWindow::startRun() {
   }
   clearPlots();
   live_run_ = 0;
+  run_in_memory_ = session_path_.isEmpty();
   controller_->start(*spec, session_path_);
   setRunning(true);
   showMessage(
@@ -637,8 +640,19 @@ bool MainWindow::confirmUnsavedRotor() {
   return false;
 }
 
+bool MainWindow::confirmRunInMemory() {
+  if (!run_in_memory_)
+    return true;
+  const QMessageBox::StandardButton answer = QMessageBox::question(
+      this, tr("Run not in a session file"),
+      tr("The run shown is kept in memory only (it was started with no session file): closing "
+         "the window loses it. Close anyway? (To keep a run, start it after File > New session.)"),
+      QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Cancel);
+  return answer == QMessageBox::Discard;
+}
+
 void MainWindow::closeEvent(QCloseEvent* event) {
-  if (!confirmUnsavedRotor()) {
+  if (!confirmUnsavedRotor() || !confirmRunInMemory()) {
     event->ignore();
     return;
   }

@@ -15,7 +15,8 @@
 // Runs go through a RunController (a worker thread per run); the window reads the open session
 // on its own read-only connection (GUI thread) for the runs list and for stored runs, while a
 // run writes through the worker's connection (WAL). Without a session file a run is kept in
-// memory only. Closing the window stops a run and waits for its thread.
+// memory only (closing the window then asks first). Closing the window stops a run and waits for
+// its thread.
 #include <QMainWindow>
 #include <QString>
 
@@ -110,11 +111,14 @@ class MainWindow : public QMainWindow {
  protected:
   // With rotor edits not exported (the undo stack is not clean) asks first: Save (the export
   // dialog; the window closes only if the rotor was written), Discard, or Cancel (it stays).
+  // With a run kept in memory only (no session file), asks too: Discard or Cancel.
   void closeEvent(QCloseEvent* event) override;
 
  private:
   // Whether closing may go on as far as the rotor's unexported edits go (closeEvent).
   bool confirmUnsavedRotor();
+  // Whether closing may go on as far as a run kept in memory only goes (closeEvent).
+  bool confirmRunInMemory();
   QWidget* buildControls(const study::StudySpec& study);
   QWidget* buildPlots();
   void buildMenus();
@@ -178,6 +182,7 @@ class MainWindow : public QMainWindow {
   QString session_path_;
   std::unique_ptr<database::Session> session_;  // read-only, GUI thread
   long long live_run_ = 0;                      // the session's id of the run going (0: none)
+  bool run_in_memory_ = false;  // a run shown was started without a session file (not stored)
   std::map<long long, std::array<double, 6>> reductions_;  // of runs seen live (not stored)
 };
 
