@@ -5,19 +5,34 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <string>
 
 #include "run_cli.hpp"
 
 using rotorstudio::test::runCli;
 namespace fs = std::filesystem;
 
-TEST(CliReport, CsvFolderIsCreatedAloneOrRefusedWithItsPath) {
-  const fs::path dir = fs::temp_directory_path() / "rotorstudio-cli-report";
+namespace {
+
+// A fresh folder `name` of the temporary directory holding s.rotorstudy, a session of one case-II
+// run of `population` and `generations` made by `optimize`; returns the session's path.
+fs::path sessionInFreshFolder(const std::string& name, int population, int generations) {
+  const fs::path dir = fs::temp_directory_path() / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   const fs::path db = dir / "s.rotorstudy";
-  const auto made = runCli("optimize --case 2 --population 2 --generations 0 --db " + db.string());
-  ASSERT_EQ(made.exit_code, 0) << made.err;
+  const auto made = runCli("optimize --case 2 --population " + std::to_string(population) +
+                           " --generations " + std::to_string(generations) + " --db " +
+                           db.string());
+  EXPECT_EQ(made.exit_code, 0) << made.err;
+  return db;
+}
+
+}  // namespace
+
+TEST(CliReport, CsvFolderIsCreatedAloneOrRefusedWithItsPath) {
+  const fs::path db = sessionInFreshFolder("rotorstudio-cli-report", 2, 0);
+  const fs::path dir = db.parent_path();
 
   const fs::path deep = dir / "missing" / "csv";
   auto r = runCli("report --db " + db.string() + " --csv " + deep.string());
@@ -41,15 +56,11 @@ TEST(CliReport, CsvFolderIsCreatedAloneOrRefusedWithItsPath) {
 // A damaged session: one line naming the first problem and the count (it was a 101-line dump);
 // --verbose lists every problem, one per line.
 TEST(CliReport, ADamagedSessionIsOneLineUnlessVerbose) {
-  const fs::path dir = fs::temp_directory_path() / "rotorstudio-cli-report-damaged";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  const fs::path db = dir / "s.rotorstudy";
-  const auto made = runCli("optimize --case 2 --population 4 --generations 1 --db " + db.string());
-  ASSERT_EQ(made.exit_code, 0) << made.err;
+  const fs::path db = sessionInFreshFolder("rotorstudio-cli-report-damaged", 4, 1);
   {
+    std::string bytes(fs::file_size(db), '\0');
     std::fstream f(db, std::ios::in | std::ios::out | std::ios::binary);
-    std::string bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    f.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     for (std::size_t page = 2; page < bytes.size() / 4096; ++page) {
       for (std::size_t k = 100; k < 4000; k += 37)
         bytes[page * 4096 + k] = static_cast<char>(bytes[page * 4096 + k] ^ 0x5a);
@@ -65,5 +76,5 @@ TEST(CliReport, ADamagedSessionIsOneLineUnlessVerbose) {
   const auto verbose = runCli("report --db " + db.string() + " --verbose");
   EXPECT_EQ(verbose.exit_code, 2);
   EXPECT_GT(std::count(verbose.err.begin(), verbose.err.end(), '\n'), 2) << verbose.err;
-  fs::remove_all(dir);
+  fs::remove_all(db.parent_path());
 }

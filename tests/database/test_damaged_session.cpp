@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "rotorstudio/database/session.hpp"
-#include "rotorstudio/model/rotor_file.hpp"
+#include "session_files.hpp"
 
 namespace fs = std::filesystem;
 using namespace rotorstudio;
@@ -19,16 +19,8 @@ namespace {
 
 // A session of one run with 40 generations, its pages (but the first two) scrambled.
 fs::path damagedSession() {
-  const auto dir = fs::temp_directory_path() / "rotorstudio-damaged-tests";
-  fs::create_directories(dir);
-  const auto path = dir / "damaged.rotorstudy";
-  for (const char* suffix : {"", "-wal", "-shm"})
-    fs::remove(path.string() + suffix);
-  study::StudySpec s;
-  s.name = "damaged";
-  s.rotor = model::readRotorFile(std::string(ROTORSTUDIO_SOURCE_DIR) +
-                                 "/resources/rotors/bo105-like.rotor.json");
-  s.variables = study::paperBounds(s.baseline());
+  const auto path = test::freshSessionPath("rotorstudio-damaged-tests", "damaged.rotorstudy");
+  const study::StudySpec s = test::presetStudy("damaged");
   {
     auto session = database::Session::create(path, s);
     const long long run = session.beginRun(s, "key");
@@ -42,8 +34,9 @@ fs::path damagedSession() {
       session.recordGeneration(run, p);
     }
   }
+  std::vector<char> bytes(fs::file_size(path));
   std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
-  std::vector<char> bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  f.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   for (std::size_t page = 2; page < bytes.size() / 4096; ++page) {
     for (std::size_t k = 100; k < 4000; k += 37)
       bytes[page * 4096 + k] = static_cast<char>(bytes[page * 4096 + k] ^ 0x5a);

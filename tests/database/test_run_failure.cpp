@@ -3,31 +3,19 @@
 // run's row says so.
 #include <gtest/gtest.h>
 
-#include <filesystem>
 #include <stdexcept>
 #include <string>
 
 #include "rotorstudio/database/session_run.hpp"
-#include "rotorstudio/model/rotor_file.hpp"
-#include "rotorstudio/study/study_spec.hpp"
+#include "session_files.hpp"
 
-namespace fs = std::filesystem;
 using namespace rotorstudio;
 
 TEST(RunFailure, ARunThatCannotGoOnIsMarkedFailedWithTheReason) {
-  const auto dir = fs::temp_directory_path() / "rotorstudio-run-failure-tests";
-  fs::create_directories(dir);
-  const auto path = dir / "failed.rotorstudy";
-  for (const char* suffix : {"", "-wal", "-shm"})
-    fs::remove(path.string() + suffix);
-  study::StudySpec s;
-  s.name = "failing run";
-  s.rotor = model::readRotorFile(std::string(ROTORSTUDIO_SOURCE_DIR) +
-                                 "/resources/rotors/bo105-like.rotor.json");
+  const auto path = test::freshSessionPath("rotorstudio-run-failure-tests", "failed.rotorstudy");
+  study::StudySpec s = test::presetStudy("failing run");
   s.rotor.analysis.aerodynamics = model::Aerodynamics::QuasiSteady;
-  s.variables = study::paperBounds(s.baseline());
   s.ga.population = 2;
-  s.ga.generations = 1;
   auto session = database::Session::create(path, s);
   const study::StudyObserver full_disk = [](const study::StudyProgress&) {
     throw std::runtime_error("database or disk is full");

@@ -12,8 +12,7 @@
 #include <string>
 
 #include "rotorstudio/database/session.hpp"
-#include "rotorstudio/model/rotor_file.hpp"
-#include "rotorstudio/study/study_spec.hpp"
+#include "session_files.hpp"
 
 namespace fs = std::filesystem;
 using namespace rotorstudio;
@@ -22,23 +21,11 @@ using database::Session;
 namespace {
 
 fs::path freshPath(const std::string& name) {
-  const auto dir = fs::temp_directory_path() / "rotorstudio-liveness-tests";
-  fs::create_directories(dir);
-  const auto p = dir / name;
-  for (const char* suffix : {"", "-wal", "-shm"})
-    fs::remove(p.string() + suffix);
-  return p;
+  return test::freshSessionPath("rotorstudio-liveness-tests", name);
 }
 
 study::StudySpec smallStudy() {
-  study::StudySpec s;
-  s.name = "liveness test";
-  s.rotor = model::readRotorFile(std::string(ROTORSTUDIO_SOURCE_DIR) +
-                                 "/resources/rotors/bo105-like.rotor.json");
-  s.variables = study::paperBounds(s.baseline());
-  s.ga.population = 3;
-  s.ga.generations = 1;
-  return s;
+  return test::presetStudy("liveness test");
 }
 
 // A child process begins a run in the session at `path` and is killed with SIGKILL.

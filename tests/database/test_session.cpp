@@ -20,6 +20,7 @@
 #include "rotorstudio/model/rotor_file.hpp"
 #include "rotorstudio/study/study_file.hpp"
 #include "rotorstudio/study/study_spec.hpp"
+#include "session_files.hpp"
 
 namespace fs = std::filesystem;
 using namespace rotorstudio;
@@ -29,12 +30,7 @@ using database::Session;
 namespace {
 
 fs::path tempPath(const std::string& name) {
-  const auto dir = fs::temp_directory_path() / "rotorstudio-session-tests";
-  fs::create_directories(dir);
-  const auto p = dir / name;
-  for (const char* suffix : {"", "-wal", "-shm"})
-    fs::remove(p.string() + suffix);
-  return p;
+  return test::freshSessionPath("rotorstudio-session-tests", name);
 }
 
 std::string bytesOf(const fs::path& p) {
@@ -45,12 +41,7 @@ std::string bytesOf(const fs::path& p) {
 }
 
 study::StudySpec smallStudy() {
-  study::StudySpec s;
-  s.name = "session test";
-  s.rotor = model::readRotorFile(std::string(ROTORSTUDIO_SOURCE_DIR) +
-                                 "/resources/rotors/bo105-like.rotor.json");
-  s.variables = study::paperBounds(s.baseline());
-  s.ga.population = 3;
+  study::StudySpec s = test::presetStudy("session test");
   s.ga.generations = 5;
   s.ga.seed = 99;
   return s;

@@ -10,8 +10,7 @@
 
 #include "rotorstudio/database/connection.hpp"
 #include "rotorstudio/database/session.hpp"
-#include "rotorstudio/model/rotor_file.hpp"
-#include "rotorstudio/study/study_spec.hpp"
+#include "session_files.hpp"
 
 namespace fs = std::filesystem;
 using namespace rotorstudio;
@@ -21,23 +20,11 @@ using database::Session;
 namespace {
 
 fs::path freshPath(const std::string& name) {
-  const auto dir = fs::temp_directory_path() / "rotorstudio-whole-file-tests";
-  fs::create_directories(dir);
-  const auto p = dir / name;
-  for (const char* suffix : {"", "-wal", "-shm"})
-    fs::remove(p.string() + suffix);
-  return p;
+  return test::freshSessionPath("rotorstudio-whole-file-tests", name);
 }
 
 study::StudySpec smallStudy() {
-  study::StudySpec s;
-  s.name = "whole file test";
-  s.rotor = model::readRotorFile(std::string(ROTORSTUDIO_SOURCE_DIR) +
-                                 "/resources/rotors/bo105-like.rotor.json");
-  s.variables = study::paperBounds(s.baseline());
-  s.ga.population = 3;
-  s.ga.generations = 1;
-  return s;
+  return test::presetStudy("whole file test");
 }
 
 study::StudyProgress generation(int g) {
