@@ -7,7 +7,6 @@
 #include <exception>
 #include <iostream>
 #include <string>
-#include <vector>
 
 #include "commands.hpp"
 #include "rotorstudio/database/connection.hpp"
@@ -58,11 +57,11 @@ int main(int argc, char** argv) {
     fail(e.what());
     return 2;
   } catch (const rotorstudio::database::DatabaseError& e) {  // a file that is not a usable session
-    if (e.details().size() > 1 && !verbose) {
-      fail(std::string(e.what()) + " (rotorstudio-cli --verbose lists them)");
-    } else {
-      fail(e.what());
-      for (const std::string& problem : verbose ? e.details() : std::vector<std::string>{})
+    const bool listed = verbose || e.details().size() < 2;
+    fail(listed ? std::string(e.what())
+                : std::string(e.what()) + " (rotorstudio-cli --verbose lists them)");
+    if (verbose) {
+      for (const std::string& problem : e.details())
         std::cerr << "  " << rotorstudio::printableText(problem) << '\n';
     }
     return 2;
