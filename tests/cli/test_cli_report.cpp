@@ -8,6 +8,7 @@
 #include <string>
 
 #include "run_cli.hpp"
+#include "support/damaged_file.hpp"
 
 using rotorstudio::test::runCli;
 namespace fs = std::filesystem;
@@ -57,17 +58,7 @@ TEST(CliReport, CsvFolderIsCreatedAloneOrRefusedWithItsPath) {
 // --verbose lists every problem, one per line.
 TEST(CliReport, ADamagedSessionIsOneLineUnlessVerbose) {
   const fs::path db = sessionInFreshFolder("rotorstudio-cli-report-damaged", 4, 1);
-  {
-    std::string bytes(fs::file_size(db), '\0');
-    std::fstream f(db, std::ios::in | std::ios::out | std::ios::binary);
-    f.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    for (std::size_t page = 2; page < bytes.size() / 4096; ++page) {
-      for (std::size_t k = 100; k < 4000; k += 37)
-        bytes[page * 4096 + k] = static_cast<char>(bytes[page * 4096 + k] ^ 0x5a);
-    }
-    f.seekp(0);
-    f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  }
+  rotorstudio::test::scrambleDataPages(db);
   const auto brief = runCli("report --db " + db.string());
   EXPECT_EQ(brief.exit_code, 2);
   EXPECT_EQ(std::count(brief.err.begin(), brief.err.end(), '\n'), 1) << brief.err;

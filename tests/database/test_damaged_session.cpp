@@ -5,19 +5,17 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
-#include <limits>
-#include <vector>
 
 #include "rotorstudio/database/session.hpp"
 #include "session_files.hpp"
+#include "support/damaged_file.hpp"
 
 namespace fs = std::filesystem;
 using namespace rotorstudio;
 
 namespace {
 
-// A session of one run with 40 generations, its pages (but the first two) scrambled.
+// A session of one run with 40 generations, its data pages scrambled.
 fs::path damagedSession() {
   const auto path = test::freshSessionPath("rotorstudio-damaged-tests", "damaged.rotorstudy");
   const study::StudySpec s = test::presetStudy("damaged");
@@ -34,15 +32,7 @@ fs::path damagedSession() {
       session.recordGeneration(run, p);
     }
   }
-  std::vector<char> bytes(fs::file_size(path));
-  std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
-  f.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  for (std::size_t page = 2; page < bytes.size() / 4096; ++page) {
-    for (std::size_t k = 100; k < 4000; k += 37)
-      bytes[page * 4096 + k] = static_cast<char>(bytes[page * 4096 + k] ^ 0x5a);
-  }
-  f.seekp(0);
-  f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  test::scrambleDataPages(path);
   return path;
 }
 
