@@ -36,6 +36,7 @@ nlohmann::json number(double v) {
 nlohmann::json runJson(const database::RunRecord& r) {
   return {{"id", r.id},
           {"status", r.status},
+          {"failure", r.failure},
           {"seed", r.seed},
           {"population", r.population},
           {"generations", r.generations},
@@ -69,9 +70,27 @@ std::ofstream openCsv(const std::filesystem::path& path) {
   return out;
 }
 
+// The folder the CSV files go to: `dir` itself, created if missing, but never its parents (a
+// mistyped path must not leave a tree of folders behind). InputError naming `dir` otherwise.
+void prepareFolder(const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::is_directory(dir, ec))
+    return;
+  if (fs::exists(dir, ec))
+    throw InputError(dir.string(), "(folder)", "exists and is not a folder");
+  const fs::path parent = dir.has_parent_path() ? dir.parent_path() : fs::path(".");
+  if (!fs::is_directory(parent, ec))
+    throw InputError(dir.string(), "(folder)",
+                     "cannot create the folder: " + parent.string() +
+                         " is not an existing folder (only the named folder is created)");
+  if (!fs::create_directory(dir, ec) && ec)
+    throw InputError(dir.string(), "(folder)", "cannot create the folder: " + ec.message());
+}
+
 void writeCsv(database::Session& session, const std::vector<database::RunRecord>& runs,
               const std::filesystem::path& dir) {
-  std::filesystem::create_directories(dir);
+  prepareFolder(dir);
   auto table = openCsv(dir / "runs.csv");
   table << "run,status,seed,population,generations,last_generation,evaluations,best_objective,"
            "EIy,EIz,GJ,mass\n";
@@ -107,6 +126,16 @@ void writeCsv(database::Session& session, const std::vector<database::RunRecord>
   }
 }
 
+// The line under a run that did not finish by itself: why it failed, or that it was interrupted.
+void printWhy(const database::RunRecord& r) {
+  if (r.status == "interrupted")
+    std::printf("      interrupted: its process ended before finishing it (optimize --resume --run "
+                "%lld continues it)\n",
+                r.id);
+  if (!r.failure.empty())
+    std::printf("      failed: %s\n", r.failure.c_str());
+}
+
 int runReport(const ReportOptions& o) {
   auto session = database::Session::open(o.db, true);
   std::vector<database::RunRecord> runs;
@@ -140,12 +169,15 @@ int runReport(const ReportOptions& o) {
       std::printf("%4lld  %-11s %6llu %4d %4d/%-4d %11lld %10.5f\n", r.id, r.status.c_str(),
                   static_cast<unsigned long long>(r.seed), r.population, r.last_generation,
                   r.generations, r.evaluations, r.best_objective);
+      printWhy(r);
     }
     return 0;
   }
-  std::printf("run %lld (%s), seed %llu\n%4s %10s %10s %10s %6s %11s\n", runs.front().id,
-              runs.front().status.c_str(), static_cast<unsigned long long>(runs.front().seed),
-              "gen", "best", "mean", "worst", "failed", "evaluations");
+  std::printf("run %lld (%s), seed %llu\n", runs.front().id, runs.front().status.c_str(),
+              static_cast<unsigned long long>(runs.front().seed));
+  printWhy(runs.front());
+  std::printf("%4s %10s %10s %10s %6s %11s\n", "gen", "best", "mean", "worst", "failed",
+              "evaluations");
   for (const auto& g : session.generations(*o.run)) {
     std::printf("%4d %10.5f %10.5f %10.5f %6d %11lld\n", g.generation, g.best, g.mean, g.worst,
                 g.failed, g.evaluations);

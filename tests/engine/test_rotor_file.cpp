@@ -271,3 +271,58 @@ TEST(DesignVector, ParsesFourPositiveNumbers) {
     EXPECT_EQ(e.key(), "GJ");
   }
 }
+
+// A misspelled or unknown key is refused with its path and the nearest known key (issue 35,
+// item 9), in every object of the file; "x-..." keys and an "extensions" object hold notes.
+TEST(RotorFile, UnknownKeysAreRefusedWithTheNearestKnownKey) {
+  const InputError typo =
+      errorAfter([](json& j) { j["analysis"]["structural_dampng"] = 0.01; });
+  EXPECT_EQ(typo.source(), "broken.rotor.json");
+  EXPECT_EQ(typo.key(), "analysis.structural_dampng");
+  EXPECT_NE(typo.problem().find("did you mean 'structural_damping'?"), std::string::npos)
+      << typo.what();
+  EXPECT_EQ(errorAfter([](json& j) { j["sections"][1]["EIY"] = 0.01; }).key(), "sections[1].EIY");
+  EXPECT_EQ(errorAfter([](json& j) { j["radius"] = 4.9; }).key(), "radius");
+  EXPECT_NE(std::string(errorAfter([](json& j) { j["radius"] = 4.9; }).what()).find("radius_m"),
+            std::string::npos);
+  EXPECT_EQ(errorAfter([](json& j) { j["flight"]["fuselage"]["cg_below"] = 0.2; }).key(),
+            "flight.fuselage.cg_below");
+  EXPECT_EQ(errorAfter([](json& j) { j["analysis"]["free_wake"]["wake_turn"] = 3; }).key(),
+            "analysis.free_wake.wake_turn");
+  EXPECT_EQ(errorAfter([](json& j) { j["root"]["hinge"] = 0.1; }).key(), "root.hinge");
+  EXPECT_EQ(errorAfter([](json& j) { j["airfoil"]["cl_alpha"] = 6.0; }).key(), "airfoil.cl_alpha");
+  EXPECT_EQ(errorAfter([](json& j) { j["extensions"] = "a note"; }).key(), "extensions");
+
+  json notes = baselineJson();
+  notes["x-author"] = "a user";
+  notes["extensions"] = {{"project", "rotor A"}, {"anything", {1, 2, 3}}};
+  notes["sections"][0]["x-source"] = "measured";
+  notes["analysis"]["free_wake"]["x-why"] = "default";
+  EXPECT_NO_THROW(model::parseRotor(notes.dump(), "notes.rotor.json"));
+}
+
+// Values beyond any rotor's range are refused by the reader with the key named (issue 35,
+// item 7): a flap stiffness of 1e300 gave mode frequencies of -2.7e145 /rev with exit 0, a
+// radius of 1e308 was reported later as "tip_mach ... (got inf)".
+TEST(RotorFile, ValuesBeyondAnyRotorsRangeAreRefused) {
+  const auto expectRefused = [](const std::function<void(json&)>& edit, const std::string& key) {
+    const InputError e = errorAfter(edit);
+    EXPECT_EQ(e.key(), key) << e.what();
+    EXPECT_NE(e.problem().find("beyond any rotor's range"), std::string::npos) << e.what();
+  };
+  expectRefused([](json& j) { j["sections"][0]["EIy"] = 1e300; }, "sections[0].EIy");
+  expectRefused([](json& j) { j["sections"][1]["EIz"] = 2e4; }, "sections[1].EIz");
+  expectRefused([](json& j) { j["sections"][0]["GJ"] = 1e5; }, "sections[0].GJ");
+  expectRefused([](json& j) { j["sections"][0]["EA"] = 1e9; }, "sections[0].EA");
+  expectRefused([](json& j) { j["sections"][1]["mass"] = 1e6; }, "sections[1].mass");
+  expectRefused([](json& j) { j["radius_m"] = 1e308; }, "radius_m");
+  expectRefused([](json& j) { j["omega_rad_s"] = 1e6; }, "omega_rad_s");
+  expectRefused([](json& j) { j["reference_mass_kg_per_m"] = 1e7; }, "reference_mass_kg_per_m");
+  // The largest values allowed still read.
+  json stiff = baselineJson();
+  for (auto& s : stiff["sections"]) {
+    s["EIy"] = 1e4;
+    s["EA"] = 1e7;
+  }
+  EXPECT_NO_THROW(model::parseRotor(stiff.dump(), "stiff.rotor.json"));
+}

@@ -7,6 +7,7 @@
 
 #include "rotorstudio/input_error.hpp"
 #include "rotorstudio/model/number_list.hpp"
+#include "rotorstudio/model/rotor_file.hpp"
 
 namespace rotorstudio::model {
 
@@ -47,6 +48,7 @@ RotorSpec applyDesign(const RotorSpec& rotor, const DesignVector& x, const std::
     s.GJ *= wanted[2] / base[2];
     s.mass *= wanted[3] / base[3];
   }
+  validateRotor(out, source);  // a design beyond any rotor's range is refused like such a file
   return out;
 }
 

@@ -20,6 +20,9 @@ class JsonReader {
 
   double number(const std::string& key, Bound bound = Bound::Any) const;
   double number(const std::string& key, Bound bound, double fallback) const;
+  // A required positive number at most `max` (the largest any rotor has; beyond it the model
+  // is asked what no blade is).
+  double positiveUpTo(const std::string& key, double max) const;
   // A number in [lo, hi) (or [lo, hi] when `closed`).
   double numberIn(const std::string& key, double lo, double hi, bool closed, double fallback) const;
   int integer(const std::string& key, int lo, int hi) const;
@@ -29,6 +32,9 @@ class JsonReader {
   // A string that must be one of `names`; returns the index of the match.
   int choice(const std::string& key, std::initializer_list<const char*> names) const;
   int choice(const std::string& key, std::initializer_list<const char*> names, int fallback) const;
+  // Refuses (InputError) a key of the object that is not in `known`, naming the nearest known
+  // key; keys starting with "x-" and an "extensions" object (a user's notes) are let through.
+  void refuseUnknownKeys(std::initializer_list<const char*> known) const;
   JsonReader object(const std::string& key) const;
   const nlohmann::json& array(const std::string& key) const;
   // The reader of element i of an array value `key`.

@@ -1,0 +1,76 @@
+// A run whose process is gone is not "running" (issue 35, item 2): a process that began a run and
+// was killed (SIGKILL, no chance to write anything) leaves a run that the next opening of the
+// session marks "interrupted", read-write (stored) or read-only (as read); a run whose process
+// is alive stays "running".
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <string>
+
+#include "rotorstudio/database/session.hpp"
+#include "session_files.hpp"
+
+namespace fs = std::filesystem;
+using namespace rotorstudio;
+using database::Session;
+
+namespace {
+
+fs::path freshPath(const std::string& name) {
+  return test::freshSessionPath("rotorstudio-liveness-tests", name);
+}
+
+study::StudySpec smallStudy() {
+  return test::presetStudy("liveness test");
+}
+
+// A child process begins a run in the session at `path` and is killed with SIGKILL.
+void beginRunAndGetKilled(const fs::path& path) {
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    {
+      auto s = Session::open(path);
+      s.beginRun(smallStudy(), "key");
+    }
+    ::raise(SIGKILL);
+    ::_exit(3);  // not reached
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
+}
+
+std::string storedStatus(Session& s, long long run) {
+  return s.connection().queryText("SELECT status FROM runs WHERE id = " + std::to_string(run));
+}
+
+}  // namespace
+
+TEST(RunLiveness, AKilledProcessesRunIsInterruptedWhenTheSessionIsOpened) {
+  const auto path = freshPath("killed.rotorstudy");
+  { Session::create(path, smallStudy()); }
+  beginRunAndGetKilled(path);
+  {
+    auto read_only = Session::open(path, true);
+    ASSERT_EQ(read_only.runs().size(), 1u);
+    EXPECT_EQ(read_only.runs()[0].status, "interrupted");
+    EXPECT_EQ(storedStatus(read_only, 1), "running");  // a read-only opening writes nothing
+  }
+  auto opened = Session::open(path);
+  EXPECT_EQ(storedStatus(opened, 1), "interrupted");
+  EXPECT_EQ(opened.run(1).status, "interrupted");
+}
+
+TEST(RunLiveness, ARunOfALiveProcessStaysRunning) {
+  const auto path = freshPath("alive.rotorstudy");
+  auto writer = Session::create(path, smallStudy());
+  const long long run = writer.beginRun(smallStudy(), "key");
+  auto other = Session::open(path);
+  EXPECT_EQ(other.run(run).status, "running");
+  EXPECT_EQ(storedStatus(other, run), "running");
+}
