@@ -108,6 +108,8 @@ TEST(RotorFile, FixedControlsRoundTripAndAreRequiredWithoutTrim) {
   EXPECT_EQ(missing.key(), "flight.controls");
   EXPECT_EQ(errorAfter([](json& j) { j["flight"]["controls"] = {{"theta0_deg", 90.0}}; }).key(),
             "flight.controls.theta0_deg");
+  EXPECT_EQ(errorAfter([](json& j) { j["flight"]["controls"] = {{"theta_0_deg", 9.0}}; }).key(),
+            "flight.controls.theta_0_deg");
 }
 
 TEST(RotorFile, MissingKeyIsNamed) {

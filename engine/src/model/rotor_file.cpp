@@ -119,6 +119,7 @@ FlightCondition readFlight(const JsonReader& r) {
   f.shaft_tilt = r.numberIn("shaft_tilt_deg", -30.0, 30.0, true, 0.0) * kDeg;
   if (r.has("controls")) {
     const JsonReader c = r.object("controls");
+    c.refuseUnknownKeys(keys::kControls);
     f.controls.theta0 = c.numberIn("theta0_deg", -20.0, 40.0, true, 0.0) * kDeg;
     f.controls.theta1c = c.numberIn("theta1c_deg", -20.0, 20.0, true, 0.0) * kDeg;
     f.controls.theta1s = c.numberIn("theta1s_deg", -20.0, 20.0, true, 0.0) * kDeg;

@@ -26,6 +26,9 @@ inline constexpr std::initializer_list<const char*> kFlight = {
     "advance_ratio", "ct_over_sigma", "trim",    "shaft_tilt_deg",
     "fuselage",      "tail_rotor_arm", "controls"};
 
+inline constexpr std::initializer_list<const char*> kControls = {"theta0_deg", "theta1c_deg",
+                                                                 "theta1s_deg"};
+
 inline constexpr std::initializer_list<const char*> kFuselage = {
     "flat_plate_area_ratio", "cg_below_hub", "cg_aft_of_hub"};
 
