@@ -125,7 +125,7 @@ inflow::FreeWakeConfig wakeConfig(const model::RotorSpec& rotor) {
   c.chord = rotor.chord_over_radius;
   c.root_cutout = rotor.root_cutout;
   // Every blade's trailed near wake, the reference blade's own included, on the near-wake
-  // lattice from the root cut-out to the tip (model.md section 6: the indicial aerodynamics
+  // lattice from the root cut-out to the tip (docs/free_wake.md: the indicial aerodynamics
   // carries the near shed wake only, so the trailed part must be the wake's), solved implicitly
   // with the blade elements through the circulation's sensitivity (circulationOf). The tip loss
   // is then the wake's: the airloads apply no Prandtl factor (FreeWakeInflow::resolvesTipVortex).
