@@ -280,8 +280,8 @@ constexpr const char* kModellingDifferences = R"(## Modelling differences that e
 - **Free wake.** Ours (docs/free_wake.md): every blade's trailed near wake over its first
   30 deg on its own lifting line, the blade's own included and solved implicitly with the blade
   elements (no Prandtl factor), then a free tip vortex per blade and a prescribed, lumped inboard
-  sheet. At the baseline (mu = 0.3) its induced power factor is 1.48 and its time-mean inflow
-  between the blades 0.95 of Glauert's (engine 0.4.0; engine 0.3.9 left the blade's own near
+  sheet. At the baseline (mu = 0.3) its induced power factor is 1.45 and its time-mean inflow
+  between the blades 0.96 of Glauert's (engine 0.4.0; engine 0.3.9 left the blade's own near
   wake out and gave 0.34). Its hover wake is too short and its sheet prescribed: kappa 0.89,
   below momentum theory's (validation.md item 12). Free-wake conclusions rest on this model and
   on the engine version the report names.

@@ -51,8 +51,8 @@ INSTANTIATE_TEST_SUITE_P(PaperBounds, DesignCorner,
                                                               model::Aerodynamics::Unsteady)));
 
 // Case III's model at every corner: the free wake (every blade's own near wake included) and
-// unsteady aerodynamics, from cold. At engine 0.4.0 all 16 converge in the plain coupling (8-9
-// couplings) with induced power factors 1.48-1.50.
+// unsteady aerodynamics, from cold: at engine 0.4.0 all 16 converge, with induced power factors
+// above Munk's minimum.
 class FreeWakeDesignCorner : public ::testing::TestWithParam<int> {};
 
 TEST_P(FreeWakeDesignCorner, TrimsWithTheWakeCoupled) {

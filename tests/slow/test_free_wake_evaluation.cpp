@@ -272,3 +272,16 @@ TEST(FixedControls, FlyingTheTrimmedControlsReproducesTheTrimmedState) {
   ASSERT_TRUE(more.converged) << more.failure;
   EXPECT_GT(more.trim.ct, 1.05 * trimmed.trim.ct);
 }
+
+// A case-III candidate whose coupling cycled while the near-wake trailers reached down to the
+// root cut-out (inflow change 22 % after 10 plain and 20 relaxed couplings): with trailers where
+// rho - mu >= 0.1 it converges in the plain coupling.
+TEST(FreeWakeEvaluation, ACandidateThatCycledWithRootTrailersConverges) {
+  const auto e = aeroelastic::evaluateRotor(
+      freeWakeRotor(model::DesignVector::fromArray({0.01201206324, 0.01945398625, 0.00469400968,
+                                                    1.074038172})));
+  ASSERT_TRUE(e.converged) << e.failure;
+  EXPECT_LE(e.wake.couplings, 10);
+  EXPECT_LT(e.wake.inflow_change, 2e-3);
+  EXPECT_GE(e.performance.induced_power_factor, 1.0);
+}

@@ -131,8 +131,15 @@ inflow::FreeWakeConfig wakeConfig(const model::RotorSpec& rotor) {
   // is then the wake's: the airloads apply no Prandtl factor (FreeWakeInflow::resolvesTipVortex).
   // Without the own near wake the baseline's induced power was 0.34 of the momentum minimum
   // (docs/free_wake.md).
+  // Near-wake trailers where the slowest tangential speed rho - mu reaches 0.1 (at mu = 0.3 from
+  // 0.4 R out; in hover the whole span): inboard, where the sections slow to u_t < 0.1 or reverse,
+  // the attached-flow sensitivity is not their response and the near wake's Newton step cycled.
+  // With trailers down to the root cut-out, 59 of the first 799 candidates of a case-III GA
+  // ended unconverged (0.35-26 % inflow change after 30 couplings); five of them converge in 6-7
+  // couplings with 0.1, the baseline in 6 instead of 8, its induced power factor 1.45 against
+  // 1.48 (docs/free_wake.md).
   c.near_wake = inflow::NearWake::Trailers;
-  c.near_wake_min_speed = 0.0;
+  c.near_wake_min_speed = 0.1;
   c.viscosity =
       inflow::modelViscosity(inflow::kAirKinematicViscosity, rotor.omega_rad_s, rotor.radius_m);
   return c;
