@@ -111,8 +111,9 @@ int runEvaluate(const EvaluateOptions& o) {
     std::cout << out.dump(2) << '\n';
   } else {
     const bool fixed = rotor.flight.trim == model::TrimKind::None;
-    const std::string state = e.converged ? (fixed ? "converged at the fixed controls" : "trimmed")
-                                          : std::string(fixed ? "NOT converged" : "NOT trimmed") + " (" + e.failure + ")";
+    const std::string state =
+        e.converged ? (fixed ? "converged at the fixed controls" : "trimmed")
+                    : std::string(fixed ? "NOT converged" : "NOT trimmed") + " (" + e.failure + ")";
     std::printf("%s: %s in %d trim iterations, %.0f ms\n", rotor.name.c_str(), state.c_str(),
                 e.trim_iterations, e.wall_ms);
     std::printf("trim: theta0 %.3f, theta1c %.3f, theta1s %.3f, shaft tilt %.3f, roll %.3f deg\n",

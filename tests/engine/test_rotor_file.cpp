@@ -106,9 +106,13 @@ TEST(RotorFile, FixedControlsRoundTripAndAreRequiredWithoutTrim) {
     j["flight"].erase("controls");
   });
   EXPECT_EQ(missing.key(), "flight.controls");
-  EXPECT_EQ(errorAfter([](json& j) { j["flight"]["controls"] = {{"theta0_deg", 90.0}}; }).key(),
+  EXPECT_EQ(errorAfter([](json& j) {
+              j["flight"]["controls"] = {{"theta0_deg", 90.0}};
+            }).key(),
             "flight.controls.theta0_deg");
-  EXPECT_EQ(errorAfter([](json& j) { j["flight"]["controls"] = {{"theta_0_deg", 9.0}}; }).key(),
+  EXPECT_EQ(errorAfter([](json& j) {
+              j["flight"]["controls"] = {{"theta_0_deg", 9.0}};
+            }).key(),
             "flight.controls.theta_0_deg");
 }
 
@@ -277,8 +281,7 @@ TEST(DesignVector, ParsesFourPositiveNumbers) {
 // A misspelled or unknown key is refused with its path and the nearest known key (issue 35,
 // item 9), in every object of the file; "x-..." keys and an "extensions" object hold notes.
 TEST(RotorFile, UnknownKeysAreRefusedWithTheNearestKnownKey) {
-  const InputError typo =
-      errorAfter([](json& j) { j["analysis"]["structural_dampng"] = 0.01; });
+  const InputError typo = errorAfter([](json& j) { j["analysis"]["structural_dampng"] = 0.01; });
   EXPECT_EQ(typo.source(), "broken.rotor.json");
   EXPECT_EQ(typo.key(), "analysis.structural_dampng");
   EXPECT_NE(typo.problem().find("did you mean 'structural_damping'?"), std::string::npos)

@@ -794,7 +794,8 @@ class Evaluator {
       out.wake.rms_change = wake_->wake().rms_change;
       out.wake.geometry = wake_->wake().geometry;
       if (circulation_)
-        out.wake.disk_mean_lambda_i = wake_->meanInflowBetweenBlades(inflowState(x, &*circulation_));
+        out.wake.disk_mean_lambda_i =
+            wake_->meanInflowBetweenBlades(inflowState(x, &*circulation_));
       fitLinearInflow(out.inflow);
     }
     if (const auto* drees = dynamic_cast<const inflow::DreesInflow*>(inflow_.get())) {

@@ -124,8 +124,9 @@ FlightCondition readFlight(const JsonReader& r) {
     f.controls.theta1c = c.numberIn("theta1c_deg", -20.0, 20.0, true, 0.0) * kDeg;
     f.controls.theta1s = c.numberIn("theta1s_deg", -20.0, 20.0, true, 0.0) * kDeg;
   } else if (f.trim == TrimKind::None) {
-    r.fail("controls", "missing: trim \"none\" flies the controls theta0_deg, theta1c_deg, "
-                       "theta1s_deg given here");
+    r.fail("controls",
+           "missing: trim \"none\" flies the controls theta0_deg, theta1c_deg, "
+           "theta1s_deg given here");
   }
   if (r.has("fuselage")) {
     const JsonReader fu = r.object("fuselage");
