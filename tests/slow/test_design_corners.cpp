@@ -58,8 +58,8 @@ class FreeWakeDesignCorner : public ::testing::TestWithParam<int> {};
 TEST_P(FreeWakeDesignCorner, TrimsWithTheWakeCoupled) {
   auto rotor = test::baselineRotor();
   rotor.analysis.inflow = model::InflowKind::FreeWake;
-  const auto e =
-      aeroelastic::evaluateRotor(model::applyDesign(rotor, cornerDesign(rotor, GetParam()), "corner"));
+  const auto e = aeroelastic::evaluateRotor(
+      model::applyDesign(rotor, cornerDesign(rotor, GetParam()), "corner"));
   ASSERT_TRUE(e.converged) << e.failure;
   EXPECT_LT(e.wake.inflow_change, 2e-3);
   EXPECT_GE(e.performance.induced_power_factor, 1.0);

@@ -100,7 +100,8 @@ TEST(FreeWakeEvaluation, TheStationCountChangesTheInducedPowerLittle) {
     e[i] = aeroelastic::evaluateRotor(rotor);
     ASSERT_TRUE(e[i].converged) << counts[i] << ": " << e[i].failure;
     std::printf("%d outer stations: induced power factor %.4f, theta0 %.4f deg\n", counts[i],
-                e[i].performance.induced_power_factor, e[i].trim.controls.theta0 * 180.0 / std::numbers::pi);
+                e[i].performance.induced_power_factor,
+                e[i].trim.controls.theta0 * 180.0 / std::numbers::pi);
   }
   EXPECT_NEAR(e[0].performance.induced_power_factor, e[1].performance.induced_power_factor,
               0.02 * e[1].performance.induced_power_factor);
@@ -123,11 +124,12 @@ TEST(FreeWakeEvaluation, HoverConvergesThroughTheEvaluation) {
   EXPECT_LT(e.wake.inflow_change, 2e-3);
   EXPECT_NEAR(e.trim.ct, e.performance.ct, 1e-12);
   const double ideal = std::sqrt(e.performance.ct / 2.0);
-  std::printf("hover: CT %.6f, kappa %.4f, mean lambda_i / sqrt(CT/2) %.4f, disk mean %.4f, "
-              "theta0 %.3f deg, %d couplings\n",
-              e.performance.ct, e.performance.induced_power_factor, e.inflow.mean_lambda_i / ideal,
-              e.wake.disk_mean_lambda_i / ideal, e.trim.controls.theta0 * 180.0 / std::numbers::pi,
-              e.wake.couplings);
+  std::printf(
+      "hover: CT %.6f, kappa %.4f, mean lambda_i / sqrt(CT/2) %.4f, disk mean %.4f, "
+      "theta0 %.3f deg, %d couplings\n",
+      e.performance.ct, e.performance.induced_power_factor, e.inflow.mean_lambda_i / ideal,
+      e.wake.disk_mean_lambda_i / ideal, e.trim.controls.theta0 * 180.0 / std::numbers::pi,
+      e.wake.couplings);
   EXPECT_GT(e.performance.induced_power_factor, 0.5);
   EXPECT_GT(e.inflow.mean_lambda_i, 0.0);
 }
@@ -277,9 +279,8 @@ TEST(FixedControls, FlyingTheTrimmedControlsReproducesTheTrimmedState) {
 // root cut-out (inflow change 22 % after 10 plain and 20 relaxed couplings): with trailers where
 // rho - mu >= 0.1 it converges in the plain coupling.
 TEST(FreeWakeEvaluation, ACandidateThatCycledWithRootTrailersConverges) {
-  const auto e = aeroelastic::evaluateRotor(
-      freeWakeRotor(model::DesignVector::fromArray({0.01201206324, 0.01945398625, 0.00469400968,
-                                                    1.074038172})));
+  const auto e = aeroelastic::evaluateRotor(freeWakeRotor(
+      model::DesignVector::fromArray({0.01201206324, 0.01945398625, 0.00469400968, 1.074038172})));
   ASSERT_TRUE(e.converged) << e.failure;
   EXPECT_LE(e.wake.couplings, 10);
   EXPECT_LT(e.wake.inflow_change, 2e-3);
