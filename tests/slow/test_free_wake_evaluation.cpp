@@ -67,7 +67,7 @@ TEST(FreeWakeEvaluation, BaselineTrimsWithTheWakeCoupled) {
       wake.inflow.kx, wake.inflow.ky, wake.wake.couplings, wake.wall_ms);
 }
 
-// docs/validation.md, "Free wake at the rotor": at the mu = 0.3 baseline the induced power is at
+// docs/validation.md, item 13 (Munk's bound): at the mu = 0.3 baseline the induced power is at
 // least Munk's/Glauert's minimum CT^2 / (2 sqrt(mu^2 + lambda^2)) for a lifting system of span 2R
 // (factor >= 1; 1.05-1.5 expected of a four-bladed rotor), and the time-mean induced inflow over
 // the disk between the blades, the wake's mass flux, is momentum theory's within 10 %. Engine
