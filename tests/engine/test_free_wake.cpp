@@ -362,6 +362,50 @@ TEST(FreeWake, HoverOnTheRigidMomentumHelixMeetsTheInducedPowerBoundsItem12) {
   RecordProperty("hover_rigid_helix", text.str());
 }
 
+// The far-wake cylinders stand for the turns they replace (docs/validation.md, item 14): on the
+// rigid momentum helix of the test above (vanishing circulation, axial through-flow lambda_h =
+// 0.05), 2 free and 2 rigid turns closed by the cylinders give the blade the inflow of 2 free and
+// 30 rigid turns closed alike within 3.1e-5 (0.05 % of the mean inflow, 0.058) at every station,
+// where the open 2 + 2 turns miss 0.0065 or more (11 %) and the open 2 + 30 turns still 2.2e-4.
+// The cylinders' pitch is the far wake's own convection (here the through-flow), their radius
+// the last ring's.
+TEST(FreeWake, FarWakeCylindersStandForTheTurnsTheyReplaceItem14) {
+  const Span span = gaussStations(15, 0.2);
+  inflow::CirculationGrid g = grid(span, 36);
+  for (std::size_t j = 0; j < span.x.size(); ++j)
+    g.gamma.row(static_cast<Eigen::Index>(j)).setConstant(0.011 * span.x[j]);
+  numerics::ThreadPool pool(2);
+  const double lambda_h = 0.05, mu = 1e-5;
+  inflow::InflowState state;
+  state.ct = 1e-12;  // no momentum inflow on top of the through-flow
+  state.mu = mu;
+  state.shaft_tilt = std::atan(lambda_h / mu);
+  state.blades = 4;
+  state.circulation = g;
+  state.circulation->gamma *= 1e-6;  // the rigid helix
+  const auto inflowAt = [&](double rigid_turns, bool cylinders) {
+    inflow::FreeWakeConfig config = hoverConfig(10.0 * kDeg, inflow::NearWake::Trailers);
+    config.far_wake_turns = rigid_turns;
+    config.far_wake_cylinder = cylinders;
+    const inflow::FreeWakeSolution solution = inflow::FreeWake(config, &pool).solve(state);
+    const Eigen::MatrixXd lambda = solution.influence.inducedInflow(g);
+    return Eigen::VectorXd(lambda.rowwise().mean());
+  };
+  const Eigen::VectorXd long_closed = inflowAt(30.0, true), long_open = inflowAt(30.0, false);
+  const Eigen::VectorXd closed = inflowAt(2.0, true), open = inflowAt(2.0, false);
+  const double mean = long_closed.mean();
+  const double closed_error = (closed - long_closed).cwiseAbs().maxCoeff();
+  const double open_error = (open - long_closed).cwiseAbs().minCoeff();
+  const double tail = (long_open - long_closed).cwiseAbs().maxCoeff();
+  EXPECT_LT(closed_error, 1e-3 * mean);
+  EXPECT_GT(open_error, 0.1 * mean);
+  EXPECT_LT(tail, 0.01 * mean);
+  std::ostringstream text;
+  text << "mean inflow " << mean << ", 2 + 2 turns closed: worst " << closed_error
+       << ", open: best " << open_error << ", 2 + 30 turns open: worst " << tail;
+  RecordProperty("far_wake_cylinders", text.str());
+}
+
 // ---- Forward flight: mu = 0.3, forward shaft tilt 5 deg, a prescribed circulation
 // Gamma = 0.0125 x (1 - 0.3 sin psi) (more lift on the retreating side), CT about 0.0049.
 struct Forward {
@@ -429,7 +473,8 @@ TEST(FreeWake, NearWakeLatticeConservesTheTrailedVorticity) {
   EXPECT_LT(l.node[1] - l.node[0], l.node[11] - l.node[10]);
   Eigen::VectorXd gamma(static_cast<Eigen::Index>(stations.size()));
   for (Eigen::Index j = 0; j < gamma.size(); ++j)
-    gamma(j) = 0.01 * std::sin(3.0 * stations[static_cast<std::size_t>(j)]) + 0.002 * static_cast<double>(j);
+    gamma(j) = 0.01 * std::sin(3.0 * stations[static_cast<std::size_t>(j)]) +
+               0.002 * static_cast<double>(j);
   EXPECT_NEAR((l.trailed * gamma).sum(), 0.0, 1e-15);
   const Eigen::VectorXd uniform = Eigen::VectorXd::Constant(gamma.size(), 0.007);
   const Eigen::VectorXd trailed = l.trailed * uniform;
@@ -514,9 +559,10 @@ TEST(FreeWake, NearWakeImplicitStepKeepsTheFixedPoint) {
   const inflow::FreeWakeSolution s = inflow::FreeWake(config).solve(f.state);
   const inflow::WakeInfluence& influence = s.influence;
   const Eigen::Index n = f.circulation.gamma.size();
-  ASSERT_EQ(influence.near.rows(), n);
-  ASSERT_EQ(influence.near.cols(), n);
-  EXPECT_EQ(inflow::FreeWake(inflow::FreeWakeConfig{}).solve(f.state).influence.near.size(), 0);
+  const Eigen::MatrixXd near_matrix = influence.nearMatrix();
+  ASSERT_EQ(near_matrix.rows(), n);
+  ASSERT_EQ(near_matrix.cols(), n);
+  EXPECT_FALSE(inflow::FreeWake(inflow::FreeWakeConfig{}).solve(f.state).influence.hasNearWake());
   inflow::CirculationGrid c = f.circulation;
   const Eigen::MatrixXd explicit_inflow = influence.inducedInflow(c);
   EXPECT_LT((influence.implicitInflow(c) - explicit_inflow).cwiseAbs().maxCoeff(), 1e-15);
@@ -535,6 +581,13 @@ TEST(FreeWake, NearWakeImplicitStepKeepsTheFixedPoint) {
   const Eigen::MatrixXd b = influence.implicitInflow(c);
   EXPECT_GT((a - b).cwiseAbs().maxCoeff(), 1e-4);
   EXPECT_TRUE(a.allFinite() && b.allFinite());
+  // The step solved through the lattice (Woodbury) is the step solved on the grid.
+  const Eigen::MatrixXd ns = near_matrix * c.sensitivity.reshaped().asDiagonal();
+  const Eigen::VectorXd dense =
+      (Eigen::MatrixXd::Identity(n, n) - ns)
+          .partialPivLu()
+          .solve(influence.inducedInflow(c).reshaped() - ns * c.induced.reshaped());
+  EXPECT_LT((b.reshaped() - dense).cwiseAbs().maxCoeff(), 1e-12 * dense.cwiseAbs().maxCoeff());
   // No trailers where the slowest tangential speed rho - mu is below near_wake_min_speed: at
   // mu = 0.3 the station at x = 0.31 (boundaries 0.286, 0.341) reaches none with the default 0.2,
   // but does with 0 (the boundary at 0.341 has rho - mu >= 0).
@@ -542,7 +595,7 @@ TEST(FreeWake, NearWakeImplicitStepKeepsTheFixedPoint) {
   const auto column = [&](const inflow::WakeInfluence& w) {
     double sum = 0.0;
     for (Eigen::Index k = 0; k < f.circulation.gamma.cols(); ++k)
-      sum += w.near.col(3 + k * f.circulation.gamma.rows()).cwiseAbs().sum();
+      sum += w.near_points.col(3 + k * f.circulation.gamma.rows()).cwiseAbs().sum();
     return sum;
   };
   EXPECT_EQ(column(influence), 0.0);
@@ -550,7 +603,7 @@ TEST(FreeWake, NearWakeImplicitStepKeepsTheFixedPoint) {
   slow.near_wake_min_speed = 0.0;
   EXPECT_GT(column(inflow::FreeWake(slow).solve(f.state).influence), 0.0);
   // The near wake is a real part of the inflow: a tenth of it or more at the tip.
-  const Eigen::VectorXd near = influence.near * f.circulation.gamma.reshaped();
+  const Eigen::VectorXd near = near_matrix * f.circulation.gamma.reshaped();
   EXPECT_GT(near.cwiseAbs().maxCoeff(), 0.1 * explicit_inflow.cwiseAbs().maxCoeff());
 }
 

@@ -109,6 +109,30 @@ TEST(FreeWakeEvaluation, TheStationCountChangesTheInducedPowerLittle) {
               0.02 * e[1].trim.controls.theta0);
 }
 
+// Three free turns suffice at mu = 0.3 (docs/validation.md, item 14): closing the wake with the
+// far-wake cylinders changes the baseline's induced power factor by 0.06 % and no 4/rev load by
+// more than 0.1 % (they start some 5.7 R downstream).
+TEST(FreeWakeEvaluation, AtMuPointThreeTheFarWakeChangesLittle) {
+  std::array<aeroelastic::Evaluation, 2> e;
+  const std::array<model::FarWake, 2> far = {model::FarWake::None, model::FarWake::Cylinder};
+  for (std::size_t i = 0; i < 2; ++i) {
+    auto rotor = test::baselineRotor();
+    rotor.analysis.inflow = model::InflowKind::FreeWake;
+    rotor.analysis.free_wake.far_wake = far[i];
+    e[i] = aeroelastic::evaluateRotor(rotor);
+    ASSERT_TRUE(e[i].converged) << e[i].failure;
+  }
+  EXPECT_NEAR(e[1].performance.induced_power_factor, e[0].performance.induced_power_factor,
+              5e-3 * e[0].performance.induced_power_factor);
+  for (std::size_t c = 0; c < 6; ++c) {
+    EXPECT_NEAR(e[1].vibratory.normalized[c], e[0].vibratory.normalized[c],
+                5e-3 * e[0].vibratory.normalized[c])
+        << c;
+  }
+  std::printf("mu = 0.3: induced power factor %.5f without, %.5f with the far-wake cylinders\n",
+              e[0].performance.induced_power_factor, e[1].performance.induced_power_factor);
+}
+
 // Hover runs through the evaluation (the preset at mu = 0, wind-tunnel trim, no shaft tilt): the
 // coupled free wake converges, with every blade's near wake resolving the tip loss. Its induced
 // power factor and mean inflow are printed; docs/free_wake.md compares them with item 12's bands

@@ -200,6 +200,8 @@ std::vector<RotorParameter> makeParameters() {
             [](auto& r) -> auto& { return r.analysis.free_wake.aero_stations; }),
     integer("analysis.free_wake.aero_root_stations", "Aerodynamic stations, root segment", wake,
             0, 100, [](auto& r) -> auto& { return r.analysis.free_wake.aero_root_stations; }),
+    choice("analysis.free_wake.far_wake", "Beyond the last turn", wake, {"none", "cylinder"},
+           [](auto& r) -> auto& { return r.analysis.free_wake.far_wake; }),
   };
   // clang-format on
 }

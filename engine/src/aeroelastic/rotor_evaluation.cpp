@@ -140,6 +140,7 @@ inflow::FreeWakeConfig wakeConfig(const model::RotorSpec& rotor) {
   // 1.48 (docs/free_wake.md).
   c.near_wake = inflow::NearWake::Trailers;
   c.near_wake_min_speed = 0.1;
+  c.far_wake_cylinder = rotor.analysis.free_wake.far_wake == model::FarWake::Cylinder;
   c.viscosity =
       inflow::modelViscosity(inflow::kAirKinematicViscosity, rotor.omega_rad_s, rotor.radius_m);
   return c;

@@ -3,16 +3,19 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <optional>
 #include <ostream>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
 
+#include <Eigen/Geometry>
 #include <Eigen/LU>
 
 #include "aero/check_input.hpp"
 #include "rotorstudio/inflow/biot_savart.hpp"
 #include "rotorstudio/inflow/uniform_inflow.hpp"
+#include "rotorstudio/inflow/vortex_cylinder.hpp"
 #include "rotorstudio/input_error.hpp"
 #include "rotorstudio/numerics/thread_pool.hpp"
 
@@ -182,6 +185,14 @@ struct Setup {
     return bladePoint(radius, psi_release) + age * convection;
   }
 
+  // The point at wake node j of sheet trailer q of the blade at azimuth phi whose tip-vortex
+  // marker there is tip_marker: its rigid-wake position plus rho / r_tip times the tip vortex's
+  // distortion from its own.
+  Eigen::Vector3d sheetPoint(int q, double phi, const Eigen::Vector3d& tip_marker, int j) const {
+    const double r_tip = config->tip_radius, rho = trailer_radius[toSize(q)], age = j * dpsi;
+    return rigid(rho, phi - age, age) + rho / r_tip * (tip_marker - rigid(r_tip, phi - age, age));
+  }
+
   // emit(start, end, strength reference, core radius) for the sheet of the blade at azimuth phi
   // whose tip-vortex markers are tip[0 .. nodes - 1], from node sheet_first to node last in
   // segments of `stride` wake steps (the last one shorter). Each trailer at radius rho follows the
@@ -189,15 +200,8 @@ struct Setup {
   template <class Emit>
   void emitSheet(double phi, const std::vector<Eigen::Vector3d>& tip_markers, int first, int last,
                  int stride, Emit&& emit) const {
-    const double r_tip = config->tip_radius;
     for (int q = 0; q < trailers; ++q) {
-      const double rho = trailer_radius[toSize(q)], scale = rho / r_tip;
-      const auto point = [&](int j) {
-        const double age = j * dpsi;
-        return (rigid(rho, phi - age, age) +
-                scale * (tip_markers[toSize(j)] - rigid(r_tip, phi - age, age)))
-            .eval();
-      };
+      const auto point = [&](int j) { return sheetPoint(q, phi, tip_markers[toSize(j)], j); };
       Eigen::Vector3d a = point(first);
       for (int j = first; j < last; j += stride) {
         const int next = std::min(j + stride, last);
@@ -209,10 +213,10 @@ struct Setup {
     }
   }
 
-  // emit(start, end, lattice node m, release azimuth, age at the segment's middle) for the near-wake
-  // trailers (NearWake::Trailers) of the blade at azimuth phi whose tip-vortex markers are
-  // tip_markers: every node m of the near-wake lattice from near_first on, from age 0 to the cut
-  // (node sheet_first), `substeps` segments per wake step. A trailer point keeps its release
+  // emit(start, end, lattice node m, release azimuth, age at the segment's middle) for the
+  // near-wake trailers (NearWake::Trailers) of the blade at azimuth phi whose tip-vortex markers
+  // are tip_markers: every node m of the near-wake lattice from near_first on, from age 0 to the
+  // cut (node sheet_first), `substeps` segments per wake step. A trailer point keeps its release
   // radius: in the plane it moves only along the circle the blade came on, by the free stream's
   // tangential component, so that it lags the blade by U_T times its age (U_T = rho + mu sin psi;
   // ahead of the blade in reverse flow); the free stream's radial component is left out, since
@@ -337,6 +341,128 @@ Setup makeSetup(const FreeWakeConfig& config, numerics::ThreadPool* pool, int az
   return s;
 }
 
+// The far wake beyond the last marker (FreeWakeConfig::far_wake_cylinder), one cylinder per
+// trailed element: the tip vortex (table block 0) and each inboard-sheet trailer (block 1 + q).
+// Each is the right cylinder through its element's last ring of markers (all wake azimuths at the
+// last age): start at the ring's centroid, axis along the centroid's displacement over the last
+// turn, pitch h its length, radius the ring's mean distance from the axis, smoothing h / Nb (the
+// helices' spacing); its tangential vorticity Nb Gamma_mean / h, signed by the sense in which the
+// helices turn about the axis. In hover that continues the helices to infinity; in forward flight
+// at mu = 0.3 three turns end some 5.7 R downstream and the cylinders change the baseline's
+// induced power factor by 0.3 % (docs/free_wake.md).
+struct FarWakeCylinder {
+  VortexCylinder shape;
+  WakeInfluence::FarStrength strength;
+};
+
+Eigen::Vector3d centroid(const std::vector<Eigen::Vector3d>& ring) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& p : ring)
+    sum += p;
+  return sum / static_cast<double>(ring.size());
+}
+
+// The far wake's convection: the free stream plus the tip cylinder's own velocity at its sheet,
+// half its vorticity, along the shaft axis (what a long helix moves at, momentum theory's far
+// wake): v = Nb Gamma / (4 pi |V_inf - v z|), solved by fixed-point iteration from its hover
+// value. Returns V_inf - v z; gamma_tip is the tip vortex's mean circulation.
+Eigen::Vector3d farWakeConvection(const Setup& s, double gamma_tip) {
+  const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
+  const double load = s.blades * gamma_tip / (4.0 * pi);
+  double v = std::copysign(std::sqrt(std::abs(load)), load);
+  for (int n = 0; n < 60; ++n) {
+    const double speed = std::max((s.free_stream - v * z).norm(), 1e-9);
+    v = 0.5 * v + 0.5 * load / speed;
+  }
+  return s.free_stream - v * z;
+}
+
+// The cylinder continuing helices whose last ring of markers is `end`, with the ring one step
+// before the end `before` (the helices run before -> end, the direction of their circulation),
+// convected by `convection`: none when the ring has no radius or the wake does not move.
+std::optional<FarWakeCylinder> cylinderThrough(const std::vector<Eigen::Vector3d>& end,
+                                               const std::vector<Eigen::Vector3d>& before,
+                                               const Eigen::Vector3d& convection, int blades,
+                                               int block, int table_azimuths) {
+  const double pitch = 2.0 * pi * convection.norm();  // per revolution
+  if (!(pitch > 1e-9))
+    return std::nullopt;
+  FarWakeCylinder c;
+  c.shape.start = centroid(end);
+  c.shape.axis = convection.normalized();
+  double radius = 0.0, sense = 0.0;
+  for (std::size_t i = 0; i < end.size(); ++i) {
+    const Eigen::Vector3d offset = end[i] - c.shape.start;
+    radius += (offset - offset.dot(c.shape.axis) * c.shape.axis).norm();
+    sense += (before[i] - c.shape.start).cross(end[i] - before[i]).dot(c.shape.axis);
+  }
+  radius /= static_cast<double>(end.size());
+  if (!(radius > 1e-9))
+    return std::nullopt;
+  c.shape.radius = radius;
+  c.shape.smoothing = pitch / blades;
+  c.strength.block = block;
+  c.strength.per_gamma = (sense >= 0.0 ? 1.0 : -1.0) * blades / (pitch * table_azimuths);
+  return c;
+}
+
+// The far-wake cylinders of geometry r (see above): none without far_wake_cylinder.
+std::vector<FarWakeCylinder> farWakeCylinders(const Setup& s,
+                                              const std::vector<Eigen::Vector3d>& r) {
+  std::vector<FarWakeCylinder> cylinders;
+  const int last = s.nodes - 1;
+  if (!s.config->far_wake_cylinder || last < 1)
+    return cylinders;
+  double gamma_tip = 0.0;
+  for (int k = 0; k < s.grid_azimuths; ++k)
+    gamma_tip += s.tables[toSize(k)] / s.grid_azimuths;
+  const Eigen::Vector3d convection = farWakeConvection(s, gamma_tip);
+  std::vector<Eigen::Vector3d> end, before;
+  const auto add = [&](const auto& at_node, int block) {
+    end.clear();
+    before.clear();
+    for (int i = 0; i < s.azimuths; ++i) {
+      end.push_back(at_node(i, last));
+      before.push_back(at_node(i, last - 1));
+    }
+    if (auto c = cylinderThrough(end, before, convection, s.blades, block, s.grid_azimuths))
+      cylinders.push_back(*c);
+  };
+  add([&](int i, int j) { return r[s.at(i, j)]; }, 0);
+  for (int q = 0; q < s.trailers; ++q) {
+    add([&](int i, int j) { return s.sheetPoint(q, i * s.dpsi, r[s.at(i, j)], j); }, 1 + q);
+  }
+  return cylinders;
+}
+
+// A cylinder's tangential vorticity for the circulation tables (WakeInfluence::FarStrength).
+double farGamma(const WakeInfluence::FarStrength& f, const std::vector<double>& tables,
+                int table_azimuths) {
+  double sum = 0.0;
+  for (int k = 0; k < table_azimuths; ++k)
+    sum += tables[toSize(f.block * table_azimuths + k)];
+  return f.per_gamma * sum;
+}
+
+// Adds the far-wake cylinders' velocity at `points` to `velocity` (one per point).
+void addFarWake(const Setup& s, const std::vector<FarWakeCylinder>& cylinders,
+                const std::vector<Eigen::Vector3d>& points,
+                std::vector<Eigen::Vector3d>& velocity) {
+  for (const FarWakeCylinder& c : cylinders) {
+    const double gamma = farGamma(c.strength, s.tables, s.grid_azimuths);
+    if (gamma == 0.0)
+      continue;
+    const auto body = [&](std::size_t begin, std::size_t end) {
+      for (std::size_t p = begin; p < end; ++p)
+        velocity[p] += gamma * cylinderVelocity(c.shape, points[p]);
+    };
+    if (s.pool != nullptr)
+      s.pool->parallelFor(0, points.size(), body);
+    else
+      body(0, points.size());
+  }
+}
+
 // Appends to `segments` the elements of the blade at grid azimuth i of geometry r as the
 // tip-vortex markers see them: its tip vortex (from the cut with near-wake trailers), its
 // near-wake trailers (with the tip vortex's core, in kMarkerNearWakeSubsteps segments per wake
@@ -392,6 +518,31 @@ void markerVelocities(const Setup& s, const std::vector<Eigen::Vector3d>& r,
         out[toSize(i * s.free_nodes + j)] = velocity.at(p++);
     }
   }
+}
+
+// The tip vortex's far-wake cylinder's velocity at the free markers of geometry r (same layout
+// as markerVelocities; empty without a far-wake cylinder). The sheet's cylinders, inside the
+// tip vortex's and outside their own reach, act on the blades only.
+std::vector<Eigen::Vector3d> farWakeMarkerVelocities(const Setup& s,
+                                                     const std::vector<Eigen::Vector3d>& r) {
+  std::vector<FarWakeCylinder> cylinders = farWakeCylinders(s, r);
+  std::vector<Eigen::Vector3d> out;
+  if (cylinders.empty() || cylinders.front().strength.block != 0)
+    return out;
+  cylinders.resize(1);
+  std::vector<Eigen::Vector3d> markers;
+  for (int i = 0; i < s.azimuths; ++i) {
+    for (int j = 0; j < s.free_nodes; ++j)
+      markers.push_back(r[s.at(i, j)]);
+  }
+  out.assign(markers.size(), Eigen::Vector3d::Zero());
+  addFarWake(s, cylinders, markers, out);
+  return out;
+}
+
+void addTo(std::vector<Eigen::Vector3d>& v, const std::vector<Eigen::Vector3d>& far) {
+  for (std::size_t m = 0; m < far.size(); ++m)
+    v[m] += far[m];
 }
 
 // A far-wake marker's step (see header): the induced displacement `earlier_step` of the same
@@ -491,7 +642,7 @@ void markersAt(const Setup& s, const TipVortexGeometry& geometry, double phi,
 // interpolated at its release azimuth. The reference blade's own trailers have the lattice's
 // cores, the other blades' the blade core.
 void addNearWakeRows(const Setup& s, const TipVortexGeometry& geometry, const CirculationGrid& grid,
-                     std::size_t k, Eigen::MatrixXd& near) {
+                     std::size_t k, Eigen::MatrixXd& near_points) {
   SegmentBuffer segments;
   std::vector<std::pair<int, AzimuthWeights>> sources;  // lattice node m, release azimuth weights
   std::vector<Eigen::Vector3d> tip;
@@ -501,9 +652,9 @@ void addNearWakeRows(const Setup& s, const TipVortexGeometry& geometry, const Ci
     s.emitNearTrailers(phi, tip, s.config->near_wake_substeps,
                        [&](const Eigen::Vector3d& a, const Eigen::Vector3d& e, int m,
                            double psi_release, double age) {
-                         const double core =
-                             b == 0 ? s.ownTrailerCore(m, age)
-                                    : std::max(s.nearTrailerCore(age), s.blade_core);
+                         const double core = b == 0
+                                                 ? s.ownTrailerCore(m, age)
+                                                 : std::max(s.nearTrailerCore(age), s.blade_core);
                          segments.add(a, e, 1.0, core);
                          sources.emplace_back(m, azimuthWeights(grid.psi, psi_release));
                        });
@@ -513,10 +664,11 @@ void addNearWakeRows(const Setup& s, const TipVortexGeometry& geometry, const Ci
     points.add(s.bladePoint(x, grid.psi[k]));
   Eigen::MatrixXd w;
   axialInfluence(segments, points, w);
-  // At the stations, per unit strength of each segment: lambda_i = -to_stations w; gathered per
-  // release azimuth kk and lattice node (by_node[kk]), then mapped to the stations' circulation.
-  const Eigen::MatrixXd at_stations = -(s.lattice.to_stations * w);
+  // At the lattice points, per unit strength of each segment: lambda_i = -w; gathered per release
+  // azimuth kk and lattice node (by_node[kk]), then mapped to the stations' circulation.
+  const Eigen::MatrixXd at_points = -w;
   const auto nx = static_cast<Eigen::Index>(grid.x.size());
+  const auto np = static_cast<Eigen::Index>(s.lattice.point.size());
   const auto nodes = static_cast<Eigen::Index>(s.lattice.node.size());
   std::vector<Eigen::MatrixXd> by_node(grid.psi.size());
   for (std::size_t q = 0; q < sources.size(); ++q) {
@@ -526,14 +678,14 @@ void addNearWakeRows(const Setup& s, const TipVortexGeometry& geometry, const Ci
         continue;
       Eigen::MatrixXd& block = by_node[kk];
       if (block.size() == 0)
-        block = Eigen::MatrixXd::Zero(nx, nodes);
-      block.col(m) += weight * at_stations.col(static_cast<Eigen::Index>(q));
+        block = Eigen::MatrixXd::Zero(np, nodes);
+      block.col(m) += weight * at_points.col(static_cast<Eigen::Index>(q));
     }
   }
-  const auto row0 = static_cast<Eigen::Index>(k) * nx;
+  const auto row0 = static_cast<Eigen::Index>(k) * np;
   for (std::size_t kk = 0; kk < by_node.size(); ++kk) {
     if (by_node[kk].size() != 0) {
-      near.block(row0, static_cast<Eigen::Index>(kk) * nx, nx, nx).noalias() +=
+      near_points.block(row0, static_cast<Eigen::Index>(kk) * nx, np, nx).noalias() +=
           by_node[kk] * s.lattice.trailed;
     }
   }
@@ -552,9 +704,16 @@ WakeInfluence buildInfluence(const Setup& s, const TipVortexGeometry& geometry,
   influence.source.resize(na);
   const bool trailers = s.near_trailers;
   if (trailers) {
-    const auto n = static_cast<Eigen::Index>(grid.x.size() * na);
-    influence.near = Eigen::MatrixXd::Zero(n, n);
+    influence.near_points =
+        Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(s.lattice.point.size() * na),
+                              static_cast<Eigen::Index>(grid.x.size() * na));
+    influence.to_stations = s.lattice.to_stations;
   }
+  const std::vector<FarWakeCylinder> cylinders = farWakeCylinders(s, geometry.markers);
+  for (const FarWakeCylinder& c : cylinders)
+    influence.far_source.push_back(c.strength);
+  if (!cylinders.empty())
+    influence.far_axial.resize(na);
   const auto body = [&](std::size_t begin, std::size_t end) {
     SegmentBuffer segments;
     PointBuffer points;
@@ -584,8 +743,19 @@ WakeInfluence buildInfluence(const Setup& s, const TipVortexGeometry& geometry,
       for (const double x : grid.x)
         points.add(s.bladePoint(x, psi));
       axialInfluence(segments, points, influence.axial[k]);
+      if (!cylinders.empty()) {
+        Eigen::MatrixXd& far = influence.far_axial[k];
+        far.resize(static_cast<Eigen::Index>(grid.x.size()),
+                   static_cast<Eigen::Index>(cylinders.size()));
+        for (std::size_t c = 0; c < cylinders.size(); ++c) {
+          for (std::size_t j = 0; j < grid.x.size(); ++j) {
+            far(static_cast<Eigen::Index>(j), static_cast<Eigen::Index>(c)) =
+                cylinderVelocity(cylinders[c].shape, s.bladePoint(grid.x[j], psi)).z();
+          }
+        }
+      }
       if (trailers)
-        addNearWakeRows(s, geometry, grid, k, influence.near);
+        addNearWakeRows(s, geometry, grid, k, influence.near_points);
     }
   };
   if (s.pool != nullptr)
@@ -707,7 +877,8 @@ namespace {
 
 // The matrix (to.size() x from.size()) that interpolates values at the increasing radii `from`
 // linearly to the radii `to`, holding the end values beyond them.
-Eigen::MatrixXd linearInterpolation(const std::vector<double>& from, const std::vector<double>& to) {
+Eigen::MatrixXd linearInterpolation(const std::vector<double>& from,
+                                    const std::vector<double>& to) {
   Eigen::MatrixXd p = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(to.size()),
                                             static_cast<Eigen::Index>(from.size()));
   for (std::size_t i = 0; i < to.size(); ++i) {
@@ -720,8 +891,8 @@ Eigen::MatrixXd linearInterpolation(const std::vector<double>& from, const std::
       p(row, static_cast<Eigen::Index>(from.size() - 1)) = 1.0;
       continue;
     }
-    const auto upper = static_cast<std::size_t>(
-        std::upper_bound(from.begin(), from.end(), to[i]) - from.begin());
+    const auto upper =
+        static_cast<std::size_t>(std::upper_bound(from.begin(), from.end(), to[i]) - from.begin());
     const double t = (to[i] - from[upper - 1]) / (from[upper] - from[upper - 1]);
     p(row, static_cast<Eigen::Index>(upper - 1)) = 1.0 - t;
     p(row, static_cast<Eigen::Index>(upper)) = t;
@@ -731,8 +902,8 @@ Eigen::MatrixXd linearInterpolation(const std::vector<double>& from, const std::
 
 }  // namespace
 
-NearWakeLattice nearWakeLattice(const std::vector<double>& x, double root_cutout,
-                                double tip_radius, int panels, double core_spacing) {
+NearWakeLattice nearWakeLattice(const std::vector<double>& x, double root_cutout, double tip_radius,
+                                int panels, double core_spacing) {
   if (x.empty() || panels < 1 || !(root_cutout < tip_radius) || !(core_spacing > 0.0))
     throw std::logic_error("nearWakeLattice: needs stations, panels >= 1, a span and a core");
   NearWakeLattice lattice;
@@ -820,14 +991,41 @@ Eigen::MatrixXd WakeInfluence::inducedInflow(const CirculationGrid& circulation)
       strength(static_cast<Eigen::Index>(s)) = evaluate(refs[s], tables);
     lambda.col(static_cast<Eigen::Index>(k)) = -(axial[k] * strength);
   }
-  if (near.size() != 0)
-    lambda.reshaped() += near * circulation.gamma.reshaped();
+  if (!far_source.empty()) {
+    Eigen::VectorXd gamma(static_cast<Eigen::Index>(far_source.size()));
+    for (std::size_t c = 0; c < far_source.size(); ++c)
+      gamma(static_cast<Eigen::Index>(c)) = farGamma(far_source[c], tables, toInt(psi.size()));
+    for (std::size_t k = 0; k < psi.size(); ++k)
+      lambda.col(static_cast<Eigen::Index>(k)) -= far_axial[k] * gamma;
+  }
+  if (hasNearWake())
+    lambda.reshaped() += toStations(near_points * circulation.gamma.reshaped());
   return lambda;
+}
+
+Eigen::VectorXd WakeInfluence::toStations(const Eigen::VectorXd& at_points) const {
+  const Eigen::Index np = to_stations.cols(), nx = to_stations.rows();
+  const auto na = static_cast<Eigen::Index>(psi.size());
+  Eigen::VectorXd out(nx * na);
+  for (Eigen::Index k = 0; k < na; ++k)
+    out.segment(k * nx, nx).noalias() = to_stations * at_points.segment(k * np, np);
+  return out;
+}
+
+Eigen::MatrixXd WakeInfluence::nearMatrix() const {
+  if (!hasNearWake())
+    return {};
+  const Eigen::Index np = to_stations.cols(), nx = to_stations.rows();
+  const auto na = static_cast<Eigen::Index>(psi.size());
+  Eigen::MatrixXd near(nx * na, near_points.cols());
+  for (Eigen::Index k = 0; k < na; ++k)
+    near.middleRows(k * nx, nx).noalias() = to_stations * near_points.middleRows(k * np, np);
+  return near;
 }
 
 Eigen::MatrixXd WakeInfluence::implicitInflow(const CirculationGrid& circulation) const {
   Eigen::MatrixXd lambda = inducedInflow(circulation);
-  if (near.size() == 0 || circulation.induced.size() == 0)
+  if (!hasNearWake() || circulation.induced.size() == 0)
     return lambda;
   if (circulation.induced.rows() != circulation.gamma.rows() ||
       circulation.induced.cols() != circulation.gamma.cols() ||
@@ -836,12 +1034,19 @@ Eigen::MatrixXd WakeInfluence::implicitInflow(const CirculationGrid& circulation
     throw InputError("free wake", "circulation.sensitivity",
                      "the induced inflow and the sensitivity must have the shape of gamma");
   }
-  // (I - N S) lambda = far + N gamma - N S induced, S = diag(sensitivity).
+  // (I - N S) lambda = far + N gamma - N S induced = rhs, S = diag(sensitivity), with N = A B:
+  // A = the block-diagonal interpolation from the lattice points to the stations, B =
+  // near_points. By the Woodbury identity (I - A B S)^-1 = I + A (I - B S A)^-1 B S, so the
+  // factorised matrix has the lattice's size (20 x 36 points) rather than the grid's (38 x 36).
   const Eigen::VectorXd s = circulation.sensitivity.reshaped();
-  const Eigen::MatrixXd ns = near * s.asDiagonal();
-  const Eigen::MatrixXd system = Eigen::MatrixXd::Identity(ns.rows(), ns.cols()) - ns;
-  const Eigen::VectorXd rhs = lambda.reshaped() - ns * circulation.induced.reshaped();
-  lambda.reshaped() = system.partialPivLu().solve(rhs);
+  const Eigen::MatrixXd bs = near_points * s.asDiagonal();
+  const Eigen::Index np = to_stations.cols(), nx = to_stations.rows();
+  const auto na = static_cast<Eigen::Index>(psi.size());
+  Eigen::MatrixXd system = Eigen::MatrixXd::Identity(np * na, np * na);
+  for (Eigen::Index k = 0; k < na; ++k)
+    system.middleCols(k * np, np).noalias() -= bs.middleCols(k * nx, nx) * to_stations;
+  const Eigen::VectorXd rhs = lambda.reshaped() - toStations(bs * circulation.induced.reshaped());
+  lambda.reshaped() = rhs + toStations(system.partialPivLu().solve(bs * rhs));
   return lambda;
 }
 
@@ -910,6 +1115,8 @@ FreeWakeSolution FreeWake::solve(const InflowState& state, const TipVortexGeomet
     throw InputError(source, "tolerance", "must be positive");
   std::vector<Eigen::Vector3d> v_old, v_pred, r_pred, r_new;
   markerVelocities(s, r, v_old);
+  std::vector<Eigen::Vector3d> far = farWakeMarkerVelocities(s, r);
+  addTo(v_old, far);
   for (int iteration = 1; iteration <= settings.max_iterations; ++iteration) {
     march(s, v_old, r_pred);
     if (!allFinite(r_pred))
@@ -921,6 +1128,7 @@ FreeWakeSolution FreeWake::solve(const InflowState& state, const TipVortexGeomet
                         std::to_string(config_.divergence_rms) + " R");
     }
     markerVelocities(s, r_pred, v_pred);
+    addTo(v_pred, far);
     for (std::size_t m = 0; m < v_pred.size(); ++m)
       v_pred[m] = omega * v_pred[m] + (1.0 - omega) * v_old[m];
     march(s, v_pred, r_new);
@@ -940,8 +1148,11 @@ FreeWakeSolution FreeWake::solve(const InflowState& state, const TipVortexGeomet
       solution.converged = true;
       break;
     }
-    if (iteration < settings.max_iterations)
+    if (iteration < settings.max_iterations) {
       markerVelocities(s, r, v_old);
+      far = farWakeMarkerVelocities(s, r);
+      addTo(v_old, far);
+    }
   }
 
   solution.influence = buildInfluence(s, geometry, *state.circulation);
@@ -969,22 +1180,31 @@ double FreeWake::meanInflowBetweenBlades(const InflowState& state,
   std::vector<Eigen::Vector3d> tip;
   double sum = 0.0, area = 0.0;
   const double dr = config_.tip_radius / radii;
+  const std::vector<FarWakeCylinder> cylinders = farWakeCylinders(s, geometry.markers);
+  std::vector<Eigen::Vector3d> where;
   for (int g = 0; g < s.groups; ++g) {
     segments = s.fixed[toSize(g)];
     points.clear();
+    where.clear();
     for (int b = 0; b < s.blades; ++b) {
       const int i = g + b * s.groups;
       addWakeOfBlade(s, geometry.markers, i, s.nodes - 1, 1, tip, segments);
       const double between = (i + 0.5 * s.groups) * s.dpsi;
       for (int n = 0; n < radii; ++n)
-        points.add(s.bladePoint((n + 0.5) * dr, between));
+        where.push_back(s.bladePoint((n + 0.5) * dr, between));
     }
+    for (const Eigen::Vector3d& p : where)
+      points.add(p);
     inducedVelocity(segments, points, velocity, s.pool);
+    std::vector<Eigen::Vector3d> at(points.size());
+    for (std::size_t p = 0; p < at.size(); ++p)
+      at[p] = velocity.at(p);
+    addFarWake(s, cylinders, where, at);
     std::size_t p = 0;
     for (int b = 0; b < s.blades; ++b) {
       for (int n = 0; n < radii; ++n) {
         const double weight = (n + 0.5) * dr;
-        sum -= weight * velocity.at(p++).z();
+        sum -= weight * at[p++].z();
         area += weight;
       }
     }

@@ -152,6 +152,8 @@ FreeWakeSettings readFreeWake(const JsonReader& r) {
   w.max_iterations = r.integer("max_iterations", 1, 10000, w.max_iterations);
   w.aero_stations = r.integer("aero_stations", 1, 100, w.aero_stations);
   w.aero_root_stations = r.integer("aero_root_stations", 0, 100, w.aero_root_stations);
+  w.far_wake =
+      static_cast<FarWake>(r.choice("far_wake", kFarWakeNames, static_cast<int>(w.far_wake)));
   return w;
 }
 
@@ -320,7 +322,8 @@ std::string writeRotor(const RotorSpec& r) {
                         {"tolerance", w.tolerance},
                         {"max_iterations", w.max_iterations},
                         {"aero_stations", w.aero_stations},
-                        {"aero_root_stations", w.aero_root_stations}}}}}};
+                        {"aero_root_stations", w.aero_root_stations},
+                        {"far_wake", nameOf(w.far_wake)}}}}}};
   return doc.dump(2) + "\n";
 }
 

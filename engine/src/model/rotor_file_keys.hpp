@@ -52,7 +52,7 @@ inline constexpr std::initializer_list<const char*> kAnalysis = {"modes",
                                                                  "free_wake"};
 
 inline constexpr std::initializer_list<const char*> kFreeWake = {
-    "dpsi_deg",  "wake_turns",     "core_radius_chords", "core_growth_delta", "relaxation",
-    "tolerance", "max_iterations", "aero_stations",      "aero_root_stations"};
+    "dpsi_deg",  "wake_turns",     "core_radius_chords", "core_growth_delta",  "relaxation",
+    "tolerance", "max_iterations", "aero_stations",      "aero_root_stations", "far_wake"};
 
 }  // namespace rotorstudio::model::keys

@@ -82,6 +82,7 @@
 
 #include "rotorstudio/inflow/inflow_state.hpp"
 #include "rotorstudio/inflow/vortex_core.hpp"
+#include "rotorstudio/inflow/vortex_cylinder.hpp"
 #include "rotorstudio/model/analysis_settings.hpp"
 
 namespace rotorstudio::numerics {
@@ -138,6 +139,9 @@ struct FreeWakeConfig {
   // Smallest core, in chords, of any wake element seen by the blade (lifting-line averaging).
   double blade_core_chords = 0.5;
   double far_wake_turns = 0.0;  // rigid turns after the free wake (needs wake_turns >= 1)
+  // The wake beyond its last turn as semi-infinite vortex cylinders (farWakeCylinders; needs
+  // wake_turns + far_wake_turns >= 1), acting on the blades and on the markers.
+  bool far_wake_cylinder = false;
   double divergence_rms = 0.5;  // RMS change (R) taken as a blow-up
 
   // Throws InputError(source, field, problem): dpsi must divide 2 pi into a whole number of
@@ -178,9 +182,28 @@ struct WakeInfluence {
   std::vector<int> sheet_group;                  // the band of each station boundary
   std::vector<Eigen::MatrixXd> axial;            // per psi[k]: x.size() x segments
   std::vector<std::vector<StrengthRef>> source;  // per psi[k]: one per segment
-  // NearWake::Trailers: the near wake's lambda_i = near * vec(gamma), vec column-major (index
-  // j + k * x.size()); it is linear in the circulation. Empty otherwise.
-  Eigen::MatrixXd near;
+  // NearWake::Trailers: the near wake's lambda_i at the lattice points (NearWakeLattice::point),
+  // near_points * vec(gamma), vec column-major (gamma index j + k * x.size(), point index
+  // p + k * points); at the stations through to_stations (NearWakeLattice::to_stations) at each
+  // azimuth. It is linear in the circulation. Both empty otherwise.
+  Eigen::MatrixXd near_points;
+  Eigen::MatrixXd to_stations;
+  bool hasNearWake() const { return near_points.size() != 0; }
+  // The near wake at the stations, lambda_i = nearMatrix() * vec(gamma) (x.size() psi.size()
+  // square; empty without a near wake): assembled for checks, the solves use the factors.
+  Eigen::MatrixXd nearMatrix() const;
+  // Point values (p + k * points) interpolated to the stations at every azimuth (j + k * x.size()).
+  Eigen::VectorXd toStations(const Eigen::VectorXd& at_points) const;
+  // The far-wake cylinders (FreeWakeConfig::far_wake_cylinder): per psi[k], x.size() x cylinders,
+  // the axial velocity per unit tangential vorticity; each cylinder's vorticity is
+  // per_gamma times the sum of its table block (the mean circulation over the release azimuths
+  // times Nb / h, signed by the helices' sense about the axis). Empty without cylinders.
+  struct FarStrength {
+    int block = 0;  // tables [block * Na, (block + 1) * Na)
+    double per_gamma = 0.0;
+  };
+  std::vector<Eigen::MatrixXd> far_axial;
+  std::vector<FarStrength> far_source;
 
   // lambda_i(x_j, psi_k) that a circulation on the same grid induces (InputError otherwise).
   Eigen::MatrixXd inducedInflow(const CirculationGrid& circulation) const;
@@ -271,8 +294,8 @@ struct NearWakeLattice {
   Eigen::MatrixXd to_stations;  // stations x panels: point values interpolated to the stations
 };
 // logic_error without stations, panels < 1, an empty span or core_spacing <= 0.
-NearWakeLattice nearWakeLattice(const std::vector<double>& x, double root_cutout,
-                                double tip_radius, int panels, double core_spacing);
+NearWakeLattice nearWakeLattice(const std::vector<double>& x, double root_cutout, double tip_radius,
+                                int panels, double core_spacing);
 
 // The inboard sheet lumped into `trailers` bands of equal width between root_cutout and
 // tip_radius: band q's trailer at its middle (radius[q]), and the band each station boundary

@@ -8,6 +8,9 @@ namespace rotorstudio::model {
 
 enum class Aerodynamics { QuasiSteady, Unsteady };
 enum class InflowKind { Uniform, Linear, FreeWake };
+// What stands for the free wake beyond its last turn (free_wake.hpp, FreeWakeConfig): nothing, or
+// semi-infinite vortex cylinders continuing the tip vortex and the inboard sheet.
+enum class FarWake { None, Cylinder };
 
 // The spellings of the enumerators in rotor and study files, on the command line and in the GUI,
 // indexed by the enumerator's value.
@@ -15,12 +18,16 @@ inline constexpr std::initializer_list<const char*> kAerodynamicsNames = {"quasi
                                                                           "unsteady"};
 inline constexpr std::initializer_list<const char*> kInflowNames = {"uniform", "linear",
                                                                     "free_wake"};
+inline constexpr std::initializer_list<const char*> kFarWakeNames = {"none", "cylinder"};
 
 constexpr const char* nameOf(Aerodynamics value) {
   return kAerodynamicsNames.begin()[static_cast<int>(value)];
 }
 constexpr const char* nameOf(InflowKind value) {
   return kInflowNames.begin()[static_cast<int>(value)];
+}
+constexpr const char* nameOf(FarWake value) {
+  return kFarWakeNames.begin()[static_cast<int>(value)];
 }
 
 struct FreeWakeSettings {
@@ -31,6 +38,10 @@ struct FreeWakeSettings {
   double relaxation = 0.5;            // predictor-corrector relaxation factor
   double tolerance = 1e-3;            // RMS geometry change for convergence
   int max_iterations = 40;
+  // The wake beyond its last turn: in hover it raises the mean inflow by about 5 % and the
+  // induced power factor by 3 %; at mu = 0.3 it changes the baseline by less than 0.1 %
+  // (docs/free_wake.md, "The far wake").
+  FarWake far_wake = FarWake::Cylinder;
   // The airload stations with the free wake, in place of AnalysisSettings' aero_stations and
   // aero_root_stations (the root segment's end is shared). A vortex passing the blade within a
   // chord or two is seen through the 0.5-chord blade core, and the stations must resolve that
