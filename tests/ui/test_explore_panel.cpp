@@ -3,16 +3,20 @@
 // call returns at once) beside the baseline and a run's best; cross-evaluation uses the run's own
 // study with the chosen inflow; refused settings, an engine error and a cancel are messages,
 // never a crash.
+#include <qwt_plot_curve.h>
 #include <qwt_plot_multi_barchart.h>
+#include <qwt_text.h>
 
 #include <QAbstractItemModelTester>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QPushButton>
 #include <QSignalSpy>
+#include <QTabWidget>
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "rotorstudio/ui/airloads_plots.hpp"
 #include "rotorstudio/ui/comparison_plot.hpp"
 #include "rotorstudio/ui/comparison_table_model.hpp"
 #include "rotorstudio/ui/design_evaluator.hpp"
@@ -108,6 +112,32 @@ class TestExplorePanel : public QObject {
     QTemporaryDir dir;
     const QString image = dir.filePath(QStringLiteral("comparison.png"));
     QCOMPARE(panel.plot()->exportImage(image), QString());
+    // The hand design's airloads: spanwise at the chosen azimuth, and over the disk.
+    SpanwiseAirloadsPlot* spanwise = panel.spanwisePlot();
+    const std::size_t stations = spanwise->liftCurve()->dataSize();
+    QVERIFY(stations > 10);
+    QCOMPARE(spanwise->inflowCurve()->dataSize(), stations);
+    QCOMPARE(spanwise->azimuthDeg(), 90.0);
+    QVERIFY(spanwise->title().text().contains(QStringLiteral("hand design")));
+    QVERIFY(spanwise->axisTitle(QwtAxis::YRight).text().contains(QStringLiteral("\u03a9R")));
+    panel.airloadsAzimuth()->setValue(182.0);  // the nearest computed azimuth
+    QCOMPARE(spanwise->azimuthDeg(), 180.0);
+    const QStringList rows = spanwise->csv().split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+    QCOMPARE(rows.front(), QStringLiteral("psi_deg,r_over_R,M2_cl,lambda"));
+    QCOMPARE(static_cast<std::size_t>(rows.size()), stations + 1);
+    QVERIFY(rows[1].startsWith(QStringLiteral("180,")));
+    // Lift on the advancing blade's outer part; the inflow map finite on the blades' annulus and
+    // empty inside the first station and outside the tip.
+    QVERIFY(spanwise->liftCurve()->sample(static_cast<int>(stations) - 3).y() > 0.0);
+    InflowDiskMap* disk = panel.diskMap();
+    QVERIFY(disk->hasData());
+    QVERIFY(std::isfinite(disk->valueAt(0.7, 0.0)));
+    QVERIFY(std::isfinite(disk->valueAt(0.0, -0.7)));
+    QVERIFY(std::isnan(disk->valueAt(0.05, 0.0)));
+    QVERIFY(std::isnan(disk->valueAt(1.1, 0.0)));
+    QCOMPARE(disk->csv().split(QLatin1Char('\n'), Qt::SkipEmptyParts).size(),
+             static_cast<qsizetype>(72 * stations + 1));
+    QCOMPARE(disk->exportImage(dir.filePath(QStringLiteral("disk.png"))), QString());
   }
 
   void crossEvaluationUsesTheChosenInflow() {

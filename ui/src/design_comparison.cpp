@@ -2,6 +2,8 @@
 
 #include <QObject>
 
+#include <exception>
+
 #include "rotorstudio/study/study_runner.hpp"
 
 namespace rotorstudio::ui {
@@ -28,10 +30,31 @@ std::optional<Comparison> compareDesigns(const study::StudySpec& study,
                             study::objectiveOf(r, study.objective, baseline.normalized)};
   };
   out.columns.push_back(column(QObject::tr("baseline"), baseline));
-  for (const NamedDesign& d : designs) {
+  for (std::size_t i = 0; i < designs.size(); ++i) {
     if (stop.stop_requested())
       return std::nullopt;
-    out.columns.push_back(column(d.label, runner.evaluate(d.design)));
+    const NamedDesign& d = designs[i];
+    if (i + 1 < designs.size()) {
+      out.columns.push_back(column(d.label, runner.evaluate(d.design)));
+      continue;
+    }
+    if (d.design == baseline.design) {  // the baseline's own result and airloads
+      const aeroelastic::Evaluation& e = runner.baselineEvaluation();
+      out.airloads = {d.label, e.airloads, e.psi};
+      out.columns.push_back(column(d.label, baseline));
+      continue;
+    }
+    study::DesignResult r;
+    try {
+      aeroelastic::Evaluation e = runner.evaluateInDetail(d.design, true);
+      r = study::toDesignResult(d.design, e);
+      if (r.converged)
+        out.airloads = {d.label, std::move(e.airloads), std::move(e.psi)};
+    } catch (const std::exception& e) {  // a failed design, as StudyRunner::evaluate makes it
+      r.design = d.design;
+      r.failure = e.what();
+    }
+    out.columns.push_back(column(d.label, r));
   }
   return out;
 }

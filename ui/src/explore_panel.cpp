@@ -8,9 +8,13 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QPushButton>
+#include <QTabWidget>
 #include <QTableView>
 #include <QVBoxLayout>
 
+#include <initializer_list>
+
+#include "rotorstudio/ui/airloads_plots.hpp"
 #include "rotorstudio/ui/comparison_plot.hpp"
 #include "rotorstudio/ui/comparison_table_model.hpp"
 #include "rotorstudio/ui/design_evaluator.hpp"
@@ -76,12 +80,42 @@ ExplorePanel::ExplorePanel(StudySource current_study, QWidget* parent)
   table->setSizeAdjustPolicy(QAbstractScrollArea::AdjustToContents);  // every row in view
   plot_ = new ComparisonPlot(this);
 
+  // The airloads of the last design evaluated (the hand design, or the run's best when
+  // cross-evaluated): spanwise at a chosen azimuth, and the inflow over the disk.
+  auto* airloads = new QWidget(this);
+  azimuth_ = new QDoubleSpinBox(airloads);
+  azimuth_->setObjectName(QStringLiteral("airloadsAzimuth"));
+  azimuth_->setRange(0.0, 355.0);
+  azimuth_->setSingleStep(5.0);
+  azimuth_->setDecimals(1);
+  azimuth_->setWrapping(true);
+  azimuth_->setSuffix(tr(" deg"));
+  azimuth_->setValue(90.0);
+  azimuth_->setToolTip(tr("Blade azimuth psi of the spanwise airloads (0 aft, 90 advancing)"));
+  spanwise_ = new SpanwiseAirloadsPlot(airloads);
+  disk_ = new InflowDiskMap(airloads);
+  auto* azimuth_row = new QHBoxLayout;
+  azimuth_row->addWidget(new QLabel(tr("Spanwise airloads at azimuth"), airloads));
+  azimuth_row->addWidget(azimuth_);
+  azimuth_row->addStretch(1);
+  auto* airloads_plots = new QHBoxLayout;
+  airloads_plots->addWidget(spanwise_, 3);
+  airloads_plots->addWidget(disk_, 2);
+  auto* airloads_layout = new QVBoxLayout(airloads);
+  airloads_layout->setContentsMargins(0, 0, 0, 0);
+  airloads_layout->addLayout(azimuth_row);
+  airloads_layout->addLayout(airloads_plots, 1);
+  views_ = new QTabWidget(this);
+  views_->setObjectName(QStringLiteral("exploreViews"));
+  views_->addTab(plot_, tr("4/rev hub loads"));
+  views_->addTab(airloads, tr("Airloads of the last design"));
+
   auto* layout = new QVBoxLayout(this);
   layout->addWidget(design);
   layout->addLayout(actions);
   layout->addWidget(message_);
   layout->addWidget(table);
-  layout->addWidget(plot_, 1);
+  layout->addWidget(views_, 1);
 
   connect(baseline_, &QPushButton::clicked, this, [this] {
     if (const auto s = current_study_(nullptr))
@@ -91,15 +125,25 @@ ExplorePanel::ExplorePanel(StudySource current_study, QWidget* parent)
     if (run_best_)
       setHandDesign(run_best_->design);
   });
-  connect(plot_, &LivePlot::exported, this,
-          [this](const QString& text) { showMessage(text, false); });
+  for (LivePlot* p : std::initializer_list<LivePlot*>{plot_, spanwise_, disk_}) {
+    connect(p, &LivePlot::exported, this,
+            [this](const QString& text) { showMessage(text, false); });
+  }
+  connect(azimuth_, &QDoubleSpinBox::valueChanged, this, [this](double psi) {
+    spanwise_->setAzimuth(psi);
+    spanwise_->replotIfDirty();
+  });
   connect(evaluate_, &QPushButton::clicked, this, &ExplorePanel::evaluate);
   connect(cross_, &QPushButton::clicked, this, &ExplorePanel::crossEvaluate);
   connect(cancel_, &QPushButton::clicked, this, &ExplorePanel::cancel);
   connect(evaluator_, &DesignEvaluator::finished, this, [this](const Comparison& c) {
     model_->setComparison(c);
     plot_->setComparison(c);
-    plot_->replotIfDirty();  // one result: no refresher needed
+    spanwise_->setAirloads(c.airloads);
+    spanwise_->setAzimuth(azimuth_->value());
+    disk_->setAirloads(c.airloads);
+    for (LivePlot* p : std::initializer_list<LivePlot*>{plot_, spanwise_, disk_})
+      p->replotIfDirty();  // one result: no refresher needed
     showMessage(tr("Evaluated with %1").arg(c.model), false);
     updateButtons();
   });

@@ -28,31 +28,35 @@ StudyRunner::StudyRunner(StudySpec study, std::shared_ptr<EvaluationCache> cache
   validateStudy(study_, "study");
 }
 
-aeroelastic::Evaluation StudyRunner::evaluateFrom(const model::DesignVector& x, bool warm) const {
+aeroelastic::Evaluation StudyRunner::evaluateFrom(const model::DesignVector& x, bool warm,
+                                                  bool keep_airloads) const {
   aeroelastic::EvaluationOptions options;
+  options.keep_airloads = keep_airloads;
   if (warm && baseline_evaluation_)
     options.warm_start = baseline_evaluation_->warm_start;
   return aeroelastic::evaluateRotor(model::applyDesign(study_.rotor, x, "design"), options);
 }
 
-aeroelastic::Evaluation StudyRunner::evaluateInDetail(const model::DesignVector& x) const {
+aeroelastic::Evaluation StudyRunner::evaluateInDetail(const model::DesignVector& x,
+                                                      bool keep_airloads) const {
   const bool warm = baseline_evaluation_ && baseline_evaluation_->warm_start;
   if (!warm)
-    return evaluateFrom(x, false);
+    return evaluateFrom(x, false, keep_airloads);
   try {
-    aeroelastic::Evaluation e = evaluateFrom(x, true);
+    aeroelastic::Evaluation e = evaluateFrom(x, true, keep_airloads);
     if (e.converged)
       return e;
   } catch (const std::exception&) {  // retried from rest, which throws what it finds itself
   }
-  return evaluateFrom(x, false);
+  return evaluateFrom(x, false, keep_airloads);
 }
 
 const DesignResult& StudyRunner::baseline() {
   if (!baseline_) {
-    // Always computed (not taken from the cache): its solution is every candidate's warm start.
+    // Always computed (not taken from the cache): its solution is every candidate's warm start;
+    // with its sectional airloads, which a user compares designs with.
     const model::DesignVector x = study_.baseline();
-    aeroelastic::Evaluation e = evaluateFrom(x, false);
+    aeroelastic::Evaluation e = evaluateFrom(x, false, true);
     DesignResult r = toDesignResult(x, e);
     if (!r.converged)
       throw std::runtime_error("the baseline design does not converge: " + r.failure);

@@ -76,12 +76,15 @@ class StudyRunner {
   // message as its reason. `computed`, if given, says whether it was evaluated now rather than
   // served by the cache.
   DesignResult evaluate(const model::DesignVector& x, bool* computed = nullptr);
-  // The baseline's full evaluation (responses over azimuth included), from baseline().
+  // The baseline's full evaluation (responses over azimuth and sectional airloads included),
+  // from baseline().
   const aeroelastic::Evaluation& baselineEvaluation();
   // The full aeroelastic evaluation of a design (responses over azimuth included), not cached:
   // what a user looks at (plots, reports). Warm-started from the baseline; a warm start that does
-  // not converge or throws is retried from rest, whose exceptions go to the caller.
-  aeroelastic::Evaluation evaluateInDetail(const model::DesignVector& x) const;
+  // not converge or throws is retried from rest, whose exceptions go to the caller. With
+  // keep_airloads the sectional airloads too (EvaluationOptions::keep_airloads).
+  aeroelastic::Evaluation evaluateInDetail(const model::DesignVector& x,
+                                           bool keep_airloads = false) const;
 
   StudyResult run(const StudyObserver& observe = {}, std::stop_token stop = {});
   // Continues a run from its last complete generation (GeneticAlgorithm::resume).
@@ -91,7 +94,8 @@ class StudyRunner {
  private:
   StudyResult execute(const optim::GaResult* previous, const StudyObserver& observe,
                       std::stop_token stop);
-  aeroelastic::Evaluation evaluateFrom(const model::DesignVector& x, bool warm) const;
+  aeroelastic::Evaluation evaluateFrom(const model::DesignVector& x, bool warm,
+                                       bool keep_airloads = false) const;
 
   StudySpec study_;
   DesignSpace space_;

@@ -12,6 +12,7 @@
 
 #include "rotorstudio/study/design_result.hpp"
 #include "rotorstudio/study/study_spec.hpp"
+#include "rotorstudio/ui/airloads_plots.hpp"
 
 namespace rotorstudio::ui {
 
@@ -30,9 +31,11 @@ struct ComparisonColumn {
 struct Comparison {
   QString model;                          // "linear inflow, quasi_steady" (what was evaluated)
   std::vector<ComparisonColumn> columns;  // the baseline first, then the designs in order
+  DesignAirloads airloads;                // of the last design, when it converged (else empty)
 };
 
-// Evaluates the study's baseline, then each design (warm-started from the baseline). Returns
+// Evaluates the study's baseline, then each design (warm-started from the baseline), the last
+// one in detail, keeping its sectional airloads (not from the cache, so that it has them). Returns
 // nullopt when `stop` is requested (checked between evaluations). Throws what the engine
 // throws: InputError for a study or design it refuses, std::runtime_error when the baseline
 // does not trim (no reference then).

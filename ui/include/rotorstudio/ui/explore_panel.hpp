@@ -5,8 +5,11 @@
 // by side with the baseline and the best design of the run shown in the window (six 4/rev
 // loads, objective, trim: ComparisonTableModel and ComparisonPlot). "Cross-evaluate" is the paper's
 // check of a result with another inflow model in one action: the run's best design and the baseline
-// of the run's own study, both with the inflow chosen here. Errors (settings refused, a baseline
-// that does not trim) are shown in the panel; Cancel skips the evaluations not yet started.
+// of the run's own study, both with the inflow chosen here. Below, in tabs: the 4/rev loads
+// (ComparisonPlot) and the airloads of the last design evaluated (the hand design, or the run's
+// best when cross-evaluated): spanwise at a chosen azimuth and the inflow over the disk. Errors
+// (settings refused, a baseline that does not trim) are shown in the panel; Cancel skips the
+// evaluations not yet started.
 #include <QString>
 #include <QWidget>
 
@@ -21,11 +24,14 @@ class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
 class QPushButton;
+class QTabWidget;
 
 namespace rotorstudio::ui {
 
 class ComparisonPlot;
 class ComparisonTableModel;
+class InflowDiskMap;
+class SpanwiseAirloadsPlot;
 class DesignEvaluator;
 
 class ExplorePanel : public QWidget {
@@ -58,6 +64,10 @@ class ExplorePanel : public QWidget {
   DesignEvaluator* evaluator() const { return evaluator_; }
   ComparisonTableModel* model() const { return model_; }
   ComparisonPlot* plot() const { return plot_; }
+  SpanwiseAirloadsPlot* spanwisePlot() const { return spanwise_; }
+  InflowDiskMap* diskMap() const { return disk_; }
+  QDoubleSpinBox* airloadsAzimuth() const { return azimuth_; }
+  QTabWidget* views() const { return views_; }
 
  private:
   struct RunBest {
@@ -84,6 +94,10 @@ class ExplorePanel : public QWidget {
   DesignEvaluator* evaluator_ = nullptr;
   ComparisonTableModel* model_ = nullptr;
   ComparisonPlot* plot_ = nullptr;
+  QTabWidget* views_ = nullptr;
+  QDoubleSpinBox* azimuth_ = nullptr;
+  SpanwiseAirloadsPlot* spanwise_ = nullptr;
+  InflowDiskMap* disk_ = nullptr;
 };
 
 }  // namespace rotorstudio::ui
