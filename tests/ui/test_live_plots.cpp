@@ -108,6 +108,9 @@ class TestLivePlots : public QObject {
     QCOMPARE(lines[0], QStringLiteral("psi_deg,Fz baseline,Fz best,Mx baseline,Mx best,My "
                                       "baseline,My best"));
     QCOMPARE(lines[2], QStringLiteral("90,1,0.5,1,0.5,1,0.5"));
+    // Each axis names its unit (model units of force and moment).
+    QVERIFY(plot->axisTitle(QwtAxis::YLeft).text().endsWith(QStringLiteral("\u00b2R\u00b2)")));
+    QVERIFY(plot->axisTitle(QwtAxis::YRight).text().endsWith(QStringLiteral("\u00b2R\u00b3)")));
     plot->clear();
     QCOMPARE(plot->bestCurve(0)->dataSize(), std::size_t{0});
     delete plot;

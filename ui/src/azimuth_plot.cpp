@@ -119,7 +119,8 @@ AzimuthPlot* makeTipResponsePlot(QWidget* parent) {
 
 AzimuthPlot* makeHubLoadPlot(QWidget* parent) {
   return makePlot(QStringLiteral("hubLoadPlot"), QObject::tr("Fixed-frame hub loads"),
-                  QObject::tr("force Fz"), QObject::tr("moments Mx, My"),
+                  QObject::tr("force Fz (m\u2080\u03a9\u00b2R\u00b2)"),
+                  QObject::tr("moments Mx, My (m\u2080\u03a9\u00b2R\u00b3)"),
                   {{{QObject::tr("Fz"), &AzimuthResponse::Fz, QwtAxis::YLeft},
                     {QObject::tr("Mx"), &AzimuthResponse::Mx, QwtAxis::YRight},
                     {QObject::tr("My"), &AzimuthResponse::My, QwtAxis::YRight}}},
