@@ -158,6 +158,32 @@ TEST(FreeWakeEvaluation, HoverConvergesThroughTheEvaluation) {
   EXPECT_GT(e.inflow.mean_lambda_i, 0.0);
 }
 
+// Item 12's half step through the evaluation: the preset in hover flown at fixed controls (the
+// collective the wind-tunnel trim finds, 13.907 deg at the root) with the free wake closed by the
+// far-wake cylinders, at d psi = 10 and 5 deg (15 outer stations, for time): CT changes by less
+// than 2 % (0.0048989 and 0.0049223 with the preset's 30 stations, +0.48 %). Without the far wake
+// this coupling did not converge at fixed controls (RMS change 5e-3 R after 100 iterations).
+TEST(FreeWakeEvaluation, HoverHalfStepAtFixedCollectiveChangesThrustLittleItem12) {
+  std::array<aeroelastic::Evaluation, 2> e;
+  const std::array<double, 2> steps_deg = {10.0, 5.0};
+  for (std::size_t i = 0; i < 2; ++i) {
+    auto rotor = test::baselineRotor();
+    rotor.analysis.inflow = model::InflowKind::FreeWake;
+    rotor.analysis.free_wake.aero_stations = 15;
+    rotor.analysis.free_wake.dpsi = steps_deg[i] * std::numbers::pi / 180.0;
+    rotor.flight.advance_ratio = 0.0;
+    rotor.flight.shaft_tilt = 0.0;
+    rotor.flight.trim = model::TrimKind::None;
+    rotor.flight.controls = {13.907 * std::numbers::pi / 180.0, 0.0, 0.0};
+    e[i] = aeroelastic::evaluateRotor(rotor);
+    ASSERT_TRUE(e[i].converged) << steps_deg[i] << " deg: " << e[i].failure;
+  }
+  std::printf("hover at fixed collective: CT %.7f (10 deg), %.7f (5 deg)\n", e[0].performance.ct,
+              e[1].performance.ct);
+  EXPECT_GT(e[0].performance.ct, 0.004);
+  EXPECT_NEAR(e[1].performance.ct / e[0].performance.ct, 1.0, 0.02);
+}
+
 TEST(FreeWakeEvaluation, CaseTwoOptimumConvergesWithTheWake) {
   // The design the case-II run (min-max, linear inflow) found; the paper's Fig. 3 evaluates such
   // a design with the free wake. With the blades in the shaft plane and the own tip vortex kept
