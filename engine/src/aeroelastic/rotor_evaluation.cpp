@@ -172,7 +172,8 @@ class Evaluator {
   Evaluator(const model::RotorSpec& rotor, const EvaluationOptions& options)
       : rotor_(rotor),
         blade_(rotor),
-        basis_(structure::computeModes(blade_, rotor.analysis.modes)),
+        basis_(structure::computeModes(blade_, rotor.analysis.modes, 1.0,
+                                       structure::ModeSelection::WithoutAxial)),
         airloads_(rotor),
         modal_(std::make_shared<const ModalBlade>(blade_, basis_, airloads_.stations())),
         inflow_(makeInflow(rotor, options.pool)),

@@ -62,7 +62,8 @@ std::array<double, 4> energyShares(const BladeModel& blade, const Eigen::MatrixX
 
 }  // namespace
 
-ModalBasis computeModes(const BladeModel& blade, int count, double omega_ratio) {
+ModalBasis computeModes(const BladeModel& blade, int count, double omega_ratio,
+                        ModeSelection selection) {
   BladeKinematics kin;
   kin.omega_ratio = omega_ratio;
   ModalBasis basis;
@@ -77,8 +78,8 @@ ModalBasis computeModes(const BladeModel& blade, int count, double omega_ratio) 
   if (solver.info() != Eigen::Success) {
     throw std::runtime_error("the blade's eigenproblem failed (mass matrix not positive definite)");
   }
-  const Eigen::Index n = std::min<Eigen::Index>(count, blade.dofCount());
-  for (Eigen::Index k = 0; k < n; ++k) {
+  const auto wanted = static_cast<std::size_t>(std::max(count, 0));
+  for (Eigen::Index k = 0; k < blade.dofCount() && basis.modes.size() < wanted; ++k) {
     Mode mode;
     const double lambda = solver.eigenvalues()(k);
     mode.frequency = lambda >= 0.0 ? std::sqrt(lambda) : -std::sqrt(-lambda);
@@ -94,6 +95,8 @@ ModalBasis computeModes(const BladeModel& blade, int count, double omega_ratio) 
         best = s;
     }
     mode.kind = static_cast<ModeKind>(best);
+    if (selection == ModeSelection::WithoutAxial && mode.kind == ModeKind::Axial)
+      continue;
     basis.modes.push_back(std::move(mode));
   }
   return basis;

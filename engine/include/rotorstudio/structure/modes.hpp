@@ -33,9 +33,18 @@ struct ModalBasis {
   Eigen::MatrixXd mass, stiffness;  // the linearised matrices (free DOFs)
 };
 
-// The first `count` modes at rotor speed omega_ratio * Omega (count is capped at the number of
-// DOFs). Throws std::runtime_error if the eigenproblem fails.
-ModalBasis computeModes(const BladeModel& blade, int count, double omega_ratio = 1.0);
+// Which modes a basis holds. All: the blade's first modes whatever their kind (the fan plot, the
+// `modes` command). WithoutAxial: the first modes that are not axial (ModeKind::Axial), the basis
+// of the periodic response, whose axial DOFs are condensed quasi-statically at every state
+// (blade_response_system.hpp): the condensation solves the axial equations for u whatever an
+// axial mode's coordinate says, so in that basis an axial mode moves only its small bending
+// share, a nearly null direction of the modal equations (docs/evaluation.md, "Axial modes").
+enum class ModeSelection { All, WithoutAxial };
+
+// The first `count` modes at rotor speed omega_ratio * Omega of those `selection` keeps (fewer
+// when the DOFs run out). Throws std::runtime_error if the eigenproblem fails.
+ModalBasis computeModes(const BladeModel& blade, int count, double omega_ratio = 1.0,
+                        ModeSelection selection = ModeSelection::All);
 
 // Throws std::runtime_error naming the first of `frequencies` (per rev, mode 1 first, at rotor
 // speed omega_ratio) that is not finite or is negative beyond round-off (a divergent mode, or a
