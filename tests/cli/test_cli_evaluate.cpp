@@ -136,3 +136,16 @@ TEST(CliEvaluate, AFailedEvaluationPrintsNoObjective) {
   EXPECT_EQ(text.out.find("objectives"), std::string::npos) << text.out;
   EXPECT_NE(text.out.find("NOT trimmed"), std::string::npos) << text.out;
 }
+
+// Issue 35 item 6: interior designs of the paper's bounds, evaluated from rest as `evaluate
+// --design` and the GUI's Explore do. Both exited 1 after 1.5 and 0.5 s with "the periodic
+// response did not converge at the start" (tests/validation/test_cold_start_convergence.cpp).
+TEST(CliEvaluate, InteriorDesignsConvergeFromRest) {
+  for (const char* design :
+       {"0.009167566242278168,0.033976012670580216,0.004346776776608312,1.0983604833589746",
+        "0.008061049454071151,0.030368002505282675,0.005943425095254251,0.8008306391254753"}) {
+    const auto r = runCli(std::string("evaluate --json --design ") + design);
+    ASSERT_EQ(r.exit_code, 0) << design << ": " << r.err << r.out.substr(0, 300);
+    EXPECT_TRUE(json::parse(r.out)["converged"].get<bool>()) << design;
+  }
+}

@@ -631,3 +631,30 @@ TEST(Fet, EstimatedStopCanLeaveTheSystemAtTheLastAssembly) {
 }
 
 }  // namespace
+
+// The natural monotonicity test (fet_solver.hpp): a reused Jacobian whose correction leads to a
+// state the system cannot be evaluated at is rebuilt at the iterate before. The cache holds the
+// Jacobian of a system with 0.3 times the stiffness (dynamic stiffness 0.2 against 3 at 1/rev):
+// its first correction from rest is about 15 times the solution, beyond twice the solution's peak,
+// where this system's residual is NaN. Without the test that NaN ended the solve at iteration 1;
+// with it the correction is undone, the Jacobian rebuilt at rest, and the linear system is solved
+// by the next correction.
+TEST(Fet, AReusedJacobianWhoseCorrectionFailsIsRebuiltBeforeIt) {
+  const MatrixXd m = MatrixXd::Identity(2, 2), c = 0.1 * m, k = 4.0 * m;
+  const std::vector<Harmonic> harmonics = {{1, VectorXd{{1.0, 0.5}}, VectorXd::Zero(2)}};
+  rotorstudio::test::CubicOscillator softer(m, c, 0.3 * k, harmonics, 0.0);
+  rotorstudio::test::CubicOscillator plain(m, c, k, harmonics, 0.0);
+  const auto reference = response::FetSolver().solve(plain);
+  ASSERT_TRUE(reference.report().converged);
+  const double peak = reference.nodalValues().cwiseAbs().maxCoeff();
+  rotorstudio::test::CubicOscillator system(m, c, k, harmonics, 0.0, 2.0 * peak);
+  const response::FetSolver solver(modifiedNewtonOptions());
+  response::FetJacobianCache cache;
+  ASSERT_TRUE(solver.solve(softer, nullptr, &cache).report().converged);
+  ASSERT_TRUE(cache.valid);
+  const auto solved = solver.solve(system, nullptr, &cache);
+  ASSERT_TRUE(solved.report().converged) << solved.report().summary();
+  EXPECT_LE(solved.report().iterations, 3);
+  EXPECT_TRUE(cache.valid);
+  EXPECT_LT(relativeDifference(solved, reference), 1e-12);
+}

@@ -307,36 +307,73 @@ PeriodicSolution FetSolver::solve(ModalSystem& system, const PeriodicResponse* i
   double jacobian_rate = cached ? cache->rate : 1.0;
   int last_build = 0;
   double previous_change = 0.0, earlier_change = 0.0, previous_correction = 0.0;
+  // The natural monotonicity test (fet_solver.hpp): the iterate the last correction was taken
+  // from, that correction's size, and whether its Jacobian was the best this solve builds (built
+  // at that iterate, with the memory tangents at tangent_stride). A correction of any other
+  // Jacobian is undone, and the Jacobian rebuilt at that iterate, when it fails the test or the
+  // system fails at the iterate it led to.
+  Eigen::MatrixXd accepted;
+  double last_correction_size = 0.0;
+  bool best_jacobian_at_accepted = false, force_rebuild = false;
+  const auto retreat = [&] {
+    nodal = accepted;
+    force_rebuild = true;
+    last_correction_size = 0.0;  // no test until a correction of the rebuilt Jacobian
+    earlier_change = previous_change = previous_correction = 0.0;
+  };
   for (int k = 0;; ++k) {
     const bool first_build = k == 0 && !cached;
     const bool rebuild =
-        first_build || k - last_build >= options_.jacobian_interval ||
+        first_build || force_rebuild || k - last_build >= options_.jacobian_interval ||
         (k >= 2 && previous_change > options_.slow_convergence_ratio * earlier_change);
+    force_rebuild = false;
     const Tangents tangents = !rebuild ? Tangents::kNone
                               : first_build && !options_.first_jacobian_memory_tangents
                                   ? Tangents::kLocal
                                   : Tangents::kWithMemory;
+    const int stride = first_build && options_.first_jacobian_tangent_stride > 0
+                           ? options_.first_jacobian_tangent_stride
+                           : options_.tangent_stride;
     const std::string at_iteration = " at iteration " + std::to_string(k);
+    const bool testable =
+        last_correction_size > 0.0 && !best_jacobian_at_accepted && k < options_.max_iterations;
     WeakForm w;
     try {
       const std::vector<ModalPoint> points = trajectory(nodal);
       system.beginIteration(points);
-      const int stride = first_build && options_.first_jacobian_tangent_stride > 0
-                             ? options_.first_jacobian_tangent_stride
-                             : options_.tangent_stride;
       w = assemble(system, points, tangents, stride);
     } catch (const InputError&) {
       throw;
     } catch (const std::runtime_error& error) {
       report.reason = "the modal system failed" + at_iteration + ": " + error.what();
-      break;
+      if (!testable)
+        break;
+      retreat();
+      continue;
     }
     if (!w.residual.allFinite() || !w.linear.allFinite() || !w.jacobian.allFinite()) {
       report.reason = "non-finite residual or tangent" + at_iteration;
-      break;
+      if (!testable)
+        break;
+      retreat();
+      continue;
     }
     const double scale = std::max(maxNorm(w.linear), maxNorm(w.linear - w.residual));
     report.residual = scale > 0.0 ? maxNorm(w.residual) / scale : 0.0;
+    // The simplified correction: the last Jacobian's at the new iterate. The iterate is kept if
+    // it is smaller than the correction that led there (Deuflhard, Newton Methods for Nonlinear
+    // Problems, Springer 2004, section 3.2: theta = |J^-1 R(p_k+1)| / |J^-1 R(p_k)| < 1, in the
+    // unknowns' own norm, whatever the scaling of the equations of modes of very different
+    // stiffness).
+    Eigen::VectorXd simplified;
+    if (testable) {
+      simplified = lu.solve(-w.residual);
+      if (!(maxNorm(simplified) < last_correction_size)) {
+        retreat();
+        continue;
+      }
+    }
+    report.reason.clear();
     if (rebuild) {
       // Invalid while the factorisation is overwritten in place (it may fail or throw).
       if (cache != nullptr)
@@ -354,7 +391,8 @@ PeriodicSolution FetSolver::solve(ModalSystem& system, const PeriodicResponse* i
         cache->rate = 1.0;
       }
     }
-    const Eigen::VectorXd correction = lu.solve(-w.residual);
+    const Eigen::VectorXd correction =
+        rebuild || !testable ? Eigen::VectorXd(lu.solve(-w.residual)) : simplified;
     if (!correction.allFinite()) {
       if (cache != nullptr)
         cache->valid = false;  // the next solve builds its own
@@ -380,10 +418,14 @@ PeriodicSolution FetSolver::solve(ModalSystem& system, const PeriodicResponse* i
     const bool estimated = options_.estimated_stop && rate < kLargestEstimatedRate &&
                            rate / (1.0 - rate) * report.change < tolerance &&
                            rate * report.residual < residual_tolerance;
-    if (k == options_.max_iterations && !estimated) {
+    if (k >= options_.max_iterations && !estimated) {
       report.reason = "no convergence in " + std::to_string(k) + " Newton iterations";
       break;
     }
+    accepted = nodal;
+    last_correction_size = correction_size;
+    best_jacobian_at_accepted =
+        rebuild && tangents == Tangents::kWithMemory && stride == options_.tangent_stride;
     nodal += Eigen::Map<const Eigen::MatrixXd>(correction.data(), n, mesh_.nodeCount());
     report.iterations = k + 1;
     if (estimated) {

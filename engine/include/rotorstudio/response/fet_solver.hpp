@@ -36,6 +36,15 @@
 // system's last beginIteration is of the returned solution's trajectory, unless
 // FetOptions::march_returned_solution is false: after an estimated stop it is then the last
 // assembly's (the returned solution minus its last correction).
+// Natural monotonicity test (Deuflhard, Newton Methods for Nonlinear Problems, Springer 2004,
+// section 3.2): after a correction of a Jacobian that is not the best the solve builds (one
+// reused from an earlier iterate or solve, or the first one from rest without the memory tangents
+// or at first_jacobian_tangent_stride), the simplified correction at the new iterate (that
+// Jacobian's) must be smaller than the correction; if it is not, or if the system fails there
+// (std::runtime_error, a non-finite residual), the iterate is undone and the Jacobian rebuilt
+// at the iterate before (each such pass counts as an iteration for max_iterations). Corrections
+// of the best Jacobian are kept as they are. Measured in the unknowns, the test does not depend
+// on how the equations of modes of very different stiffness are scaled.
 //
 // Failure is reported, not thrown: converged = false with a reason (iteration cap, residual()
 // throwing std::runtime_error other than InputError, a non-finite residual, a singular Jacobian);
