@@ -1,0 +1,69 @@
+// Issue 35 item 6 (docs/validation.md, "Breaking it"): a coarse sweep of blades and flight
+// conditions, every evaluation from rest. The preset with EIy, EIz and GJ times 0.3, 1, 10 and
+// 100, cantilevered or flap-hinged at 0.04 R, 4 or 12 modes, advance ratio 0 or 0.4, CT/sigma
+// 0.04 or 0.12 (propulsive trim): 64 evaluations, 15 s in Release on the 2-core
+// development machine. Before the axial modes left the response basis and the FET's natural
+// monotonicity test, 18 of the 64 failed ("did not converge at the start", trims cycling, FET
+// iteration caps), all at stiffness 10 and 100. Every point must converge but the corner the
+// issue's goal is not yet met at (docs/validation.md): stiffness 100, mu 0.4, CT/sigma 0.12,
+// where 3 of the 4 points fail (the cantilevered blade's trim cycles between steps of the 2 deg
+// limit with the thrust 11 % short; the hinged blade's FET solve reaches its iteration cap after
+// 12 trim steps). Their failures are printed, not hidden; the test fails if any other point fails
+// or if more than those 3 do.
+#include <gtest/gtest.h>
+
+#include <iostream>
+#include <sstream>
+
+#include "rotorstudio/aeroelastic/rotor_evaluation.hpp"
+#include "support/test_rotors.hpp"
+
+using namespace rotorstudio;
+
+TEST(ConvergenceSweep, EveryPointConvergesButTheOpenCorner) {
+  int converged = 0, open = 0;
+  std::ostringstream failures;
+  for (const double stiffness : {0.3, 1.0, 10.0, 100.0}) {
+    for (const bool hinged : {false, true}) {
+      for (const int modes : {4, 12}) {
+        for (const double mu : {0.0, 0.4}) {
+          for (const double ct_over_sigma : {0.04, 0.12}) {
+            model::RotorSpec rotor = test::baselineRotor();
+            for (auto& s : rotor.sections) {
+              s.EIy *= stiffness;
+              s.EIz *= stiffness;
+              s.GJ *= stiffness;
+            }
+            if (hinged) {
+              rotor.root.type = model::RootType::FlapHinge;
+              rotor.root.offset = 0.04;
+            }
+            rotor.analysis.modes = modes;
+            rotor.flight.advance_ratio = mu;
+            rotor.flight.ct_over_sigma = ct_over_sigma;
+            if (mu > 0.0)  // the rotor file's advice: the root segment ends at mu
+              rotor.analysis.aero_root_segment_end = mu;
+            const auto e = aeroelastic::evaluateRotor(rotor);
+            if (e.converged) {
+              ++converged;
+              continue;
+            }
+            std::ostringstream point;
+            point << "stiffness x" << stiffness << (hinged ? " hinged" : " cantilever") << ", "
+                  << modes << " modes, mu " << mu << ", CT/sigma " << ct_over_sigma << ": "
+                  << e.failure << "\n";
+            std::cout << point.str();
+            if (stiffness == 100.0 && mu == 0.4 && ct_over_sigma == 0.12)
+              ++open;
+            else
+              failures << point.str();
+          }
+        }
+      }
+    }
+  }
+  std::cout << converged << " of 64 converged\n";
+  EXPECT_EQ(failures.str(), "");
+  EXPECT_LE(open, 3);
+  EXPECT_GE(converged, 61);
+}
