@@ -12,16 +12,18 @@
 // or if more than those 3 do.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <iostream>
 #include <sstream>
 
 #include "rotorstudio/aeroelastic/rotor_evaluation.hpp"
+#include "rotorstudio/study/study_spec.hpp"
 #include "support/test_rotors.hpp"
 
 using namespace rotorstudio;
 
 TEST(ConvergenceSweep, EveryPointConvergesButTheOpenCorner) {
-  int converged = 0, open = 0;
+  int converged = 0, open = 0, most_iterations = 0;
   std::ostringstream failures;
   for (const double stiffness : {0.3, 1.0, 10.0, 100.0}) {
     for (const bool hinged : {false, true}) {
@@ -46,6 +48,7 @@ TEST(ConvergenceSweep, EveryPointConvergesButTheOpenCorner) {
             const auto e = aeroelastic::evaluateRotor(rotor);
             if (e.converged) {
               ++converged;
+              most_iterations = std::max(most_iterations, e.response_iterations);
               continue;
             }
             std::ostringstream point;
@@ -62,8 +65,11 @@ TEST(ConvergenceSweep, EveryPointConvergesButTheOpenCorner) {
       }
     }
   }
-  std::cout << converged << " of 64 converged\n";
+  std::cout << converged << " of 64 converged, in at most " << most_iterations
+            << " response iterations\n";
   EXPECT_EQ(failures.str(), "");
   EXPECT_LE(open, 3);
   EXPECT_GE(converged, 61);
+  // A study's default budget (issue 35 item 5) cuts none of these evaluations from rest.
+  EXPECT_LE(most_iterations, study::EvaluationBudgetSpec{}.response_iterations);
 }

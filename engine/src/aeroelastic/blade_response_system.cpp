@@ -78,6 +78,8 @@ BladeResponseSystem::StationMotions BladeResponseSystem::stationMotions(
 }
 
 void BladeResponseSystem::beginIteration(const std::vector<response::ModalPoint>& trajectory) {
+  if (iteration_hook_)
+    iteration_hook_();
   if (!airloads_.unsteady() || trajectory.empty())
     return;
   const std::size_t n = trajectory.size(), stations = modal_->stationCount();

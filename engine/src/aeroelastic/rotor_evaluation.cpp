@@ -181,7 +181,8 @@ class Evaluator {
         trim_(rotor),
         fet_(fetOptions(rotor, options, false)),
         fet_warm_(fetOptions(rotor, options, true)),
-        options_(options) {
+        options_(options),
+        budget_(options.budget) {
     if (rotor.analysis.azimuth_steps % rotor.blades != 0) {
       throw InputError("rotor", "analysis.azimuth_steps", "must be a multiple of the blade count");
     }
@@ -265,6 +266,8 @@ class Evaluator {
 
   // Why the evaluation failed so far (empty while nothing failed).
   const std::string& failure() const { return failure_; }
+  // The response iterations so far.
+  int responseIterations() const { return budget_.iterations(); }
 
  private:
   // Newton on the trim equations from (x, current) with the Broyden-updated Jacobian to
@@ -612,6 +615,7 @@ class Evaluator {
     updateInflow(x);
     BladeResponseSystem system(blade_, modal_, airloads_, *inflow_, toOperatingPoint(x),
                                rotor_.flight.advance_ratio);
+    system.setIterationHook([this] { budget_.charge(); });
     Solve s;
     // A warm start is close to the solution: modified Newton (the Jacobian is rebuilt only when
     // convergence slows) saves most of the tangent evaluations; a cold start rebuilds it every
@@ -836,6 +840,7 @@ class Evaluator {
   response::FetJacobianCache jacobian_cache_;  // shared by the warm-started solves
   Eigen::MatrixXd sensitivity_;                // d(FET nodal values)/d(trim state), by columns
   EvaluationOptions options_;
+  BudgetMeter budget_;  // charged once per FET iteration of solve()
   response::SolverReport report_;
   std::string failure_;
   int solves_ = 0;
@@ -851,6 +856,10 @@ Evaluation evaluateRotor(const model::RotorSpec& rotor, const EvaluationOptions&
     out = evaluator.run();
   } catch (const InputError&) {
     throw;  // settings the evaluation cannot honour: the caller's error
+  } catch (const BudgetSpent& e) {
+    out = Evaluation{};
+    out.over_budget = true;
+    out.failure = e.what();
   } catch (const std::runtime_error& e) {
     // A numerical failure deep inside (a non-finite state the iterations ran into): the design
     // did not converge, it is not an error of the program (the contract in the header).
@@ -858,6 +867,7 @@ Evaluation evaluateRotor(const model::RotorSpec& rotor, const EvaluationOptions&
     out.failure = evaluator.failure().empty() ? std::string("numerical failure: ") + e.what()
                                               : evaluator.failure() + " (then " + e.what() + ")";
   }
+  out.response_iterations = evaluator.responseIterations();
   out.wall_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return out;

@@ -9,9 +9,9 @@
 #include <sstream>
 
 #include "model/json_reader.hpp"
-#include "study_file_keys.hpp"
 #include "rotorstudio/input_error.hpp"
 #include "rotorstudio/model/rotor_file.hpp"
+#include "study_file_keys.hpp"
 
 namespace rotorstudio::study {
 
@@ -110,6 +110,14 @@ ObjectiveSpec readObjective(const JsonReader& r) {
   return o;
 }
 
+EvaluationBudgetSpec readBudget(const JsonReader& r) {
+  r.refuseUnknownKeys(keys::kBudget);
+  EvaluationBudgetSpec b;
+  b.response_iterations = r.integer("response_iterations", 0, INT_MAX, b.response_iterations);
+  b.wall_s = r.number("wall_s", Bound::NonNegative, b.wall_s);
+  return b;
+}
+
 optim::GaSettings readGa(const JsonReader& r, int& threads) {
   r.refuseUnknownKeys(keys::kGa);
   optim::GaSettings g;
@@ -178,6 +186,8 @@ StudySpec parseStudy(std::string_view text, const std::string& source,
     s.objective = readObjective(top.object("objective"));
   if (top.has("ga"))
     s.ga = readGa(top.object("ga"), s.threads);
+  if (top.has("budget"))
+    s.budget = readBudget(top.object("budget"));
   validateStudy(s, source);
   return s;
 }
@@ -241,12 +251,15 @@ std::string writeStudy(const StudySpec& s) {
                    {"stall_generations", s.ga.stall_generations},
                    {"seed", s.ga.seed},
                    {"threads", s.threads}};
-  const json document = {{"format", kStudyFormat},
-                         {"name", s.name},
-                         {"rotor", json::parse(model::writeRotor(s.rotor))},
-                         {"variables", variables},
-                         {"objective", objective},
-                         {"ga", ga}};
+  const json document = {
+      {"format", kStudyFormat},
+      {"name", s.name},
+      {"rotor", json::parse(model::writeRotor(s.rotor))},
+      {"variables", variables},
+      {"objective", objective},
+      {"ga", ga},
+      {"budget",
+       {{"response_iterations", s.budget.response_iterations}, {"wall_s", s.budget.wall_s}}}};
   return document.dump(2) + "\n";
 }
 

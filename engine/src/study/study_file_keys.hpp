@@ -8,7 +8,9 @@
 namespace rotorstudio::study::keys {
 
 inline constexpr std::initializer_list<const char*> kStudy = {
-    "format", "name", "rotor", "model", "variables", "objective", "ga"};
+    "format", "name", "rotor", "model", "variables", "objective", "ga", "budget"};
+
+inline constexpr std::initializer_list<const char*> kBudget = {"response_iterations", "wall_s"};
 
 inline constexpr std::initializer_list<const char*> kModel = {"inflow", "aerodynamics"};
 
@@ -18,7 +20,7 @@ inline constexpr std::initializer_list<const char*> kVariable = {"name", "active
 inline constexpr std::initializer_list<const char*> kObjective = {"kind", "weights", "utopia"};
 
 inline constexpr std::initializer_list<const char*> kGa = {
-    "population", "generations",       "crossover_rate", "mutation_rate", "operators",
-    "tournament", "elitism",           "stall_generations", "seed",       "threads"};
+    "population", "generations", "crossover_rate",    "mutation_rate", "operators",
+    "tournament", "elitism",     "stall_generations", "seed",          "threads"};
 
 }  // namespace rotorstudio::study::keys

@@ -28,31 +28,39 @@ StudyRunner::StudyRunner(StudySpec study, std::shared_ptr<EvaluationCache> cache
   validateStudy(study_, "study");
 }
 
-aeroelastic::Evaluation StudyRunner::evaluateFrom(const model::DesignVector& x, bool warm) const {
+aeroelastic::Evaluation StudyRunner::evaluateFrom(const model::DesignVector& x, bool warm,
+                                                  aeroelastic::EvaluationBudget budget) const {
   aeroelastic::EvaluationOptions options;
   if (warm && baseline_evaluation_)
     options.warm_start = baseline_evaluation_->warm_start;
+  options.budget = std::move(budget);
   return aeroelastic::evaluateRotor(model::applyDesign(study_.rotor, x, "design"), options);
 }
 
-aeroelastic::Evaluation StudyRunner::evaluateInDetail(const model::DesignVector& x) const {
+aeroelastic::Evaluation StudyRunner::evaluateInDetail(const model::DesignVector& x,
+                                                      std::stop_token stop) const {
+  const aeroelastic::EvaluationBudget budget{study_.budget.response_iterations,
+                                             study_.budget.wall_s, std::move(stop)};
   const bool warm = baseline_evaluation_ && baseline_evaluation_->warm_start;
   if (!warm)
-    return evaluateFrom(x, false);
+    return evaluateFrom(x, false, budget);
   try {
-    aeroelastic::Evaluation e = evaluateFrom(x, true);
-    if (e.converged)
+    aeroelastic::Evaluation e = evaluateFrom(x, true, budget);
+    // A spent budget is the candidate's: not spent again from rest.
+    if (e.converged || e.over_budget)
       return e;
+  } catch (const aeroelastic::EvaluationCancelled&) {
+    throw;
   } catch (const std::exception&) {  // retried from rest, which throws what it finds itself
   }
-  return evaluateFrom(x, false);
+  return evaluateFrom(x, false, budget);
 }
 
 const DesignResult& StudyRunner::baseline() {
   if (!baseline_) {
     // Always computed (not taken from the cache): its solution is every candidate's warm start.
     const model::DesignVector x = study_.baseline();
-    aeroelastic::Evaluation e = evaluateFrom(x, false);
+    aeroelastic::Evaluation e = evaluateFrom(x, false, {});  // the run's reference: no budget
     DesignResult r = toDesignResult(x, e);
     if (!r.converged)
       throw std::runtime_error("the baseline design does not converge: " + r.failure);
@@ -68,7 +76,8 @@ const aeroelastic::Evaluation& StudyRunner::baselineEvaluation() {
   return *baseline_evaluation_;
 }
 
-DesignResult StudyRunner::evaluate(const model::DesignVector& x, bool* computed) {
+DesignResult StudyRunner::evaluate(const model::DesignVector& x, bool* computed,
+                                   std::stop_token stop) {
   baseline();
   if (computed)
     *computed = false;
@@ -78,7 +87,12 @@ DesignResult StudyRunner::evaluate(const model::DesignVector& x, bool* computed)
     *computed = true;
   DesignResult r;
   try {
-    r = toDesignResult(x, evaluateInDetail(x));
+    r = toDesignResult(x, evaluateInDetail(x, std::move(stop)));
+  } catch (const aeroelastic::EvaluationCancelled& e) {
+    r = DesignResult{};  // no result: not cached, computed again when the run resumes
+    r.design = x;
+    r.failure = e.what();
+    return r;
   } catch (const std::exception& e) {
     // A design the model refuses (InputError: a zero stiffness) or one the engine cannot solve
     // (a static equilibrium that does not converge, a singular matrix, ...): a failed candidate.
@@ -120,7 +134,7 @@ StudyResult StudyRunner::execute(const optim::GaResult* previous, const StudyObs
       for (std::size_t i = begin; i < end && !token.stop_requested(); ++i) {
         const model::DesignVector x = space_.design(designs[i]);
         bool fresh = false;
-        results[i] = evaluate(x, &fresh);
+        results[i] = evaluate(x, &fresh, token);
         fitness[i] = objectiveOf(results[i], study_.objective, reference);
         if (fresh) {
           const std::lock_guard lock(count_mutex);

@@ -23,8 +23,8 @@ std::string settingsName(const StudySpec& s) {
   constexpr std::array<const char*, 3> kInflows = {"uniform", "linear (Drees)", "free-wake"};
   constexpr std::array<const char*, 2> kAerodynamics = {"quasi-steady", "unsteady"};
   const auto& a = s.rotor.analysis;
-  return std::string(kObjectives.at(static_cast<std::size_t>(s.objective.kind))) +
-         " objective, " + kInflows.at(static_cast<std::size_t>(a.inflow)) + " inflow, " +
+  return std::string(kObjectives.at(static_cast<std::size_t>(s.objective.kind))) + " objective, " +
+         kInflows.at(static_cast<std::size_t>(a.inflow)) + " inflow, " +
          kAerodynamics.at(static_cast<std::size_t>(a.aerodynamics)) + " aerodynamics";
 }
 
@@ -72,6 +72,10 @@ void validateStudy(const StudySpec& s, const std::string& source) {
   }
   if (s.threads < 1 || s.threads > 256)
     throw InputError(source, "ga.threads", "must be in [1, 256]");
+  if (s.budget.response_iterations < 0)
+    throw InputError(source, "budget.response_iterations", "must be non-negative (0: no cap)");
+  if (!std::isfinite(s.budget.wall_s) || s.budget.wall_s < 0.0)
+    throw InputError(source, "budget.wall_s", "must be finite and non-negative (0: no cap)");
 }
 
 }  // namespace rotorstudio::study

@@ -33,6 +33,7 @@
 #include <Eigen/LU>
 
 #include <array>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -92,6 +93,10 @@ class BladeResponseSystem final : public response::ModalSystem {
   const OperatingPoint& operatingPoint() const { return op_; }
   double advanceRatio() const { return mu_; }
 
+  // Called at the start of every beginIteration (once per FET iteration), before anything else;
+  // what it throws propagates (an evaluation's budget, EvaluationBudget). Empty: none.
+  void setIterationHook(std::function<void()> hook) { iteration_hook_ = std::move(hook); }
+
  private:
   // Sub-steps of the memory march between two trajectory points: the section flow (free stream,
   // pitch, inflow) is evaluated exactly at each sub-step's azimuth, the station motion by cubic
@@ -111,8 +116,8 @@ class BladeResponseSystem final : public response::ModalSystem {
   };
 
   // The shapes over one step (t from 0 at its start to 1 at its end) of the march's inputs' change
-  // for a change of the state at one trajectory point (memoryLinearisation). The interpolated motion
-  // moves by h01(t) times the point's own change over the step into the point (the point its
+  // for a change of the state at one trajectory point (memoryLinearisation). The interpolated
+  // motion moves by h01(t) times the point's own change over the step into the point (the point its
   // end), by h00(t) = 1 - h01(t) over the step out of it, and the displacement also by
   // dpsi h11(t), resp. dpsi h10(t), times the change of the velocity (the Hermite basis). The
   // inputs' sensitivity to the motion, linear in t over a step, adds each shape times (1 - t)
@@ -207,6 +212,7 @@ class BladeResponseSystem final : public response::ModalSystem {
   const inflow::InflowModel& inflow_;
   OperatingPoint op_;
   double mu_;
+  std::function<void()> iteration_hook_;
   std::vector<double> memory_psi_;                        // trajectory azimuths, ascending
   std::vector<std::vector<aero::IndicialState>> memory_;  // [azimuth][station]
   std::vector<std::vector<MarchStep>> memory_steps_;      // the step into each azimuth

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "rotorstudio/aeroelastic/evaluation_budget.hpp"
 #include "rotorstudio/aeroelastic/operating_point.hpp"
 #include "rotorstudio/inflow/free_wake.hpp"
 #include "rotorstudio/loads/vibratory_loads.hpp"
@@ -65,16 +66,20 @@ struct EvaluationOptions {
   // Keep the sectional airloads of the converged solution (Evaluation::airloads); off by default,
   // since an optimizer's cache holds thousands of evaluations.
   bool keep_airloads = false;
+  // Caps on the evaluation's response iterations and wall-clock time, and a stop that cancels it
+  // (evaluation_budget.hpp; none by default). A spent budget is a failed evaluation
+  // (Evaluation::over_budget); a requested stop throws EvaluationCancelled.
+  EvaluationBudget budget;
 };
 
 // Sectional airloads of the reference blade at the evaluation's output azimuths (Evaluation::psi)
 // and its airload stations, for comparison with test data: value(j, k) at r[j], psi[k].
 struct SectionalAirloads {
-  std::vector<double> r;                 // r/R of the airload stations
-  Eigen::MatrixXd alpha;                 // airfoil angle of attack, rad
-  Eigen::MatrixXd mach;                  // local Mach number
-  Eigen::MatrixXd cl, cd, cm;            // section coefficients (cm about the quarter chord)
-  Eigen::MatrixXd lambda;                // total inflow ratio, positive down (shaft axes)
+  std::vector<double> r;       // r/R of the airload stations
+  Eigen::MatrixXd alpha;       // airfoil angle of attack, rad
+  Eigen::MatrixXd mach;        // local Mach number
+  Eigen::MatrixXd cl, cd, cm;  // section coefficients (cm about the quarter chord)
+  Eigen::MatrixXd lambda;      // total inflow ratio, positive down (shaft axes)
   bool empty() const { return r.empty(); }
 };
 
@@ -118,23 +123,27 @@ struct Evaluation {
   std::string failure;  // why not, when not converged
   int trim_iterations = 0;
   int response_solves = 0;
+  // FET iterations over all its response solves (the count EvaluationBudget caps).
+  int response_iterations = 0;
+  bool over_budget = false;  // failed because EvaluationOptions::budget was spent
   double wall_ms = 0.0;
   TrimSummary trim;
   InflowSummary inflow;
   WakeSummary wake;
   Performance performance;
   loads::VibratoryLoads vibratory;
-  std::vector<double> psi;                                // rad, azimuth_steps equally spaced
-  std::vector<loads::LoadVector> hub_loads;               // fixed frame, model units
-  std::vector<double> tip_flap, tip_lag, tip_torsion;     // w/R, v/R, phi (rad) at the tip
-  SectionalAirloads airloads;  // with EvaluationOptions::keep_airloads, else empty
-  response::SolverReport response;                        // the last periodic solve
+  std::vector<double> psi;                             // rad, azimuth_steps equally spaced
+  std::vector<loads::LoadVector> hub_loads;            // fixed frame, model units
+  std::vector<double> tip_flap, tip_lag, tip_torsion;  // w/R, v/R, phi (rad) at the tip
+  SectionalAirloads airloads;       // with EvaluationOptions::keep_airloads, else empty
+  response::SolverReport response;  // the last periodic solve
   std::shared_ptr<const EvaluationWarmStart> warm_start;  // set when converged
 };
 
 // Evaluates the rotor as given (design already applied). Never throws for a computation that
-// does not converge (converged = false, failure set, no NaN in the result); throws InputError for
-// settings it cannot honour (for example an inflow model not available).
+// does not converge or runs out of its budget (converged = false, failure set, no NaN in the
+// result); throws InputError for settings it cannot honour (for example an inflow model not
+// available) and EvaluationCancelled when the budget's stop is requested during it.
 Evaluation evaluateRotor(const model::RotorSpec& rotor, const EvaluationOptions& options = {});
 
 }  // namespace rotorstudio::aeroelastic

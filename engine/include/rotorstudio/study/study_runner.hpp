@@ -13,8 +13,13 @@
 // Failures: a design whose evaluation fails (trim or response not converged, bad design, any
 // exception the engine throws for it) gets an infinite objective and its reason is kept in its
 // DesignResult; the run goes on. Only the baseline's failure ends a run (no objective without it).
-// Stop: the token is checked before every evaluation, so a stop takes effect within one
-// evaluation per thread; the result is then the last complete generation (status Stopped).
+// Budget: every candidate's evaluation within the study's EvaluationBudgetSpec (the baseline's,
+// the run's reference, without it); a candidate that spends it is a failed candidate with that
+// reason (not retried from rest).
+// Stop: the token is checked before every evaluation and, through the evaluations' budget, at
+// every response iteration of the candidates in flight, which are cancelled: their results are
+// discarded (not cached), the generation is not recorded and a resumed run computes them again.
+// The result is then the last complete generation (status Stopped).
 #include <functional>
 #include <memory>
 #include <optional>
@@ -74,14 +79,18 @@ class StudyRunner {
   // One design with the run's model (cache first; warm-started from the baseline). Never throws
   // for the design: an exception of its evaluation is a failed result with the exception's
   // message as its reason. `computed`, if given, says whether it was evaluated now rather than
-  // served by the cache.
-  DesignResult evaluate(const model::DesignVector& x, bool* computed = nullptr);
+  // served by the cache. A stop requested on `stop` during the evaluation cancels it: the
+  // result is then failed with the reason "the evaluation was cancelled" and is not cached.
+  DesignResult evaluate(const model::DesignVector& x, bool* computed = nullptr,
+                        std::stop_token stop = {});
   // The baseline's full evaluation (responses over azimuth included), from baseline().
   const aeroelastic::Evaluation& baselineEvaluation();
   // The full aeroelastic evaluation of a design (responses over azimuth included), not cached:
   // what a user looks at (plots, reports). Warm-started from the baseline; a warm start that does
-  // not converge or throws is retried from rest, whose exceptions go to the caller.
-  aeroelastic::Evaluation evaluateInDetail(const model::DesignVector& x) const;
+  // not converge (but within its budget) or throws is retried from rest, whose exceptions go to
+  // the caller; a stop requested on `stop` throws aeroelastic::EvaluationCancelled.
+  aeroelastic::Evaluation evaluateInDetail(const model::DesignVector& x,
+                                           std::stop_token stop = {}) const;
 
   StudyResult run(const StudyObserver& observe = {}, std::stop_token stop = {});
   // Continues a run from its last complete generation (GeneticAlgorithm::resume).
@@ -91,7 +100,8 @@ class StudyRunner {
  private:
   StudyResult execute(const optim::GaResult* previous, const StudyObserver& observe,
                       std::stop_token stop);
-  aeroelastic::Evaluation evaluateFrom(const model::DesignVector& x, bool warm) const;
+  aeroelastic::Evaluation evaluateFrom(const model::DesignVector& x, bool warm,
+                                       aeroelastic::EvaluationBudget budget) const;
 
   StudySpec study_;
   DesignSpace space_;

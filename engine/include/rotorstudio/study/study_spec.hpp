@@ -33,6 +33,20 @@ struct ObjectiveSpec {
   std::array<double, 6> weights{1.0, 1.0, 1.0, 1.0, 1.0, 1.0};
 };
 
+// The budget of each evaluation of the study (aeroelastic::EvaluationBudget, whose stop is the
+// run's): a candidate beyond it is a failed candidate with that reason. The study file's
+// "budget" object: "response_iterations" (an integer, 0: no cap) and "wall_s" (seconds, 0: no
+// cap). The iteration cap is deterministic; a wall-clock cap makes a run's results depend on
+// the machine's speed where it bites, so none is set by default.
+struct EvaluationBudgetSpec {
+  // FET iterations over an evaluation's response solves: 9 times the most that a point of
+  // tests/slow/test_convergence_sweep.cpp takes from rest (109; the baseline 15, the free-wake
+  // baseline 78, a trim failing after 40 iterations at stiffness 100 took 236 in 1.3 s).
+  int response_iterations = 1000;
+  double wall_s = 0.0;
+  bool operator==(const EvaluationBudgetSpec&) const = default;
+};
+
 struct StudySpec {
   std::string name;
   model::RotorSpec rotor;                   // the study's model settings applied
@@ -40,6 +54,7 @@ struct StudySpec {
   ObjectiveSpec objective;
   optim::GaSettings ga;
   int threads = 1;  // evaluations in parallel; results do not depend on it
+  EvaluationBudgetSpec budget;
 
   // The rotor's baseline design X_b (model::baselineDesign).
   model::DesignVector baseline() const { return model::baselineDesign(rotor); }
@@ -57,8 +72,9 @@ std::string settingsName(const StudySpec& study);
 // Checks what parsing enforces on a study built in code (for example after an edit in the GUI):
 // the rotor (validateRotor), every bound finite and positive with lower <= upper, at least one
 // active variable, the baseline inside the bounds of fixed variables irrelevant, weights finite
-// and non-negative with one positive, GA settings (GaSettings::validate) and threads in
-// [1, 256]. Throws InputError(source, key, problem).
+// and non-negative with one positive, GA settings (GaSettings::validate), threads in
+// [1, 256] and the budget's caps non-negative (the wall-clock cap finite). Throws
+// InputError(source, key, problem).
 void validateStudy(const StudySpec& study, const std::string& source);
 
 }  // namespace rotorstudio::study
