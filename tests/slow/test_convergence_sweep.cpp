@@ -8,8 +8,8 @@
 // issue's goal is not yet met at (docs/validation.md): stiffness 100, mu 0.4, CT/sigma 0.12,
 // where 3 of the 4 points fail (the cantilevered blade's trim cycles between steps of the 2 deg
 // limit with the thrust 11 % short; the hinged blade's FET solve reaches its iteration cap after
-// 12 trim steps). Their failures are printed, not hidden; the test fails if any other point fails
-// or if more than those 3 do.
+// 12 trim steps, at theta0 28.8 deg and theta1s -22.2 deg). Their failures are printed, not hidden;
+// the test fails if any other point fails or if more than those 3 do.
 #include <gtest/gtest.h>
 
 #include <algorithm>
