@@ -271,3 +271,27 @@ TEST(StudyFile, UnknownKeysAreRefusedWithTheNearestKnownKey) {
   d["ga"]["x-why"] = "small";
   EXPECT_EQ(failure(d), "");
 }
+
+// Issue 35 item 5: the study's evaluation budget (docs/study.md): defaults, read and written,
+// and refused with its key when negative or unknown.
+TEST(StudyFile, TheEvaluationBudgetIsReadWrittenAndChecked) {
+  json d = caseTwo();
+  EXPECT_EQ(parse(d).budget, study::EvaluationBudgetSpec{});
+  EXPECT_EQ(parse(d).budget.response_iterations, 1000);
+  EXPECT_EQ(parse(d).budget.wall_s, 0.0);
+  d["budget"] = {{"response_iterations", 250}, {"wall_s", 2.5}};
+  const study::StudySpec s = parse(d);
+  EXPECT_EQ(s.budget.response_iterations, 250);
+  EXPECT_EQ(s.budget.wall_s, 2.5);
+  const study::StudySpec again = study::parseStudy(
+      study::writeStudy(s), "written", [](const std::string&) -> study::RotorText {
+        throw InputError("written", "rotor", "the rotor is inline");
+      });
+  EXPECT_EQ(again.budget, s.budget);
+  d["budget"] = {{"response_iterations", -1}};
+  EXPECT_NE(failure(d).find("budget.response_iterations"), std::string::npos) << failure(d);
+  d["budget"] = {{"wall_s", -1.0}};
+  EXPECT_NE(failure(d).find("wall_s"), std::string::npos) << failure(d);
+  d["budget"] = {{"wall_seconds", 1.0}};
+  EXPECT_NE(failure(d).find("wall_seconds"), std::string::npos) << failure(d);
+}
