@@ -15,6 +15,8 @@
 #include <sstream>
 #include <string>
 
+#include <unistd.h>
+
 #include "cli/run_cli.hpp"
 
 using nlohmann::json;
@@ -107,7 +109,9 @@ void expectEveryTableAndFigure(const json& r, const std::filesystem::path& dir) 
 
 // One reproduction (minutes), checked three ways.
 TEST(Reproduce, QuickRunsCrossEvaluatesAndReports) {
-  const auto dir = std::filesystem::temp_directory_path() / "rotorstudio_reproduce_quick";
+  // A folder of this process's own, so that two checkouts testing at once do not share it.
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("rotorstudio_reproduce_quick_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   const auto result = runCli("reproduce --quick --threads 2 --out " + dir.string());
   ASSERT_EQ(result.exit_code, 0) << result.err;

@@ -25,6 +25,19 @@ model::RotorSpec freeWakeRotor(const model::DesignVector& x) {
   return rotor;
 }
 
+// The preset with the free wake, changed by edit(rotor, value), evaluated for each of two values.
+template <class Value, class Edit>
+std::array<aeroelastic::Evaluation, 2> evaluateEach(const std::array<Value, 2>& values, Edit edit) {
+  std::array<aeroelastic::Evaluation, 2> e;
+  for (std::size_t i = 0; i < 2; ++i) {
+    auto rotor = test::baselineRotor();
+    rotor.analysis.inflow = model::InflowKind::FreeWake;
+    edit(rotor, values[i]);
+    e[i] = aeroelastic::evaluateRotor(rotor);
+  }
+  return e;
+}
+
 }  // namespace
 
 TEST(FreeWakeEvaluation, BaselineTrimsWithTheWakeCoupled) {
@@ -91,13 +104,10 @@ TEST(FreeWakeEvaluation, InducedPowerMeetsTheMomentumMinimum) {
 // lifting-line criterion; at engine 0.3.9 the Gauss stations' trailers, 0.002 R apart at the
 // ends of their segments, did not converge).
 TEST(FreeWakeEvaluation, TheStationCountChangesTheInducedPowerLittle) {
-  std::array<aeroelastic::Evaluation, 2> e;
   const std::array<int, 2> counts = {15, 36};
+  const auto e = evaluateEach(
+      counts, [](model::RotorSpec& rotor, int n) { rotor.analysis.free_wake.aero_stations = n; });
   for (std::size_t i = 0; i < 2; ++i) {
-    auto rotor = test::baselineRotor();
-    rotor.analysis.inflow = model::InflowKind::FreeWake;
-    rotor.analysis.free_wake.aero_stations = counts[i];
-    e[i] = aeroelastic::evaluateRotor(rotor);
     ASSERT_TRUE(e[i].converged) << counts[i] << ": " << e[i].failure;
     std::printf("%d outer stations: induced power factor %.4f, theta0 %.4f deg\n", counts[i],
                 e[i].performance.induced_power_factor,
@@ -113,15 +123,11 @@ TEST(FreeWakeEvaluation, TheStationCountChangesTheInducedPowerLittle) {
 // far-wake cylinders changes the baseline's induced power factor by 0.06 % and no 4/rev load by
 // more than 0.1 % (they start some 5.7 R downstream).
 TEST(FreeWakeEvaluation, AtMuPointThreeTheFarWakeChangesLittle) {
-  std::array<aeroelastic::Evaluation, 2> e;
-  const std::array<model::FarWake, 2> far = {model::FarWake::None, model::FarWake::Cylinder};
-  for (std::size_t i = 0; i < 2; ++i) {
-    auto rotor = test::baselineRotor();
-    rotor.analysis.inflow = model::InflowKind::FreeWake;
-    rotor.analysis.free_wake.far_wake = far[i];
-    e[i] = aeroelastic::evaluateRotor(rotor);
-    ASSERT_TRUE(e[i].converged) << e[i].failure;
-  }
+  const auto e = evaluateEach(
+      std::array{model::FarWake::None, model::FarWake::Cylinder},
+      [](model::RotorSpec& rotor, model::FarWake far) { rotor.analysis.free_wake.far_wake = far; });
+  for (const aeroelastic::Evaluation& each : e)
+    ASSERT_TRUE(each.converged) << each.failure;
   EXPECT_NEAR(e[1].performance.induced_power_factor, e[0].performance.induced_power_factor,
               5e-3 * e[0].performance.induced_power_factor);
   for (std::size_t c = 0; c < 6; ++c) {
@@ -164,20 +170,18 @@ TEST(FreeWakeEvaluation, HoverConvergesThroughTheEvaluation) {
 // than 2 % (0.0048989 and 0.0049223 with the preset's 30 stations, +0.48 %). Without the far wake
 // this coupling did not converge at fixed controls (RMS change 5e-3 R after 100 iterations).
 TEST(FreeWakeEvaluation, HoverHalfStepAtFixedCollectiveChangesThrustLittleItem12) {
-  std::array<aeroelastic::Evaluation, 2> e;
+  constexpr double kDeg = std::numbers::pi / 180.0;
   const std::array<double, 2> steps_deg = {10.0, 5.0};
-  for (std::size_t i = 0; i < 2; ++i) {
-    auto rotor = test::baselineRotor();
-    rotor.analysis.inflow = model::InflowKind::FreeWake;
+  const auto e = evaluateEach(steps_deg, [](model::RotorSpec& rotor, double step_deg) {
     rotor.analysis.free_wake.aero_stations = 15;
-    rotor.analysis.free_wake.dpsi = steps_deg[i] * std::numbers::pi / 180.0;
+    rotor.analysis.free_wake.dpsi = step_deg * kDeg;
     rotor.flight.advance_ratio = 0.0;
     rotor.flight.shaft_tilt = 0.0;
     rotor.flight.trim = model::TrimKind::None;
-    rotor.flight.controls = {13.907 * std::numbers::pi / 180.0, 0.0, 0.0};
-    e[i] = aeroelastic::evaluateRotor(rotor);
+    rotor.flight.controls = {13.907 * kDeg, 0.0, 0.0};
+  });
+  for (std::size_t i = 0; i < 2; ++i)
     ASSERT_TRUE(e[i].converged) << steps_deg[i] << " deg: " << e[i].failure;
-  }
   std::printf("hover at fixed collective: CT %.7f (10 deg), %.7f (5 deg)\n", e[0].performance.ct,
               e[1].performance.ct);
   EXPECT_GT(e[0].performance.ct, 0.004);

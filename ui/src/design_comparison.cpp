@@ -46,7 +46,7 @@ std::optional<Comparison> compareDesigns(const study::StudySpec& study,
     }
     study::DesignResult r;
     try {
-      aeroelastic::Evaluation e = runner.evaluateInDetail(d.design, true);
+      aeroelastic::Evaluation e = runner.evaluateInDetail(d.design, {}, true);
       r = study::toDesignResult(d.design, e);
       if (r.converged)
         out.airloads = {d.label, std::move(e.airloads), std::move(e.psi)};
