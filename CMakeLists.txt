@@ -31,6 +31,8 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(Threads REQUIRED)
+# pagmo2 (Debian's libpagmo-dev): the CMA-ES and differential-evolution optimizers.
+find_package(Pagmo 2.18 REQUIRED)
 
 add_subdirectory(resources)
 add_subdirectory(engine)

@@ -7,5 +7,5 @@ foreach(source IN LISTS bench_sources)
   add_executable(${name} ${source} ${CMAKE_CURRENT_SOURCE_DIR}/support/benchmark_main.cpp)
   target_link_libraries(${name} PRIVATE rotorstudio_engine rotorstudio_database rotorstudio_resources
     benchmark::benchmark rotorstudio_warnings)
-  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests ${CMAKE_CURRENT_SOURCE_DIR})
 endforeach()

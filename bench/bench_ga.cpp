@@ -20,55 +20,13 @@
 #include <vector>
 
 #include "rotorstudio/optim/genetic_algorithm.hpp"
+#include "support/test_functions.hpp"
 
 namespace {
 
 namespace optim = rotorstudio::optim;
 using optim::Genome;
-
-constexpr std::size_t kCap = 60'000;
-constexpr double kTarget = 1e-6;
-constexpr std::uint64_t kSeeds = 11;
-
-struct TestFunction {
-  double (*f)(const Genome&);
-  double lower, upper;
-};
-
-double sphere(const Genome& x) {
-  double f = 0.0;
-  for (double v : x)
-    f += v * v;
-  return f;
-}
-
-double shiftedEllipsoid(const Genome& x) {
-  constexpr double centre[4] = {1.0, -2.0, 0.5, 3.0};
-  double f = 0.0;
-  for (std::size_t i = 0; i < 4; ++i)
-    f += static_cast<double>(i + 1) * std::pow(x[i] - centre[i], 2);
-  return f;
-}
-
-double rosenbrock(const Genome& x) {
-  double f = 0.0;
-  for (std::size_t i = 0; i + 1 < 4; ++i)
-    f += 100.0 * std::pow(x[i + 1] - x[i] * x[i], 2) + std::pow(1.0 - x[i], 2);
-  return f;
-}
-
-double rastrigin(const Genome& x) {
-  double f = 40.0;
-  for (double v : x)
-    f += v * v - 10.0 * std::cos(2.0 * std::numbers::pi * v);
-  return f;
-}
-
-enum Function { kSphere, kEllipsoid, kRosenbrock, kRastrigin };
-constexpr TestFunction kFunctions[] = {{sphere, -3.0, 7.0},
-                                       {shiftedEllipsoid, -5.0, 5.0},
-                                       {rosenbrock, -2.048, 2.048},
-                                       {rastrigin, -5.12, 5.12}};
+using namespace rotorstudio::bench;
 
 enum Operators { kAll, kCrossoverOnly, kNoHeuristicCrossover };
 
@@ -86,48 +44,18 @@ optim::GaSettings settings(int population, Operators operators, std::uint64_t se
   return s;
 }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
 void BM_GaToOneMillionth(benchmark::State& state) {
   const TestFunction& fn = kFunctions[state.range(0)];
   const int population = static_cast<int>(state.range(1));
   const auto operators = static_cast<Operators>(state.range(2));
   const optim::Bounds bounds{Genome(4, fn.lower), Genome(4, fn.upper)};
-  const auto evaluate = [&](std::span<const Genome> designs, std::span<double> fitness,
-                            std::stop_token) {
-    for (std::size_t i = 0; i < designs.size(); ++i)
-      fitness[i] = fn.f(designs[i]);
-  };
-  std::vector<double> evaluations, best;
-  double reached = 0.0;
-  for (auto _ : state) {
-    evaluations.clear();
-    best.clear();
-    reached = 0.0;
-    for (std::uint64_t seed = 1; seed <= kSeeds; ++seed) {
-      std::stop_source stop;
-      std::size_t needed = kCap;
-      const auto observe = [&](const optim::GenerationReport& report) {
-        if (report.best_fitness < kTarget && needed == kCap) {
-          needed = report.evaluations;
-          stop.request_stop();
-        }
-      };
-      const optim::GeneticAlgorithm ga(bounds, settings(population, operators, seed));
-      const optim::GaResult result = ga.run(evaluate, observe, stop.get_token());
-      benchmark::DoNotOptimize(result.best_fitness);
-      evaluations.push_back(static_cast<double>(needed));
-      best.push_back(result.best_fitness);
-      if (result.best_fitness < kTarget)
-        reached += 1.0;
-    }
-  }
-  state.counters["evaluations"] = median(evaluations);
-  state.counters["reached"] = reached;
-  state.counters["best"] = median(best);
+  countToOneMillionth(state, fn,
+                      [&](std::uint64_t seed, const optim::BatchEvaluator& evaluate,
+                          const optim::GenerationObserver& observe, std::stop_token stop) {
+                        const optim::GeneticAlgorithm ga(bounds,
+                                                         settings(population, operators, seed));
+                        return ga.run(evaluate, observe, std::move(stop));
+                      });
 }
 
 void BM_GaPaperBudget(benchmark::State& state) {

@@ -1,7 +1,9 @@
-// rotorstudio-cli optimize: one genetic-algorithm run of a study (interfaces.md), with a
+// rotorstudio-cli optimize: one optimization run of a study (interfaces.md) with its optimizer
+// (the paper's GA, CMA-ES or differential evolution), with a
 // progress line per generation on stderr and the result on stdout.
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <climits>
 #include <cstdio>
 #include <filesystem>
@@ -28,8 +30,24 @@ struct OptimizeOptions {
   int case_number = 0;
   std::optional<long long> seed;
   std::optional<int> population, generations, threads;
+  std::string optimizer;  // empty: the study's
   bool json = false;
 };
+
+// The study run with another optimizer: with its budget of evaluations (study::switchOptimizer)
+// unless --generations is given.
+void chooseOptimizer(const OptimizeOptions& o, study::StudySpec& s) {
+  const auto& names = optim::kOptimizerNames;
+  const auto found = std::find(names.begin(), names.end(), o.optimizer);
+  if (found == names.end())
+    throw InputError("--optimizer", "",
+                     "unknown optimizer \"" + o.optimizer + "\" (expected paper_ga, cmaes or de)");
+  const auto kind = static_cast<optim::OptimizerKind>(found - names.begin());
+  if (o.generations)
+    s.optimizer = kind;
+  else
+    study::switchOptimizer(s, kind);
+}
 
 study::StudySpec loadStudy(const OptimizeOptions& o) {
   if (o.study.empty() == (o.case_number == 0))
@@ -44,6 +62,8 @@ study::StudySpec loadStudy(const OptimizeOptions& o) {
   }
   if (o.population)
     s.ga.population = *o.population;
+  if (!o.optimizer.empty())
+    chooseOptimizer(o, s);
   if (o.generations)
     s.ga.generations = *o.generations;
   if (o.threads)
@@ -73,9 +93,10 @@ void printProgress(const study::StudyProgress& p) {
 }
 
 void announce(const study::StudySpec& s) {
-  std::fprintf(stderr, "%s: population %d, %d generations, seed %llu, %d thread(s)\n",
-               s.name.c_str(), s.ga.population, s.ga.generations,
-               static_cast<unsigned long long>(s.ga.seed), s.threads);
+  std::fprintf(stderr, "%s: %s, population %d, %d generations, seed %llu, %d thread(s)\n",
+               s.name.c_str(), optim::kOptimizerNames[static_cast<std::size_t>(s.optimizer)],
+               s.ga.population, s.ga.generations, static_cast<unsigned long long>(s.ga.seed),
+               s.threads);
 }
 
 // The run: in memory, as a new run of a session, or the continuation of a session's run.
@@ -98,7 +119,7 @@ database::RunOutcome execute(const OptimizeOptions& o) {
     announce(spec);
     return database::startRun(session, spec, printProgress);
   }
-  if (!o.study.empty() || o.case_number != 0 || o.seed || o.population)
+  if (!o.study.empty() || o.case_number != 0 || o.seed || o.population || !o.optimizer.empty())
     throw InputError("--resume", "",
                      "continues a stored run with its own study, seed and population (give "
                      "only --db, --run, --generations and --threads)");
@@ -155,7 +176,8 @@ int runOptimize(const OptimizeOptions& o) {
 
 void addOptimizeCommand(CLI::App& app, CommandRunner& runner) {
   auto options = std::make_shared<OptimizeOptions>();
-  CLI::App* cmd = app.add_subcommand("optimize", "Genetic-algorithm optimization of a study");
+  CLI::App* cmd =
+      app.add_subcommand("optimize", "Optimization of a study (the paper's GA, CMA-ES or DE)");
   cmd->add_option("--study", options->study, "Study file (*.study.json)");
   cmd->add_option("--case", options->case_number, "One of the paper's cases: 1, 2 or 3");
   cmd->add_option("--db", options->db,
@@ -166,6 +188,9 @@ void addOptimizeCommand(CLI::App& app, CommandRunner& runner) {
   cmd->add_option("--run", options->run, "The run to continue (with --resume)");
   cmd->add_option("--seed", options->seed, "Random seed (overrides the study's)");
   cmd->add_option("--population", options->population, "Population size");
+  cmd->add_option("--optimizer", options->optimizer,
+                  "paper_ga, cmaes or de (overrides the study's; a pagmo optimizer gets the "
+                  "study's budget of evaluations unless --generations is given)");
   cmd->add_option("--generations", options->generations, "Generations after the initial one");
   cmd->add_option("--threads", options->threads, "Evaluations in parallel");
   cmd->add_flag("--json", options->json, "Print one JSON document on stdout");

@@ -30,6 +30,17 @@ TEST(CliOptimize, TinyRunPrintsTheContractFields) {
   EXPECT_NE(r.err.find("generation   0"), std::string::npos) << r.err;
 }
 
+TEST(CliOptimize, OptimizerFlagRunsTheNamedOptimizer) {
+  const auto r = runCli(
+      "optimize --case 2 --optimizer cmaes --population 5 --generations 0 --threads 1 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["status"], "completed");
+  EXPECT_EQ(j["evaluations"], 5);
+  EXPECT_LE(j["best"]["objective"].get<double>(), 1.0);  // the baseline is in the population
+  EXPECT_NE(r.err.find(": cmaes, population 5, 0 generations"), std::string::npos) << r.err;
+}
+
 TEST(CliOptimize, BadFlagsAndStudiesExitTwoWithOneLine) {
   const auto dir = std::filesystem::temp_directory_path() / "rotorstudio_cli_optimize_test";
   std::filesystem::create_directories(dir);
@@ -46,6 +57,8 @@ TEST(CliOptimize, BadFlagsAndStudiesExitTwoWithOneLine) {
         std::string("optimize --case 2 --population 1"), std::string("optimize --case 2 --seed -3"),
         std::string("optimize --case 2 --threads 0"),
         std::string("optimize --case 2 --generations -1"),
+        std::string("optimize --case 2 --optimizer cma"),
+        std::string("optimize --case 2 --optimizer de --population 6"),
         std::string("optimize --study /nonexistent.study.json"), "optimize --study " + not_json,
         "optimize --study " + bad_bound}) {
     const auto r = runCli(args);
@@ -60,8 +73,8 @@ TEST(CliOptimize, BadFlagsAndStudiesExitTwoWithOneLine) {
 // 99999999999999999999999 ran as seed 9223372036854775807).
 TEST(CliOptimize, ASeedOutOfRangeIsRefused) {
   for (const char* seed : {"99999999999999999999999", "2147483648"}) {
-    const auto r = runCli(std::string("optimize --case 2 --population 2 --generations 0 --seed ") +
-                          seed);
+    const auto r =
+        runCli(std::string("optimize --case 2 --population 2 --generations 0 --seed ") + seed);
     EXPECT_EQ(r.exit_code, 2) << seed << ": " << r.err;
     EXPECT_NE(r.err.find("--seed"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("2147483647"), std::string::npos) << r.err;

@@ -24,19 +24,15 @@
 #include <vector>
 
 #include "rotorstudio/optim/genetic_algorithm.hpp"
+#include "support/optimizer_batches.hpp"
 
 namespace {
 
 using namespace rotorstudio::optim;
+using namespace rotorstudio::test;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-using Objective = std::function<double(const Genome&)>;
-
-double sphere(const Genome& x) {
-  return std::inner_product(x.begin(), x.end(), x.begin(), 0.0);
-}
 
 const Genome kEllipsoidCentre = {1.0, -2.0, 0.5, 3.0};
 double shiftedEllipsoid(const Genome& x) {
@@ -63,82 +59,6 @@ double rastrigin(const Genome& x) {
   for (double v : x)
     f += v * v - 10.0 * std::cos(2.0 * std::numbers::pi * v);
   return f;
-}
-
-Bounds box(double lower, double upper) {
-  return {Genome(4, lower), Genome(4, upper)};
-}
-
-BatchEvaluator inOrder(Objective f) {
-  return [f = std::move(f)](std::span<const Genome> designs, std::span<double> fitness,
-                            std::stop_token) {
-    for (std::size_t i = 0; i < designs.size(); ++i)
-      fitness[i] = f(designs[i]);
-  };
-}
-
-// The batch shuffled (a permutation that changes from batch to batch) and split over two
-// std::jthreads, the second walking its half backwards.
-BatchEvaluator shuffledOnTwoThreads(Objective f) {
-  auto calls = std::make_shared<std::uint64_t>(0);
-  return [f = std::move(f), calls](std::span<const Genome> designs, std::span<double> fitness,
-                                   std::stop_token) {
-    std::vector<std::size_t> order(designs.size());
-    std::iota(order.begin(), order.end(), std::size_t{0});
-    Rng shuffle(1000 + (*calls)++);
-    for (std::size_t i = order.size(); i > 1; --i)
-      std::swap(order[i - 1], order[static_cast<std::size_t>(shuffle.below(i))]);
-    const std::size_t half = order.size() / 2;
-    {
-      std::jthread first([&] {
-        for (std::size_t k = 0; k < half; ++k)
-          fitness[order[k]] = f(designs[order[k]]);
-      });
-      std::jthread second([&] {
-        for (std::size_t k = order.size(); k > half; --k)
-          fitness[order[k - 1]] = f(designs[order[k - 1]]);
-      });
-    }
-  };
-}
-
-std::vector<std::uint64_t> bits(const std::vector<double>& v) {
-  std::vector<std::uint64_t> out;
-  for (double x : v)
-    out.push_back(std::bit_cast<std::uint64_t>(x));
-  return out;
-}
-
-std::vector<std::uint64_t> bits(const std::vector<Genome>& population) {
-  std::vector<std::uint64_t> out;
-  for (const auto& x : population) {
-    const auto b = bits(x);
-    out.insert(out.end(), b.begin(), b.end());
-  }
-  return out;
-}
-
-void expectIdentical(const GaResult& a, const GaResult& b) {
-  EXPECT_EQ(a.status, b.status);
-  EXPECT_EQ(a.evaluations, b.evaluations);
-  EXPECT_EQ(bits(a.population), bits(b.population));
-  EXPECT_EQ(bits(a.fitness), bits(b.fitness));
-  EXPECT_EQ(bits(a.best_genome), bits(b.best_genome));
-  EXPECT_EQ(std::bit_cast<std::uint64_t>(a.best_fitness),
-            std::bit_cast<std::uint64_t>(b.best_fitness));
-  ASSERT_EQ(a.history.size(), b.history.size());
-  for (std::size_t g = 0; g < a.history.size(); ++g) {
-    const auto& ra = a.history[g];
-    const auto& rb = b.history[g];
-    EXPECT_EQ(ra.generation, rb.generation);
-    EXPECT_EQ(bits(std::vector<double>{ra.best_fitness, ra.mean_fitness, ra.worst_fitness}),
-              bits(std::vector<double>{rb.best_fitness, rb.mean_fitness, rb.worst_fitness}));
-    EXPECT_EQ(ra.failed, rb.failed);
-    EXPECT_EQ(ra.evaluations, rb.evaluations);
-    EXPECT_EQ(ra.generations_without_improvement, rb.generations_without_improvement);
-    EXPECT_EQ(bits(ra.population), bits(rb.population)) << "generation " << g;
-    EXPECT_EQ(bits(ra.fitness), bits(rb.fitness)) << "generation " << g;
-  }
 }
 
 // A run of f over box(-3, 7) and the same run stopped as its batch number `at` (from 1) begins;

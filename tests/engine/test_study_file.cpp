@@ -271,3 +271,79 @@ TEST(StudyFile, UnknownKeysAreRefusedWithTheNearestKnownKey) {
   d["ga"]["x-why"] = "small";
   EXPECT_EQ(failure(d), "");
 }
+
+namespace {
+
+// Case II with `optimizer` in place of its "ga".
+json withOptimizer(const json& optimizer) {
+  json d = caseTwo();
+  d.erase("ga");
+  d["optimizer"] = optimizer;
+  return d;
+}
+
+}  // namespace
+
+TEST(StudyFile, OptimizerNamesThePagmoOptimizersAndTheirSettings) {
+  const study::StudySpec c = parse(withOptimizer(
+      {{"kind", "cmaes"}, {"population", 12}, {"seed", 4}, {"threads", 2}, {"sigma0", 0.2}}));
+  EXPECT_EQ(c.optimizer, optim::OptimizerKind::Cmaes);
+  EXPECT_EQ(c.ga.population, 12);
+  EXPECT_EQ(c.ga.generations, 90);  // the default budget: 20 x 91 = 1820 at population 20
+  EXPECT_EQ(c.ga.seed, 4u);
+  EXPECT_EQ(c.threads, 2);
+  EXPECT_EQ(c.pagmo.sigma0, 0.2);
+  EXPECT_EQ(study::evaluationBudget(c), 12u * 91u);
+  const study::StudySpec e = parse(withOptimizer(
+      {{"kind", "de"}, {"generations", 10}, {"variant", 5}, {"restart_tolerance", 0}}));
+  EXPECT_EQ(e.optimizer, optim::OptimizerKind::De);
+  EXPECT_EQ(e.ga.population, 20);
+  EXPECT_EQ(e.pagmo.de_variant, 5);
+  EXPECT_EQ(e.pagmo.restart_tolerance, 0.0);
+  EXPECT_EQ(c.pagmo.restart_tolerance, 1e-4);
+  EXPECT_EQ(study::evaluationBudget(e), 220u);
+  const study::StudySpec g =
+      parse(withOptimizer({{"kind", "paper_ga"}, {"population", 10}, {"mutation_rate", 0.3}}));
+  EXPECT_EQ(g.optimizer, optim::OptimizerKind::PaperGa);
+  EXPECT_EQ(g.ga.population, 10);
+  EXPECT_EQ(g.ga.generations, 30);
+  EXPECT_EQ(g.ga.mutation_rate, 0.3);
+  EXPECT_EQ(study::evaluationBudget(parse(caseTwo())), 1820u);
+  for (const study::StudySpec& s : {c, e}) {
+    const std::string written = study::writeStudy(s);
+    const study::StudySpec again =
+        study::parseStudy(written, "written", [](const std::string&) -> study::RotorText {
+          throw InputError("written", "rotor", "the rotor is inline");
+        });
+    EXPECT_EQ(study::writeStudy(again), written);
+    EXPECT_EQ(again.optimizer, s.optimizer);
+    EXPECT_EQ(again.ga.generations, s.ga.generations);
+    EXPECT_EQ(again.pagmo, s.pagmo);
+  }
+}
+
+TEST(StudyFile, BrokenOptimizerSettingsNameTheKey) {
+  const auto expectMessage = [](const json& d, const std::string& text) {
+    const std::string message = failure(d);
+    EXPECT_NE(message.find("test.study.json: " + text), std::string::npos) << message;
+  };
+  expectMessage(withOptimizer({{"kind", "cma"}}), "optimizer.kind");
+  expectMessage(withOptimizer({{"population", 10}}), "optimizer.kind");
+  expectMessage(withOptimizer({{"kind", "cmaes"}, {"sigma0", 0}}), "optimizer.sigma0");
+  expectMessage(withOptimizer({{"kind", "cmaes"}, {"sigma0", 1.5}}), "optimizer.sigma0");
+  expectMessage(withOptimizer({{"kind", "de"}, {"variant", 19}}), "optimizer.variant");
+  expectMessage(withOptimizer({{"kind", "cmaes"}, {"restart_tolerance", -1}}),
+                "optimizer.restart_tolerance");
+  expectMessage(withOptimizer({{"kind", "de"}, {"population", 6}}), "optimizer: ");
+  // The GA's operator settings belong to the paper's GA only; sigma0 to CMA-ES only.
+  expectMessage(withOptimizer({{"kind", "cmaes"}, {"mutation_rate", 0.2}}),
+                "optimizer.mutation_rate: unknown key");
+  expectMessage(withOptimizer({{"kind", "paper_ga"}, {"sigma0", 0.2}}),
+                "optimizer.sigma0: unknown key");
+  expectMessage(withOptimizer({{"kind", "de"}, {"sigma0", 0.2}}), "optimizer.sigma0: unknown key");
+  json both = caseTwo();
+  both["optimizer"] = {{"kind", "cmaes"}};
+  expectMessage(both, "optimizer: give the optimizer's settings here or in \"ga\"");
+  const std::string near = failure(withOptimizer({{"kind", "cmaes"}, {"sigma", 0.2}}));
+  EXPECT_NE(near.find("did you mean 'sigma0'?"), std::string::npos) << near;
+}

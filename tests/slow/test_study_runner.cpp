@@ -1,7 +1,8 @@
 // The study runner on real aeroelastic evaluations (label `slow`): bit-identical runs for one and
 // two threads (validation.md item 20), the cache serving repeated designs, a stop request ending
 // a run with a valid partial result, and a short case-II run (min-max, linear inflow) that
-// reduces every 4/rev hub load below the baseline.
+// reduces every 4/rev hub load below the baseline; CMA-ES and DE runs resumed from a session
+// equal to their uninterrupted runs.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -134,5 +135,46 @@ TEST(StudyRunner, AReopenedSessionGivesTheRunsReductions) {
   const database::RunRecord after = reopened.run(id);
   EXPECT_EQ(after.computed, static_cast<long long>(result.computed));
   EXPECT_GE(after.wall_s, result.wall_s);
+  std::filesystem::remove(path);
+}
+
+TEST(StudyRunner, PagmoRunsResumedFromTheirSessionEqualTheUninterruptedRun) {
+  // CMA-ES and DE on the reduced case II: the session stores the optimizer with the run, and a
+  // run stopped after generation 1 and resumed (by replay) ends as the uninterrupted run.
+  const auto path = std::filesystem::temp_directory_path() / "rotorstudio_pagmo.rotorstudy";
+  for (const auto kind : {optim::OptimizerKind::Cmaes, optim::OptimizerKind::De}) {
+    study::StudySpec s = smallStudy(2);
+    s.optimizer = kind;
+    s.ga.population = kind == optim::OptimizerKind::Cmaes ? 5 : 7;
+    s.ga.generations = 3;
+    const study::StudyResult whole = study::StudyRunner(s).run();
+    EXPECT_EQ(whole.ga.evaluations, static_cast<std::size_t>(4 * s.ga.population));
+    EXPECT_LE(whole.best_objective, 1.0);  // the baseline is in the initial population
+    std::filesystem::remove(path);
+    auto session = database::Session::create(path, s);
+    std::stop_source stop;
+    const database::RunOutcome stopped = database::startRun(
+        session, s,
+        [&stop](const study::StudyProgress& p) {
+          if (p.generation == 1)
+            stop.request_stop();
+        },
+        stop.get_token());
+    EXPECT_EQ(stopped.result.ga.status, optim::GaStatus::Stopped);
+    EXPECT_EQ(session.runStudy(stopped.run_id).optimizer, kind);
+    const database::RunOutcome resumed =
+        database::resumeRun(session, stopped.run_id, std::nullopt, 1);
+    EXPECT_EQ(resumed.result.ga.status, optim::GaStatus::Completed);
+    EXPECT_EQ(resumed.result.ga.best_genome, whole.ga.best_genome);
+    EXPECT_EQ(resumed.result.best_objective, whole.best_objective);
+    ASSERT_EQ(resumed.result.history.size(), whole.history.size());
+    for (std::size_t g = 0; g < whole.history.size(); ++g) {
+      EXPECT_EQ(resumed.result.history[g].report.population, whole.history[g].report.population);
+      EXPECT_EQ(resumed.result.history[g].report.fitness, whole.history[g].report.fitness);
+    }
+    // Computed: the stopped part's, then only what it had not (the replay serves the rest).
+    EXPECT_EQ(resumed.result.computed, whole.computed);
+    EXPECT_EQ(session.generations(stopped.run_id).size(), whole.history.size());
+  }
   std::filesystem::remove(path);
 }

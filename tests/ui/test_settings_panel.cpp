@@ -78,6 +78,38 @@ class TestSettingsPanel : public QObject {
              QStringLiteral("min-max objective, uniform inflow, quasi-steady aerodynamics"));
   }
 
+  // Choosing another optimizer keeps the budget of evaluations: 20 + 30 x 10 x 6 = 1820 for the
+  // paper's GA is 20 x (90 + 1) for CMA-ES or DE; the run is named after it too.
+  void theOptimizerCanBeChosenAndKeepsTheBudget() {
+    SettingsPanel panel(shortStudy(20, 30));
+    QCOMPARE(panel.optimizerBox()->currentText(), QStringLiteral("paper_ga"));
+    panel.optimizerBox()->setCurrentText(QStringLiteral("cmaes"));
+    QCOMPARE(panel.generationsBox()->value(), 90);
+    auto s = panel.study();
+    QVERIFY(s.has_value());
+    QVERIFY(s->optimizer == rotorstudio::optim::OptimizerKind::Cmaes);
+    QCOMPARE(s->ga.generations, 90);
+    QVERIFY(QString::fromStdString(s->name).endsWith(QStringLiteral(", CMA-ES")));
+    panel.optimizerBox()->setCurrentText(QStringLiteral("de"));
+    QCOMPARE(panel.generationsBox()->value(), 90);
+    panel.populationBox()->setValue(6);  // SaDE needs 7
+    QString error;
+    QVERIFY(!panel.study(&error).has_value());
+    QVERIFY2(error.contains(QStringLiteral("population")), qPrintable(error));
+    panel.populationBox()->setValue(20);
+    panel.optimizerBox()->setCurrentText(QStringLiteral("paper_ga"));
+    QCOMPARE(panel.generationsBox()->value(), 30);
+    s = panel.study();
+    QVERIFY(s.has_value());
+    QVERIFY(s->optimizer == rotorstudio::optim::OptimizerKind::PaperGa);
+    // An opened study shows its optimizer without changing its generations.
+    rotorstudio::study::StudySpec de = shortStudy(8, 5);
+    de.optimizer = rotorstudio::optim::OptimizerKind::De;
+    panel.setStudy(de);
+    QCOMPARE(panel.optimizerBox()->currentText(), QStringLiteral("de"));
+    QCOMPARE(panel.generationsBox()->value(), 5);
+  }
+
   void freeWakeCanBeChosenAndSaysWhatItCosts() {
     SettingsPanel panel(shortStudy(4, 1));
     QComboBox* inflow = panel.inflowBox();

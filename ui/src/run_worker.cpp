@@ -26,10 +26,7 @@ RunSnapshot snapshotOf(const study::StudySpec& spec, const study::StudyProgress&
   s.baseline_design = spec.baseline().asArray();
   s.reduction_percent = p.reduction_percent;
   s.evaluations = p.evaluations;
-  const auto per_generation =
-      static_cast<std::size_t>(spec.ga.pairsPerGeneration() * spec.ga.offspringPerPair());
-  s.total_evaluations = static_cast<std::size_t>(spec.ga.population) +
-                        static_cast<std::size_t>(spec.ga.generations) * per_generation;
+  s.total_evaluations = study::evaluationBudget(spec);  // the GA's or a pagmo optimizer's
   s.computed = p.computed;
   s.wall_s = p.wall_s;
   s.baseline = baseline;

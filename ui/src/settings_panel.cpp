@@ -57,8 +57,16 @@ Enum selected(const QComboBox* box) {
 SettingsPanel::SettingsPanel(const study::StudySpec& study, QWidget* parent)
     : QWidget(parent), base_(study) {
   setObjectName(QStringLiteral("settingsPanel"));
-  auto* ga = new QGroupBox(tr("Genetic algorithm and model"), this);
+  auto* ga = new QGroupBox(tr("Optimizer and model"), this);
   auto* form = new QFormLayout(ga);
+  optimizer_ = choiceBox(enumNames(optim::kOptimizerNames), ga, QStringLiteral("optimizer"));
+  const std::array<QString, 3> optimizer_tips = {
+      tr("the paper's real-coded hybrid GA (what the reproduction runs)"),
+      tr("CMA-ES (pagmo2): the one to use to find the optimum (docs/optimizers.md)"),
+      tr("self-adaptive differential evolution (pagmo2)")};
+  for (std::size_t k = 0; k < optimizer_tips.size(); ++k)
+    optimizer_->setItemData(static_cast<int>(k), optimizer_tips[k], Qt::ToolTipRole);
+  connect(optimizer_, &QComboBox::currentIndexChanged, this, [this] { keepBudget(); });
   population_ = intBox(2, 10000, ga, QStringLiteral("population"));
   generations_ = intBox(0, 100000, ga, QStringLiteral("generations"));
   seed_ = intBox(0, std::numeric_limits<int>::max(), ga, QStringLiteral("seed"));
@@ -77,6 +85,7 @@ SettingsPanel::SettingsPanel(const study::StudySpec& study, QWidget* parent)
                        Qt::ToolTipRole);
   aerodynamics_ =
       choiceBox(enumNames(model::kAerodynamicsNames), ga, QStringLiteral("aerodynamics"));
+  form->addRow(tr("Optimizer"), optimizer_);
   form->addRow(tr("Population"), population_);
   form->addRow(tr("Generations"), generations_);
   form->addRow(tr("Seed"), seed_);
@@ -127,6 +136,11 @@ SettingsPanel::SettingsPanel(const study::StudySpec& study, QWidget* parent)
 
 void SettingsPanel::setStudy(const study::StudySpec& study) {
   base_ = study;
+  {
+    const QSignalBlocker block(optimizer_);
+    selectData(optimizer_, static_cast<int>(study.optimizer));
+  }
+  shown_optimizer_ = study.optimizer;
   population_->setValue(study.ga.population);
   generations_->setValue(study.ga.generations);
   seed_->setValue(static_cast<int>(std::min<std::uint64_t>(
@@ -157,6 +171,7 @@ std::optional<study::StudySpec> SettingsPanel::study(QString* error) const {
     return std::nullopt;
   }
   study::StudySpec s = base_;
+  s.optimizer = selected<optim::OptimizerKind>(optimizer_);
   s.ga.population = population_->value();
   s.ga.generations = generations_->value();
   s.ga.seed = static_cast<std::uint64_t>(seed_->value());
@@ -197,8 +212,8 @@ QString SettingsPanel::problem() const {
 }
 
 void SettingsPanel::setEditable(bool editable) {
-  for (QWidget* w : std::initializer_list<QWidget*>{population_, generations_, seed_, threads_,
-                                                    objective_, inflow_, aerodynamics_})
+  for (QWidget* w : std::initializer_list<QWidget*>{optimizer_, population_, generations_, seed_,
+                                                    threads_, objective_, inflow_, aerodynamics_})
     w->setEnabled(editable);
   for (VariableEditor* v : variables_)
     v->setEditable(editable);
@@ -213,6 +228,18 @@ void SettingsPanel::usePaperBounds(bool keep_active) {
       bounds[k].active = variables_[k]->spec().active;
     variables_[k]->setSpec(bounds[k]);
   }
+  check();
+}
+
+void SettingsPanel::keepBudget() {
+  study::StudySpec s = base_;
+  s.optimizer = shown_optimizer_;
+  s.ga.population = population_->value();
+  s.ga.generations = generations_->value();
+  s.ga.elitism = std::min(s.ga.elitism, s.ga.population - 1);
+  shown_optimizer_ = selected<optim::OptimizerKind>(optimizer_);
+  study::switchOptimizer(s, shown_optimizer_);
+  generations_->setValue(s.ga.generations);
   check();
 }
 

@@ -1,5 +1,7 @@
 #include "rotorstudio/optim/genetic_algorithm.hpp"
 
+#include "optim/generation_steps.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -43,38 +45,6 @@ std::vector<std::size_t> ranking(std::span<const double> fitness) {
   return order;
 }
 
-// A generation's report; the population and fitness (NaN already replaced) are moved in.
-GenerationReport summarize(int generation, std::vector<Genome> population,
-                           std::vector<double> fitness) {
-  GenerationReport report;
-  report.generation = generation;
-  report.best_fitness = kInfinity;
-  report.worst_fitness = -kInfinity;
-  double sum = 0.0;
-  int finite = 0;
-  std::size_t best = 0;
-  for (std::size_t i = 0; i < fitness.size(); ++i) {
-    const double f = fitness[i];
-    if (f < report.best_fitness) {
-      report.best_fitness = f;
-      best = i;
-    }
-    if (std::isfinite(f)) {
-      sum += f;
-      ++finite;
-      report.worst_fitness = std::max(report.worst_fitness, f);
-    } else if (f > 0.0) {
-      ++report.failed;
-    }
-  }
-  report.mean_fitness = finite > 0 ? sum / finite : kInfinity;
-  if (finite == 0)
-    report.worst_fitness = kInfinity;
-  report.best_genome = population[best];
-  report.population = std::move(population);
-  report.fitness = std::move(fitness);
-  return report;
-}
 }  // namespace
 
 void GaSettings::validate() const {
@@ -187,7 +157,7 @@ class Run {
     auto fitness = evaluateBatch(population);
     if (stop_.stop_requested())
       return false;
-    const int failed = failures(fitness);
+    const int failed = countFailures(fitness);
     record(0, std::move(population), std::move(fitness), failed);
     return true;
   }
@@ -224,7 +194,7 @@ class Run {
         fitness.push_back(family[order[r]]);
       }
     }
-    record(generation, std::move(population), std::move(fitness), failures(offspring_fitness));
+    record(generation, std::move(population), std::move(fitness), countFailures(offspring_fitness));
     return true;
   }
 
@@ -272,27 +242,14 @@ class Run {
     }
   }
 
-  // Fitness of every design (NaN and unwritten entries as +infinity); counts the evaluations
-  // unless a stop was requested meanwhile.
   std::vector<double> evaluateBatch(const std::vector<Genome>& designs) {
-    std::vector<double> fitness(designs.size(), std::numeric_limits<double>::quiet_NaN());
-    evaluate_(designs, fitness, stop_);
-    for (double& f : fitness)
-      f = fitnessOrInfinity(f);
-    if (!stop_.stop_requested())
-      result_.evaluations += designs.size();
-    return fitness;
-  }
-
-  // The failures (+infinity) of a batch's fitness (NaN already replaced).
-  static int failures(const std::vector<double>& fitness) {
-    return static_cast<int>(
-        std::count_if(fitness.begin(), fitness.end(), [](double f) { return f == kInfinity; }));
+    return evaluateCounted(evaluate_, designs, stop_, result_.evaluations);
   }
 
   void record(int generation, std::vector<Genome> population, std::vector<double> fitness,
               int failed_candidates) {
-    GenerationReport report = summarize(generation, std::move(population), std::move(fitness));
+    GenerationReport report =
+        summarizeGeneration(generation, std::move(population), std::move(fitness));
     report.failed_candidates = failed_candidates;
     report.evaluations = result_.evaluations;
     const bool improved = report.best_fitness < result_.best_fitness;

@@ -9,9 +9,9 @@
 #include <sstream>
 
 #include "model/json_reader.hpp"
-#include "study_file_keys.hpp"
 #include "rotorstudio/input_error.hpp"
 #include "rotorstudio/model/rotor_file.hpp"
+#include "study_file_keys.hpp"
 
 namespace rotorstudio::study {
 
@@ -24,6 +24,8 @@ using nlohmann::json;
 constexpr std::initializer_list<const char*> kVariables = {"EIy", "EIz", "GJ", "mass"};
 constexpr std::initializer_list<const char*> kObjectives = {"euclidean", "minmax", "weighted"};
 constexpr std::array<const char*, 3> kOperators = {"averaging", "heuristic", "mutation"};
+constexpr std::initializer_list<const char*> kOptimizers = {"paper_ga", "cmaes", "de"};
+constexpr int kPagmoGenerations = 90;
 
 std::string readText(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -110,8 +112,10 @@ ObjectiveSpec readObjective(const JsonReader& r) {
   return o;
 }
 
-optim::GaSettings readGa(const JsonReader& r, int& threads) {
-  r.refuseUnknownKeys(keys::kGa);
+// The GA's settings of `r`, whose keys must be among `known` (a key of "ga" absent: its default).
+optim::GaSettings readGa(const JsonReader& r, int& threads,
+                         std::initializer_list<const char*> known = keys::kGa) {
+  r.refuseUnknownKeys(known);
   optim::GaSettings g;
   g.population = r.integer("population", 2, 100000, g.population);
   g.generations = r.integer("generations", 0, 100000, g.generations);
@@ -139,6 +143,30 @@ optim::GaSettings readGa(const JsonReader& r, int& threads) {
   g.seed = static_cast<std::uint64_t>(r.integer("seed", 0, INT_MAX, 0));
   threads = r.integer("threads", 1, 256, threads);
   return g;
+}
+
+// "optimizer": the kind, then the settings of that kind (a pagmo optimizer's budget defaults to
+// the paper's GA's: population 20 and 90 generations of 20 make 1820 evaluations).
+void readOptimizer(const JsonReader& r, StudySpec& s) {
+  s.optimizer = static_cast<optim::OptimizerKind>(r.choice("kind", kOptimizers));
+  switch (s.optimizer) {
+    case optim::OptimizerKind::PaperGa:
+      s.ga = readGa(r, s.threads, keys::kOptimizerPaperGa);
+      return;
+    case optim::OptimizerKind::Cmaes:
+      s.ga = readGa(r, s.threads, keys::kOptimizerCmaes);
+      s.pagmo.sigma0 = r.numberIn("sigma0", 0.0, 1.0, true, s.pagmo.sigma0);
+      if (!(s.pagmo.sigma0 > 0.0))
+        r.fail("sigma0", "must be positive");
+      break;
+    case optim::OptimizerKind::De:
+      s.ga = readGa(r, s.threads, keys::kOptimizerDe);
+      s.pagmo.de_variant = r.integer("variant", 1, 18, s.pagmo.de_variant);
+      break;
+  }
+  s.ga.generations = r.integer("generations", 0, 100000, kPagmoGenerations);
+  s.pagmo.restart_tolerance =
+      r.number("restart_tolerance", Bound::NonNegative, s.pagmo.restart_tolerance);
 }
 
 json numberArray(const auto& values) {
@@ -176,8 +204,12 @@ StudySpec parseStudy(std::string_view text, const std::string& source,
     readVariables(top, s);
   if (top.has("objective"))
     s.objective = readObjective(top.object("objective"));
+  if (top.has("ga") && top.has("optimizer"))
+    top.fail("optimizer", "give the optimizer's settings here or in \"ga\", not both");
   if (top.has("ga"))
     s.ga = readGa(top.object("ga"), s.threads);
+  if (top.has("optimizer"))
+    readOptimizer(top.object("optimizer"), s);
   validateStudy(s, source);
   return s;
 }
@@ -241,12 +273,27 @@ std::string writeStudy(const StudySpec& s) {
                    {"stall_generations", s.ga.stall_generations},
                    {"seed", s.ga.seed},
                    {"threads", s.threads}};
-  const json document = {{"format", kStudyFormat},
-                         {"name", s.name},
-                         {"rotor", json::parse(model::writeRotor(s.rotor))},
-                         {"variables", variables},
-                         {"objective", objective},
-                         {"ga", ga}};
+  json document = {{"format", kStudyFormat},
+                   {"name", s.name},
+                   {"rotor", json::parse(model::writeRotor(s.rotor))},
+                   {"variables", variables},
+                   {"objective", objective}};
+  if (s.optimizer == optim::OptimizerKind::PaperGa) {
+    document["ga"] = ga;  // as studies were written before "optimizer" existed
+  } else {
+    json optimizer = {{"kind", optim::kOptimizerNames[static_cast<std::size_t>(s.optimizer)]},
+                      {"population", s.ga.population},
+                      {"generations", s.ga.generations},
+                      {"stall_generations", s.ga.stall_generations},
+                      {"seed", s.ga.seed},
+                      {"threads", s.threads},
+                      {"restart_tolerance", s.pagmo.restart_tolerance}};
+    if (s.optimizer == optim::OptimizerKind::Cmaes)
+      optimizer["sigma0"] = s.pagmo.sigma0;
+    else
+      optimizer["variant"] = s.pagmo.de_variant;
+    document["optimizer"] = optimizer;
+  }
   return document.dump(2) + "\n";
 }
 

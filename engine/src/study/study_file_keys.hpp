@@ -8,7 +8,7 @@
 namespace rotorstudio::study::keys {
 
 inline constexpr std::initializer_list<const char*> kStudy = {
-    "format", "name", "rotor", "model", "variables", "objective", "ga"};
+    "format", "name", "rotor", "model", "variables", "objective", "ga", "optimizer"};
 
 inline constexpr std::initializer_list<const char*> kModel = {"inflow", "aerodynamics"};
 
@@ -18,7 +18,19 @@ inline constexpr std::initializer_list<const char*> kVariable = {"name", "active
 inline constexpr std::initializer_list<const char*> kObjective = {"kind", "weights", "utopia"};
 
 inline constexpr std::initializer_list<const char*> kGa = {
-    "population", "generations",       "crossover_rate", "mutation_rate", "operators",
-    "tournament", "elitism",           "stall_generations", "seed",       "threads"};
+    "population", "generations", "crossover_rate",    "mutation_rate", "operators",
+    "tournament", "elitism",     "stall_generations", "seed",          "threads"};
+
+// "optimizer": its "kind", then per kind: paper_ga the keys of "ga"; cmaes and de the settings
+// they share with the GA and their own.
+inline constexpr std::initializer_list<const char*> kOptimizerPaperGa = {
+    "kind",       "population", "generations",       "crossover_rate", "mutation_rate", "operators",
+    "tournament", "elitism",    "stall_generations", "seed",           "threads"};
+inline constexpr std::initializer_list<const char*> kOptimizerCmaes = {
+    "kind", "population", "generations", "stall_generations",
+    "seed", "threads",    "sigma0",      "restart_tolerance"};
+inline constexpr std::initializer_list<const char*> kOptimizerDe = {
+    "kind", "population", "generations", "stall_generations",
+    "seed", "threads",    "variant",     "restart_tolerance"};
 
 }  // namespace rotorstudio::study::keys

@@ -9,6 +9,7 @@
 
 #include "rotorstudio/model/design_vector.hpp"
 #include "rotorstudio/numerics/thread_pool.hpp"
+#include "rotorstudio/optim/pagmo_optimizers.hpp"
 
 namespace rotorstudio::study {
 
@@ -155,8 +156,15 @@ StudyResult StudyRunner::execute(const optim::GaResult* previous, const StudyObs
   const optim::Genome start_genome = space_.genome(study_.baseline());
   if (bounds.contains(start_genome))
     settings.initial_genomes = {start_genome};
-  const optim::GeneticAlgorithm ga(bounds, settings);
-  out.ga = previous ? ga.resume(*previous, batch, report, stop) : ga.run(batch, report, stop);
+  if (study_.optimizer == optim::OptimizerKind::PaperGa) {
+    const optim::GeneticAlgorithm ga(bounds, settings);
+    out.ga = previous ? ga.resume(*previous, batch, report, stop) : ga.run(batch, report, stop);
+  } else {
+    // No state to restore from `previous`: a resume replays the run, the cache serving what the
+    // previous part evaluated (pagmo_optimizers.hpp).
+    out.ga = optim::runPagmoOptimizer(study_.optimizer, bounds, settings, study_.pagmo, batch,
+                                      report, stop);
+  }
   if (!out.ga.best_genome.empty()) {
     out.best = evaluate(space_.design(out.ga.best_genome));
     out.best_objective = objectiveOf(out.best, study_.objective, reference);

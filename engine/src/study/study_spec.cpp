@@ -18,14 +18,39 @@ std::array<VariableSpec, 4> paperBounds(const model::DesignVector& baseline) {
   return v;
 }
 
+std::size_t evaluationBudget(const StudySpec& s) {
+  const auto population = static_cast<std::size_t>(s.ga.population);
+  const auto generations = static_cast<std::size_t>(s.ga.generations);
+  if (s.optimizer != optim::OptimizerKind::PaperGa)
+    return population * (generations + 1);
+  return population + generations * static_cast<std::size_t>(s.ga.pairsPerGeneration()) *
+                          static_cast<std::size_t>(s.ga.offspringPerPair());
+}
+
+void switchOptimizer(StudySpec& s, optim::OptimizerKind kind) {
+  const std::size_t budget = evaluationBudget(s);
+  const auto population = static_cast<std::size_t>(s.ga.population);
+  s.optimizer = kind;
+  if (kind != optim::OptimizerKind::PaperGa) {
+    s.ga.generations = budget > population ? static_cast<int>(budget / population) - 1 : 0;
+    return;
+  }
+  const auto per_generation = static_cast<std::size_t>(s.ga.pairsPerGeneration()) *
+                              static_cast<std::size_t>(s.ga.offspringPerPair());
+  s.ga.generations =
+      budget > population ? static_cast<int>((budget - population) / per_generation) : 0;
+}
+
 std::string settingsName(const StudySpec& s) {
   constexpr std::array<const char*, 3> kObjectives = {"Euclidean", "min-max", "weighted"};
   constexpr std::array<const char*, 3> kInflows = {"uniform", "linear (Drees)", "free-wake"};
   constexpr std::array<const char*, 2> kAerodynamics = {"quasi-steady", "unsteady"};
+  constexpr std::array<const char*, 3> kOptimizers = {"", ", CMA-ES", ", DE"};  // GA: unnamed
   const auto& a = s.rotor.analysis;
-  return std::string(kObjectives.at(static_cast<std::size_t>(s.objective.kind))) +
-         " objective, " + kInflows.at(static_cast<std::size_t>(a.inflow)) + " inflow, " +
-         kAerodynamics.at(static_cast<std::size_t>(a.aerodynamics)) + " aerodynamics";
+  return std::string(kObjectives.at(static_cast<std::size_t>(s.objective.kind))) + " objective, " +
+         kInflows.at(static_cast<std::size_t>(a.inflow)) + " inflow, " +
+         kAerodynamics.at(static_cast<std::size_t>(a.aerodynamics)) + " aerodynamics" +
+         kOptimizers.at(static_cast<std::size_t>(s.optimizer));
 }
 
 void validateStudy(const StudySpec& s, const std::string& source) {
@@ -69,6 +94,13 @@ void validateStudy(const StudySpec& s, const std::string& source) {
     s.ga.validate();
   } catch (const std::invalid_argument& e) {
     throw InputError(source, "ga", e.what());
+  }
+  if (s.optimizer != optim::OptimizerKind::PaperGa) {
+    try {
+      optim::validatePagmoSettings(s.optimizer, s.ga, s.pagmo);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(source, "optimizer", e.what());
+    }
   }
   if (s.threads < 1 || s.threads > 256)
     throw InputError(source, "ga.threads", "must be in [1, 256]");

@@ -1,13 +1,14 @@
 #pragma once
 // StudyRunner: one optimization run of a study (model.md sections 8-9): the baseline evaluated
-// once with the run's model, then the genetic algorithm (genetic_algorithm.hpp) over the study's
-// design space, every batch of candidates evaluated in parallel on a thread pool.
+// once with the run's model, then the study's optimizer (the paper's genetic algorithm,
+// genetic_algorithm.hpp, or a pagmo optimizer, pagmo_optimizers.hpp) over the study's design
+// space, every batch of candidates evaluated in parallel on a thread pool.
 //
 // Determinism: an evaluation is a pure function of the design and the model (each candidate is
 // warm-started from the baseline's solution, never from whichever candidate a thread did before;
 // a warm start that fails is retried from rest), every result goes to the slot of its candidate,
-// and the GA draws its random numbers from (seed, generation, index) streams: a run is
-// bit-identical for any thread count.
+// and the optimizers' draws do not depend on evaluation order: a run is bit-identical for any
+// thread count.
 // Cache: identical designs (bit for bit, same model) are evaluated once; a cache passed in (for
 // example filled from a session database) serves a resumed run.
 // Failures: a design whose evaluation fails (trim or response not converged, bad design, any
@@ -84,7 +85,9 @@ class StudyRunner {
   aeroelastic::Evaluation evaluateInDetail(const model::DesignVector& x) const;
 
   StudyResult run(const StudyObserver& observe = {}, std::stop_token stop = {});
-  // Continues a run from its last complete generation (GeneticAlgorithm::resume).
+  // Continues a run from its last complete generation (GeneticAlgorithm::resume); a pagmo
+  // optimizer's run is replayed from the start instead, the cache serving what `previous`
+  // evaluated (with this runner's cache, or one filled from a session, nothing is recomputed).
   StudyResult resume(const optim::GaResult& previous, const StudyObserver& observe = {},
                      std::stop_token stop = {});
 

@@ -3,12 +3,14 @@
 // the rotor with its numerical model, the four design variables of the paper's Eq. 14 with
 // their absolute bounds, the vibration objective and the genetic algorithm's settings.
 #include <array>
+#include <cstddef>
 #include <string>
 
 #include "rotorstudio/model/design_vector.hpp"
 #include "rotorstudio/model/rotor_spec.hpp"
 #include "rotorstudio/optim/genetic_algorithm.hpp"
 #include "rotorstudio/optim/objectives.hpp"
+#include "rotorstudio/optim/pagmo_optimizers.hpp"
 
 namespace rotorstudio::study {
 
@@ -38,7 +40,11 @@ struct StudySpec {
   model::RotorSpec rotor;                   // the study's model settings applied
   std::array<VariableSpec, 4> variables{};  // EIy, EIz, GJ, mass (kDesignVariableNames)
   ObjectiveSpec objective;
+  // The optimizer: the paper's GA (its settings in `ga`), or a pagmo optimizer with population,
+  // generations, stall_generations and seed from `ga` and its own settings in `pagmo`.
+  optim::OptimizerKind optimizer = optim::OptimizerKind::PaperGa;
   optim::GaSettings ga;
+  optim::PagmoSettings pagmo;
   int threads = 1;  // evaluations in parallel; results do not depend on it
 
   // The rotor's baseline design X_b (model::baselineDesign).
@@ -49,15 +55,27 @@ struct StudySpec {
 // mass, all four active.
 std::array<VariableSpec, 4> paperBounds(const model::DesignVector& baseline);
 
+// The evaluations a run of the study sends when it runs to its end: the GA's population +
+// generations x pairs x offspring per pair (GaSettings), a pagmo optimizer's population x
+// (generations + 1).
+std::size_t evaluationBudget(const StudySpec& study);
+
+// The study run by `kind` instead, with its population and, as far as it goes, its budget of
+// evaluations: as many generations of `kind` as fit in evaluationBudget(study) (case II's 1820 for
+// the paper's GA: 90 generations of 20 for a pagmo optimizer). The settings are not validated.
+void switchOptimizer(StudySpec& study, optim::OptimizerKind kind);
+
 // A name that says what the study's settings are: "min-max objective, uniform inflow,
 // quasi-steady aerodynamics" (the GUI names its runs so: a preset's name, such as case II's
-// "... linear (Drees) inflow", would be wrong once its inflow is changed).
+// "... linear (Drees) inflow", would be wrong once its inflow is changed); a pagmo optimizer's
+// name follows (", CMA-ES", ", DE"), the paper's GA is not named.
 std::string settingsName(const StudySpec& study);
 
 // Checks what parsing enforces on a study built in code (for example after an edit in the GUI):
 // the rotor (validateRotor), every bound finite and positive with lower <= upper, at least one
 // active variable, the baseline inside the bounds of fixed variables irrelevant, weights finite
-// and non-negative with one positive, GA settings (GaSettings::validate) and threads in
+// and non-negative with one positive, GA settings (GaSettings::validate), a pagmo optimizer's
+// settings (validatePagmoSettings, key "optimizer") and threads in
 // [1, 256]. Throws InputError(source, key, problem).
 void validateStudy(const StudySpec& study, const std::string& source);
 

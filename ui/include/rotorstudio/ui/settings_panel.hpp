@@ -1,6 +1,8 @@
 #pragma once
-// SettingsPanel: the run settings a user edits before pressing Run: GA population, generations,
-// seed and threads, the objective (Euclidean, min-max, or weighted with one weight per 4/rev
+// SettingsPanel: the run settings a user edits before pressing Run: the optimizer (the paper's
+// GA, CMA-ES or DE; choosing another keeps the population and sets as many generations as fit in
+// the same budget of evaluations, study::switchOptimizer), population, generations, seed and
+// threads, the objective (Euclidean, min-max, or weighted with one weight per 4/rev
 // load, the weights shown and editable only for it), the inflow and aerodynamic models and the four
 // design variables (VariableEditor), which "Paper bounds" sets to +-30 % (stiffnesses) and +-20 %
 // (mass) of the rotor's baseline (study::paperBounds). It edits a copy of a study (setStudy);
@@ -51,6 +53,7 @@ class SettingsPanel : public QWidget {
   // button) or with its active flag kept (after a rotor import).
   void usePaperBounds(bool keep_active = false);
 
+  QComboBox* optimizerBox() const { return optimizer_; }
   QSpinBox* populationBox() const { return population_; }
   QSpinBox* generationsBox() const { return generations_; }
   QSpinBox* seedBox() const { return seed_; }
@@ -68,12 +71,16 @@ class SettingsPanel : public QWidget {
 
  private:
   void check();
+  // After the optimizer box changed: the generations that keep the evaluation budget.
+  void keepBudget();
   QGroupBox* buildWeights();
   bool weighted() const;
   // The weights can be edited while the panel is editable and the objective is weighted.
   void enableWeights();
 
   study::StudySpec base_;
+  QComboBox* optimizer_ = nullptr;
+  optim::OptimizerKind shown_optimizer_ = optim::OptimizerKind::PaperGa;  // before a change
   QSpinBox* population_ = nullptr;
   QSpinBox* generations_ = nullptr;
   QSpinBox* seed_ = nullptr;

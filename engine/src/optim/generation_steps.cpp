@@ -1,0 +1,63 @@
+#include "optim/generation_steps.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace rotorstudio::optim {
+
+namespace {
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+}  // namespace
+
+GenerationReport summarizeGeneration(int generation, std::vector<Genome> population,
+                                     std::vector<double> fitness) {
+  GenerationReport report;
+  report.generation = generation;
+  report.best_fitness = kInfinity;
+  report.worst_fitness = -kInfinity;
+  double sum = 0.0;
+  int finite = 0;
+  std::size_t best = 0;
+  for (std::size_t i = 0; i < fitness.size(); ++i) {
+    const double f = fitness[i];
+    if (f < report.best_fitness) {
+      report.best_fitness = f;
+      best = i;
+    }
+    if (std::isfinite(f)) {
+      sum += f;
+      ++finite;
+      report.worst_fitness = std::max(report.worst_fitness, f);
+    } else if (f > 0.0) {
+      ++report.failed;
+    }
+  }
+  report.mean_fitness = finite > 0 ? sum / finite : kInfinity;
+  if (finite == 0)
+    report.worst_fitness = kInfinity;
+  report.best_genome = population[best];
+  report.population = std::move(population);
+  report.fitness = std::move(fitness);
+  return report;
+}
+
+int countFailures(const std::vector<double>& fitness) {
+  return static_cast<int>(
+      std::count_if(fitness.begin(), fitness.end(), [](double f) { return f == kInfinity; }));
+}
+
+std::vector<double> evaluateCounted(const BatchEvaluator& evaluate,
+                                    const std::vector<Genome>& designs, std::stop_token stop,
+                                    std::size_t& evaluations) {
+  std::vector<double> fitness(designs.size(), std::numeric_limits<double>::quiet_NaN());
+  if (!designs.empty())
+    evaluate(designs, fitness, stop);
+  for (double& f : fitness)
+    f = fitnessOrInfinity(f);
+  if (!stop.stop_requested())
+    evaluations += designs.size();
+  return fitness;
+}
+
+}  // namespace rotorstudio::optim

@@ -1,0 +1,266 @@
+#include "rotorstudio/optim/pagmo_optimizers.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "optim/generation_steps.hpp"
+#include "pagmo_stepper.hpp"
+
+namespace rotorstudio::optim {
+
+namespace {
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+[[noreturn]] void badSetting(const char* field, const std::string& problem,
+                             const std::string& value) {
+  throw std::invalid_argument(std::string("optimizer settings: ") + field + ": " + problem +
+                              " (got " + value + ")");
+}
+
+// The linear map between the unit box and the bounds.
+struct UnitMap {
+  const Bounds& bounds;
+
+  Genome genome(const UnitPoint& u) const {
+    Genome g(u.size());
+    for (std::size_t i = 0; i < u.size(); ++i)
+      g[i] = bounds.lower[i] + u[i] * (bounds.upper[i] - bounds.lower[i]);
+    return clipToBounds(std::move(g), bounds);
+  }
+  UnitPoint unit(const Genome& g) const {
+    UnitPoint u(g.size(), 0.0);
+    for (std::size_t i = 0; i < g.size(); ++i) {
+      const double span = bounds.upper[i] - bounds.lower[i];
+      u[i] = span > 0.0 ? std::clamp((g[i] - bounds.lower[i]) / span, 0.0, 1.0) : 0.0;
+    }
+    return u;
+  }
+};
+
+struct DriverSettings {
+  PagmoStepperSettings stepper;
+  double restart_tolerance = 0.0;
+};
+
+// One run: generation 0 by the project's generator, then pagmo's generations.
+class Driver {
+ public:
+  Driver(const DriverSettings& settings, const Bounds& bounds, const GaSettings& common,
+         const BatchEvaluator& evaluate, const GenerationObserver& observe, std::stop_token stop)
+      : settings_(settings),
+        map_{bounds},
+        common_(common),
+        evaluate_(evaluate),
+        observe_(observe),
+        stop_(std::move(stop)) {}
+
+  GaResult run() {
+    if (!initialize())
+      return finish(GaStatus::Stopped);
+    while (true) {
+      const GenerationReport& last = result_.history.back();
+      if (last.generation >= common_.generations)
+        return finish(GaStatus::Completed);
+      if (common_.stall_generations > 0 &&
+          last.generations_without_improvement >= common_.stall_generations)
+        return finish(GaStatus::Stalled);
+      if (stop_.stop_requested() || !advance())
+        return finish(GaStatus::Stopped);
+    }
+  }
+
+ private:
+  bool initialize() {
+    if (stop_.stop_requested())
+      return false;
+    const auto n = static_cast<std::size_t>(common_.population);
+    std::vector<Genome> genomes(n);
+    for (std::size_t j = 0; j < n; ++j) {
+      Rng rng = Rng::stream(common_.seed, 0, j);
+      genomes[j] = j < common_.initial_genomes.size() ? common_.initial_genomes[j]
+                                                      : randomGenome(map_.bounds, rng);
+    }
+    return start(0, std::move(genomes), settings_.stepper.seed);
+  }
+
+  // Generation `generation` as a new start: `genomes` evaluated as one batch, a new pagmo state
+  // from them with the generator seeded `seed`. False if a stop was requested.
+  bool start(int generation, std::vector<Genome> genomes, unsigned seed) {
+    std::vector<double> fitness = evaluateBatch(genomes);
+    if (stop_.stop_requested())
+      return false;
+    std::vector<UnitPoint> points;
+    for (const Genome& g : genomes)
+      points.push_back(map_.unit(g));
+    PagmoStepperSettings stepper = settings_.stepper;
+    stepper.seed = seed;
+    stepper_ = makePagmoStepper(stepper, points, fitness);
+    considerBest(genomes, fitness);
+    const int failed = countFailures(fitness);
+    record(generation, std::move(genomes), std::move(fitness), failed);
+    return true;
+  }
+
+  // Whether the population of `last` has collapsed: every member finite and the spread of their
+  // fitness (worst - best) at most restart_tolerance times the best's magnitude.
+  bool collapsed(const GenerationReport& last) const {
+    if (settings_.restart_tolerance <= 0.0 || last.failed > 0 || last.fitness.empty())
+      return false;
+    const auto [low, high] = std::minmax_element(last.fitness.begin(), last.fitness.end());
+    return *high - *low <= settings_.restart_tolerance * std::max(std::abs(*low), 1e-300);
+  }
+
+  // A restart as generation `generation`: a new population uniform within the bounds from
+  // Rng::stream(seed, generation, j), evaluated as one batch, and a new pagmo state (its seed
+  // offset by the generation); the best so far is kept. False if a stop was requested.
+  bool restart(int generation) {
+    const auto n = static_cast<std::size_t>(common_.population);
+    std::vector<Genome> genomes(n);
+    for (std::size_t j = 0; j < n; ++j) {
+      Rng rng = Rng::stream(common_.seed, static_cast<std::uint64_t>(generation), j);
+      genomes[j] = randomGenome(map_.bounds, rng);
+    }
+    return start(generation, std::move(genomes),
+                 settings_.stepper.seed + 7919u * static_cast<unsigned>(generation));
+  }
+
+  // One pagmo generation through one batch (or a restart after a collapse); false if a stop was
+  // requested.
+  bool advance() {
+    if (collapsed(result_.history.back()))
+      return restart(result_.history.back().generation + 1);
+    const std::vector<UnitPoint> asked = stepper_->ask();
+    std::vector<Genome> candidates;
+    candidates.reserve(asked.size());
+    for (const auto& u : asked)
+      candidates.push_back(map_.genome(u));
+    const std::vector<double> fitness = evaluateBatch(candidates);
+    if (stop_.stop_requested())
+      return false;
+    const std::function<double(const UnitPoint&)> alone = [this](const UnitPoint& u) {
+      return evaluateBatch({map_.genome(u)}).front();
+    };
+    stepper_->tell(asked, fitness, alone);
+    if (stop_.stop_requested())
+      return false;  // a point evaluated alone may have been abandoned
+    considerBest(candidates, fitness);
+    std::vector<Genome> members;
+    for (const auto& u : stepper_->members())
+      members.push_back(map_.genome(u));
+    std::vector<double> member_fitness = stepper_->memberFitness();
+    for (double& f : member_fitness)
+      f = fitnessOrInfinity(f);
+    record(result_.history.back().generation + 1, std::move(members), std::move(member_fitness),
+           countFailures(fitness));
+    return true;
+  }
+
+  std::vector<double> evaluateBatch(const std::vector<Genome>& designs) {
+    return evaluateCounted(evaluate_, designs, stop_, result_.evaluations);
+  }
+
+  // The best candidate ever evaluated: the first strictly fitter one replaces it.
+  void considerBest(const std::vector<Genome>& designs, const std::vector<double>& fitness) {
+    for (std::size_t i = 0; i < designs.size(); ++i) {
+      if (fitness[i] < best_fitness_ || best_genome_.empty()) {
+        best_fitness_ = fitness[i];
+        best_genome_ = designs[i];
+      }
+    }
+  }
+
+  void record(int generation, std::vector<Genome> members, std::vector<double> fitness,
+              int failed_candidates) {
+    GenerationReport report =
+        summarizeGeneration(generation, std::move(members), std::move(fitness));
+    report.best_fitness = best_fitness_;
+    report.best_genome = best_genome_;
+    report.failed_candidates = failed_candidates;
+    report.evaluations = result_.evaluations;
+    const bool improved = best_fitness_ < result_.best_fitness;
+    report.generations_without_improvement =
+        (improved || result_.history.empty())
+            ? 0
+            : result_.history.back().generations_without_improvement + 1;
+    result_.best_fitness = best_fitness_;
+    result_.best_genome = best_genome_;
+    result_.population = report.population;
+    result_.fitness = report.fitness;
+    result_.history.push_back(std::move(report));
+    if (observe_)
+      observe_(result_.history.back());
+  }
+
+  GaResult finish(GaStatus status) {
+    result_.status = status;
+    return std::move(result_);
+  }
+
+  DriverSettings settings_;
+  UnitMap map_;
+  const GaSettings& common_;
+  const BatchEvaluator& evaluate_;
+  const GenerationObserver& observe_;
+  std::stop_token stop_;
+  std::unique_ptr<PagmoStepper> stepper_;
+  GaResult result_;
+  Genome best_genome_;
+  double best_fitness_ = kInfinity;
+};
+
+}  // namespace
+
+void validatePagmoSettings(OptimizerKind kind, const GaSettings& common,
+                           const PagmoSettings& settings) {
+  if (kind == OptimizerKind::PaperGa)
+    badSetting("kind", "is not a pagmo optimizer", kOptimizerNames[0]);
+  const int minimum = kind == OptimizerKind::Cmaes ? 5 : 7;
+  if (common.population < minimum)
+    badSetting("population", "must be at least " + std::to_string(minimum),
+               std::to_string(common.population));
+  if (common.generations < 0)
+    badSetting("generations", "must be at least 0", std::to_string(common.generations));
+  if (common.stall_generations < 0)
+    badSetting("stall_generations", "must be at least 0", std::to_string(common.stall_generations));
+  if (common.initial_genomes.size() >= static_cast<std::size_t>(common.population))
+    badSetting("initial_genomes",
+               "must be fewer than the population of " + std::to_string(common.population),
+               std::to_string(common.initial_genomes.size()));
+  if (!std::isfinite(settings.sigma0) || !(settings.sigma0 > 0.0) || settings.sigma0 > 1.0)
+    badSetting("sigma0", "must be in (0, 1]", std::to_string(settings.sigma0));
+  if (!std::isfinite(settings.restart_tolerance) || settings.restart_tolerance < 0.0)
+    badSetting("restart_tolerance", "must be finite and non-negative",
+               std::to_string(settings.restart_tolerance));
+  if (settings.de_variant < 1 || settings.de_variant > 18)
+    badSetting("variant", "must be in [1, 18]", std::to_string(settings.de_variant));
+}
+
+GaResult runPagmoOptimizer(OptimizerKind kind, const Bounds& bounds, const GaSettings& common,
+                           const PagmoSettings& settings, const BatchEvaluator& evaluate,
+                           const GenerationObserver& observe, std::stop_token stop) {
+  bounds.validate();
+  validatePagmoSettings(kind, common, settings);
+  for (const Genome& g : common.initial_genomes) {
+    if (!bounds.contains(g))
+      throw std::invalid_argument(
+          "optimizer settings: initial_genomes: a genome outside the "
+          "bounds");
+  }
+  DriverSettings driver_settings;
+  PagmoStepperSettings& stepper = driver_settings.stepper;
+  stepper.algorithm = kind == OptimizerKind::Cmaes ? PagmoAlgorithm::Cmaes : PagmoAlgorithm::Sade;
+  stepper.sigma0 = settings.sigma0;
+  stepper.variant = static_cast<unsigned>(settings.de_variant);
+  stepper.seed = static_cast<unsigned>(common.seed ^ (common.seed >> 32));
+  driver_settings.restart_tolerance = settings.restart_tolerance;
+  Driver driver(driver_settings, bounds, common, evaluate, observe, std::move(stop));
+  return driver.run();
+}
+
+}  // namespace rotorstudio::optim
