@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(RotorStudio VERSION 0.4.0 LANGUAGES CXX
+project(RotorStudio VERSION 0.4.1 LANGUAGES CXX
   DESCRIPTION "Helicopter rotor aeroelastic optimization for vibration reduction")
 
 # Layers (dependencies point down only):
@@ -31,6 +31,8 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(Threads REQUIRED)
+# pagmo2 (Debian's libpagmo-dev): the CMA-ES and differential-evolution optimizers.
+find_package(Pagmo 2.18 REQUIRED)
 
 add_subdirectory(resources)
 add_subdirectory(engine)
