@@ -343,13 +343,13 @@ Setup makeSetup(const FreeWakeConfig& config, numerics::ThreadPool* pool, int az
 
 // The far wake beyond the last marker (FreeWakeConfig::far_wake_cylinder), one cylinder per
 // trailed element: the tip vortex (table block 0) and each inboard-sheet trailer (block 1 + q).
-// Each is the right cylinder through its element's last ring of markers (all wake azimuths at the
-// last age): start at the ring's centroid, axis along the centroid's displacement over the last
-// turn, pitch h its length, radius the ring's mean distance from the axis, smoothing h / Nb (the
-// helices' spacing); its tangential vorticity Nb Gamma_mean / h, signed by the sense in which the
-// helices turn about the axis. In hover that continues the helices to infinity; in forward flight
-// at mu = 0.3 three turns end some 5.7 R downstream and the cylinders change the baseline's
-// induced power factor by 0.3 % (docs/free_wake.md).
+// Each starts on its element's last ring of markers (all wake azimuths at the last age): at the
+// ring's centroid, with the ring's mean distance from the axis as radius. Axis and pitch h are
+// the far wake's own convection (farWakeConvection), the smoothing h / Nb (the helices'
+// spacing), the tangential vorticity Nb Gamma_mean / h, signed by the sense in which the helices
+// turn about the axis. In hover that continues the helices to infinity; in forward flight at
+// mu = 0.3 three turns end some 5.7 R downstream and the cylinders change the baseline's induced
+// power factor by 0.06 % (docs/free_wake.md).
 struct FarWakeCylinder {
   VortexCylinder shape;
   WakeInfluence::FarStrength strength;

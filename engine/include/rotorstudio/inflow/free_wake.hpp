@@ -31,6 +31,9 @@
 //   descends with the tip vortex. It starts at the near-wake cut (near_wake_cut; the first part
 //   behind each blade is the unsteady aerodynamic model's, model.md section 6) and runs to the end
 //   of the wake; a core of half the trailer spacing smooths it.
+// - with far_wake_cylinder, the wake beyond the last marker: the tip vortex's and each sheet
+//   trailer's helices as semi-infinite cylinders of tangential vorticity (vortex_cylinder.hpp),
+//   convected with the free stream and their own far-wake velocity.
 // The tip-vortex geometry r(psi, zeta) on the grid psi_i = i dpsi (i < N_psi = 2 pi / dpsi),
 // zeta_j = j dpsi (j <= N_zeta = wake_turns N_psi) satisfies the wake transport equation
 //   dr/dpsi + dr/dzeta = V_inf + v_induced(r),   r(psi, 0) = tip of the blade at psi,
@@ -139,8 +142,8 @@ struct FreeWakeConfig {
   // Smallest core, in chords, of any wake element seen by the blade (lifting-line averaging).
   double blade_core_chords = 0.5;
   double far_wake_turns = 0.0;  // rigid turns after the free wake (needs wake_turns >= 1)
-  // The wake beyond its last turn as semi-infinite vortex cylinders (farWakeCylinders; needs
-  // wake_turns + far_wake_turns >= 1), acting on the blades and on the markers.
+  // The wake beyond its last marker as semi-infinite vortex cylinders (free_wake.cpp,
+  // farWakeCylinders): every one acts on the blades, the tip vortex's on the markers too.
   bool far_wake_cylinder = false;
   double divergence_rms = 0.5;  // RMS change (R) taken as a blow-up
 
