@@ -6,11 +6,14 @@
 # makePagmoStepper visible. pagmo's CMA-ES holds Eigen matrices, which Eigen allocates with
 # 32-byte alignment under -march=x86-64-v3 and 16 in pagmo's own build: engine code that copied
 # or freed them crashed ("double free or corruption"). Hidden symbols keep this library's Eigen
-# code its own.
+# code its own. For the same reason it is not instrumented by the sanitizer build: under
+# -fsanitize=address Eigen stops relying on glibc's 16-byte aligned malloc and frees with its own
+# offset scheme what pagmo allocated with plain malloc ("attempting free on address which was not
+# malloc()-ed" in pagmo::cmaes::evolve).
 add_library(rotorstudio_pagmo SHARED ${CMAKE_CURRENT_SOURCE_DIR}/pagmo/pagmo_stepper.cpp)
 get_target_property(pagmo_options rotorstudio_pagmo COMPILE_OPTIONS)
 if(pagmo_options)
-  list(FILTER pagmo_options EXCLUDE REGEX "^-march=")
+  list(FILTER pagmo_options EXCLUDE REGEX "^-march=|^-fsanitize=|^-fno-sanitize-recover")
   set_target_properties(rotorstudio_pagmo PROPERTIES COMPILE_OPTIONS "${pagmo_options}")
 endif()
 set_target_properties(rotorstudio_pagmo PROPERTIES CXX_VISIBILITY_PRESET hidden
