@@ -17,14 +17,16 @@
 #include <limits>
 #include <numbers>
 
+#include "rotorstudio/inflow/free_wake.hpp"
+
 namespace rotorstudio::ui {
 
 namespace {
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
-// The total inflow of `data` at radius r and azimuth psi (rad): bilinear, periodic in psi, held
+// The total inflow of `data` at radius r and azimuth psi (rad): bilinear, periodic in psi (the
+// free wake's azimuthWeights), held
 // beyond the last station up to the tip; NaN inboard of the first station or beyond the tip.
 double inflowAt(const DesignAirloads& data, double r, double psi) {
   const std::vector<double>& x = data.airloads.r;
@@ -39,15 +41,12 @@ double inflowAt(const DesignAirloads& data, double r, double psi) {
                        ? 0.0
                        : (r - x[static_cast<std::size_t>(j0)]) /
                              (x[static_cast<std::size_t>(j1)] - x[static_cast<std::size_t>(j0)]);
-  const auto na = static_cast<double>(data.psi.size());
-  double u = std::fmod(psi - data.psi.front(), kTwoPi) / kTwoPi * na;
-  if (u < 0.0)
-    u += na;
-  const auto k0 = static_cast<Eigen::Index>(std::floor(u)) % static_cast<Eigen::Index>(na);
-  const Eigen::Index k1 = (k0 + 1) % static_cast<Eigen::Index>(na);
-  const double f = u - std::floor(u);
-  const auto at = [&](Eigen::Index k) { return (1.0 - t) * lambda(j0, k) + t * lambda(j1, k); };
-  return (1.0 - f) * at(k0) + f * at(k1);
+  const inflow::AzimuthWeights w = inflow::azimuthWeights(data.psi, psi);
+  const auto at = [&](std::size_t k) {
+    const auto column = static_cast<Eigen::Index>(k);
+    return (1.0 - t) * lambda(j0, column) + t * lambda(j1, column);
+  };
+  return w.w0 * at(w.k0) + w.w1 * at(w.k1);
 }
 
 // The map's data: plot x = y/R (advancing side right), plot y = -x/R (nose up), so the blade
