@@ -27,8 +27,12 @@ rotorstudio_gtest(slow slow 600 rotorstudio_engine rotorstudio_database SQLite::
 rotorstudio_gtest(database database 120 rotorstudio_database SQLite::SQLite3)
 rotorstudio_gtest(cli cli 120 rotorstudio_engine nlohmann_json::nlohmann_json)
 # `reproduce --quick` end to end (minutes): run by ./dev test, left out of the sanitizer pass.
-rotorstudio_gtest(reproduce reproduce 1200 nlohmann_json::nlohmann_json)
-target_sources(test_reproduce PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli.cpp)
+# The report's tests compile its sources (app/cli/) in: they need no run.
+rotorstudio_gtest(reproduce reproduce 1200 rotorstudio_engine nlohmann_json::nlohmann_json)
+target_sources(test_reproduce PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli.cpp
+  ${PROJECT_SOURCE_DIR}/app/cli/results_report.cpp ${PROJECT_SOURCE_DIR}/app/cli/evaluation_json.cpp
+  ${PROJECT_SOURCE_DIR}/app/cli/reproduction_lookup.cpp)
+target_include_directories(test_reproduce PRIVATE ${PROJECT_SOURCE_DIR}/report/include)
 target_compile_definitions(test_reproduce PRIVATE
   ROTORSTUDIO_EXPECT_PNG=$<IF:$<BOOL:${ROTORSTUDIO_GUI}>,1,0>)
 foreach(cli_user IN ITEMS test_cli test_slow test_reproduce)

@@ -28,7 +28,7 @@ namespace {
 
 struct ReproduceOptions {
   std::string db, out = "reproduction";
-  bool quick = false;
+  bool quick = false, no_reference = false;
   int seeds = 3;
   int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 };
@@ -48,6 +48,8 @@ std::string commandLine(const ReproduceOptions& o) {
     c += " --quick";
   if (!o.quick && o.seeds != 3)
     c += " --seeds " + std::to_string(o.seeds);
+  if (o.no_reference)
+    c += " --no-reference";
   return c;
 }
 
@@ -79,6 +81,7 @@ int runReproduce(const ReproduceOptions& o) {
   settings.quick = o.quick;
   settings.seeds = o.seeds;
   settings.threads = o.threads;
+  settings.reference = !o.no_reference;
   const Reproduction r = reproduce(
       settings, [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); });
   const std::vector<Figure> figures = reproductionFigures(r);
@@ -93,7 +96,7 @@ int runReproduce(const ReproduceOptions& o) {
   std::printf("%s: %zu runs, %zu cross-evaluations, %zu figures, %.0f s\n",
               (dir / "results.md").string().c_str(), r.runs.size(), r.cross.size(), figures.size(),
               r.wall_s);
-  for (const Conclusion& c : testConclusions(r))
+  for (const Conclusion& c : testConclusions(r, ConclusionBasis::PaperGa))
     std::printf("  %s %s\n", c.holds ? "holds:        " : "does not hold:", c.claim.c_str());
   return 0;
 }
@@ -113,6 +116,9 @@ void addReproduceCommand(CLI::App& app, CommandRunner& runner) {
                     std::to_string(kQuickGenerations) +
                     " generations, one seed per case: a few minutes");
   cmd->add_option("--seeds", options->seeds, "Seeds per case (default 3)");
+  cmd->add_flag("--no-reference", options->no_reference,
+                std::string("Without the reference optimizer's run per case (") +
+                    optim::kOptimizerNames[static_cast<std::size_t>(kReferenceOptimizer)] + ")");
   cmd->add_option("--threads", options->threads, "Evaluations in parallel");
   cmd->callback([options, &runner] { runner.set([options] { return runReproduce(*options); }); });
 }

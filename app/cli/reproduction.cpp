@@ -28,13 +28,18 @@ const char* caseNumeral(int case_number) {
   return case_number >= 1 && case_number <= 3 ? numerals[case_number] : "?";
 }
 
-study::StudySpec caseStudy(int case_number, std::uint64_t seed, const ReproductionSettings& s) {
+// The case's preset with `seed`, run by the paper's GA or (reference) by kReferenceOptimizer
+// with the same evaluation budget.
+study::StudySpec caseStudy(int case_number, std::uint64_t seed, const ReproductionSettings& s,
+                           bool reference = false) {
   study::StudySpec spec = study::presetStudy(case_number, resources::find);
   spec.ga.seed = seed;
   if (s.quick) {
     spec.ga.population = kQuickPopulation;
     spec.ga.generations = kQuickGenerations;
   }
+  if (reference)
+    study::switchOptimizer(spec, kReferenceOptimizer);
   spec.threads = s.threads;
   study::validateStudy(spec, "reproduce");
   return spec;
@@ -64,6 +69,7 @@ CaseRun summarize(int case_number, const study::StudySpec& spec,
   CaseRun c;
   c.case_number = case_number;
   c.seed = spec.ga.seed;
+  c.optimizer = optim::kOptimizerNames[static_cast<std::size_t>(spec.optimizer)];
   c.primary = primary;
   c.run_id = outcome.run_id;
   c.reused = reused;
@@ -119,14 +125,14 @@ class Runners {
   std::map<std::string, std::unique_ptr<study::StudyRunner>> by_model_;
 };
 
-CaseRun runCase(database::Session& session, ReplayCache& replay, int case_number,
-                std::uint64_t seed, bool primary, const ReproductionSettings& s,
+CaseRun runCase(database::Session& session, ReplayCache& replay, const study::StudySpec& spec,
+                int case_number, bool primary, const ReproductionSettings& s,
                 const ReproductionLog& log) {
-  const study::StudySpec spec = caseStudy(case_number, seed, s);
   char line[200];
-  std::snprintf(line, sizeof line, "case %s, seed %llu: population %d, %d generations",
-                caseNumeral(case_number), static_cast<unsigned long long>(seed), spec.ga.population,
-                spec.ga.generations);
+  std::snprintf(
+      line, sizeof line, "case %s, %s, seed %llu: population %d, %d generations",
+      caseNumeral(case_number), optim::kOptimizerNames[static_cast<std::size_t>(spec.optimizer)],
+      static_cast<unsigned long long>(spec.ga.seed), spec.ga.population, spec.ga.generations);
   const std::optional<database::RunRecord> existing = findRun(session, spec);
   const auto progress = [&](const study::StudyProgress& p) {
     char g[160];
@@ -172,7 +178,7 @@ ResponseCurves curves(const std::string& label, model::InflowKind inflow, bool o
 }
 
 // The best design of `from` evaluated with `inflow`, stored in the session like
-// `cross-evaluate` stores it; its responses are added to `out`.
+// `cross-evaluate` stores it; the responses of a primary run's design are added to `out`.
 // `spec` is the case's study as caseStudy() makes it (not the session's copy: its JSON round
 // trip moves angles given in degrees by an ulp, and the numbers must be evaluate's exactly).
 CrossEvaluation crossEvaluate(database::Session& session, Runners& runners, const CaseRun& from,
@@ -189,9 +195,11 @@ CrossEvaluation crossEvaluate(database::Session& session, Runners& runners, cons
   session.storeResponse(from.run_id, std::string("cross-evaluate ") + model::nameOf(inflow),
                         runner.modelKey(), from.best_design, e);
   CrossEvaluation c;
-  c.label =
-      std::string("case ") + caseNumeral(from.case_number) + " optimum, " + inflowLabel(inflow);
+  c.label = std::string("case ") + caseNumeral(from.case_number) +
+            (from.primary ? " optimum, " : " best optimum (" + from.optimizer + "), ") +
+            inflowLabel(inflow);
   c.from_case = from.case_number;
+  c.from_run = from.run_id;
   c.inflow = model::nameOf(inflow);
   c.design = from.best_design;
   c.converged = result.converged;
@@ -201,7 +209,8 @@ CrossEvaluation crossEvaluate(database::Session& session, Runners& runners, cons
     c.normalized = result.normalized;
     c.reduction = study::reductionPercent(result.normalized, baseline.normalized);
     c.minmax = optim::minMaxObjective(result.normalized, baseline.normalized);
-    out.responses.push_back(curves(c.label, inflow, true, e));
+    if (from.primary)  // the figures of the responses show the paper's GA's optima
+      out.responses.push_back(curves(c.label, inflow, true, e));
   }
   return c;
 }
@@ -223,14 +232,6 @@ void caseResponses(Runners& runners, const CaseRun& run, const study::StudySpec&
 
 }  // namespace
 
-const CaseRun& Reproduction::primary(int case_number) const {
-  for (const CaseRun& r : runs) {
-    if (r.case_number == case_number && r.primary)
-      return r;
-  }
-  throw std::out_of_range("no primary run of case " + std::to_string(case_number));
-}
-
 Reproduction reproduce(const ReproductionSettings& s, const ReproductionLog& log) {
   if (s.seeds < 1 || s.seeds > 20)
     throw InputError("--seeds", "", "must be between 1 and 20");
@@ -250,8 +251,13 @@ Reproduction reproduce(const ReproductionSettings& s, const ReproductionLog& log
   for (int case_number = 1; case_number <= 3; ++case_number) {
     const std::uint64_t seed0 = study::presetStudy(case_number, resources::find).ga.seed;
     for (int k = 0; k < seeds; ++k) {
-      out.runs.push_back(runCase(session, replay, case_number,
-                                 seed0 + static_cast<std::uint64_t>(k), k == 0, s, log));
+      const study::StudySpec spec =
+          caseStudy(case_number, seed0 + static_cast<std::uint64_t>(k), s);
+      out.runs.push_back(runCase(session, replay, spec, case_number, k == 0, s, log));
+    }
+    if (s.reference) {
+      out.runs.push_back(runCase(session, replay, caseStudy(case_number, seed0, s, true),
+                                 case_number, false, s, log));
     }
   }
   log("cross-evaluations and responses");
@@ -265,6 +271,16 @@ Reproduction reproduce(const ReproductionSettings& s, const ReproductionLog& log
       crossEvaluate(session, runners, two, two_spec, model::InflowKind::FreeWake, out));
   out.cross.push_back(
       crossEvaluate(session, runners, three, three_spec, model::InflowKind::Linear, out));
+  // The best optima, where another run found a better one than the paper's GA's study seed.
+  const CaseRun &best_two = out.best(2), &best_three = out.best(3);
+  if (best_two.run_id != two.run_id) {
+    out.cross.push_back(
+        crossEvaluate(session, runners, best_two, two_spec, model::InflowKind::FreeWake, out));
+  }
+  if (best_three.run_id != three.run_id) {
+    out.cross.push_back(
+        crossEvaluate(session, runners, best_three, three_spec, model::InflowKind::Linear, out));
+  }
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
 }

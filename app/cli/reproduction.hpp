@@ -1,9 +1,10 @@
 #pragma once
 // The paper's reproduction (issue 10, `rotorstudio-cli reproduce`): the three cases of
-// resources/studies/ with several seeds each, run into one session database, the two
-// cross-evaluations of the paper (the case-II optimum with the free wake, Fig. 3; the case-III
-// optimum with linear inflow, Fig. 5) and the azimuthal responses of the baseline and the optima
-// with both inflow models (Fig. 7-12).
+// resources/studies/ with the paper's GA and several seeds each, plus one run of the reference
+// optimizer per case, run into one session database; the two cross-evaluations of the paper (the
+// case-II optimum with the free wake, Fig. 3; the case-III optimum with linear inflow, Fig. 5) of
+// the paper's GA's optima and, where another run found a better one, of the best optima too; and
+// the azimuthal responses of the baseline and the optima with both inflow models (Fig. 7-12).
 //
 // Runs already in the session are reused: a completed run of the same study (the preset with its
 // seed, population and generations; threads do not matter) is replayed in memory from the
@@ -19,8 +20,14 @@
 
 #include "rotorstudio/loads/load_vector.hpp"
 #include "rotorstudio/model/design_vector.hpp"
+#include "rotorstudio/optim/pagmo_optimizers.hpp"
 
 namespace rotorstudio::cli {
+
+// The reference optimizer of every case (docs/optimizers.md: the one that finds the optimum),
+// run beside the paper's GA with the case's own seed and the same evaluation budget, so that the
+// report can say how much of the achievable reduction the paper's method reached.
+inline constexpr optim::OptimizerKind kReferenceOptimizer = optim::OptimizerKind::Cmaes;
 
 // The GA of --quick: a smoke test in a few minutes. Two generations were too few for case III
 // to improve on its baseline after engine 0.3.0 (min-max 1.002 after 56 evaluations).
@@ -32,13 +39,15 @@ struct ReproductionSettings {
   bool quick = false;        // kQuickPopulation, kQuickGenerations, one seed per case
   int seeds = 3;             // the study's own seed and the next seeds - 1
   int threads = 2;           // evaluations in parallel (results do not depend on it)
+  bool reference = true;     // also one run of kReferenceOptimizer per case
 };
 
-// One GA run of one case.
+// One optimizer run of one case.
 struct CaseRun {
   int case_number = 0;
   std::uint64_t seed = 0;
-  bool primary = false;  // the study's own seed: the run the figures show
+  std::string optimizer;  // kOptimizerNames: paper_ga, or the reference optimizer's
+  bool primary = false;   // the paper's GA with the study's own seed: the run the figures show
   long long run_id = 0;
   bool reused = false;  // replayed from the session's cache (nothing computed now)
   std::string status;
@@ -58,6 +67,7 @@ struct CaseRun {
 struct CrossEvaluation {
   std::string label;  // e.g. "case II optimum, free wake"
   int from_case = 0;
+  long long from_run = 0;  // CaseRun::run_id of the design's run
   std::string inflow;
   model::DesignVector design;
   bool converged = false;
@@ -86,6 +96,10 @@ struct Reproduction {
   double wall_s = 0.0;
 
   const CaseRun& primary(int case_number) const;  // std::out_of_range if absent
+  // The run of the case with the lowest objective, any optimizer (the first of equals).
+  const CaseRun& best(int case_number) const;
+  // The cross-evaluation of `run`'s best design with `inflow`; std::out_of_range if absent.
+  const CrossEvaluation& crossOf(const CaseRun& run, const std::string& inflow) const;
 };
 
 // Progress lines for the user (stderr in the CLI).

@@ -36,7 +36,8 @@ Figure caseReductions(const Reproduction& r, int case_number, const std::string&
   for (const CaseRun& run : r.runs) {
     if (run.case_number != case_number)
       continue;
-    chart.series.push_back("seed " + std::to_string(run.seed));
+    const std::string seed = "seed " + std::to_string(run.seed);
+    chart.series.push_back(run.optimizer == "paper_ga" ? seed : run.optimizer + ", " + seed);
     chart.values.push_back(toVector(run.reduction));
   }
   return {stem, caption, chart};
@@ -146,16 +147,16 @@ std::vector<Figure> reproductionFigures(const Reproduction& r) {
   f.push_back(caseReductions(r, 1, "fig01_case1_reductions",
                              "Case I: Euclidean norm, linear inflow",
                              "Fig. 1: case I (Euclidean norm, linear inflow), the 4/rev reductions "
-                             "of the best design of each seed."));
+                             "of the best design of each run."));
   f.push_back(caseReductions(r, 2, "fig02_case2_reductions", "Case II: min-max, linear inflow",
                              "Fig. 2: case II (min-max, linear inflow), the 4/rev reductions of "
-                             "the best design of each seed."));
+                             "the best design of each run."));
   f.push_back(crossReductions(r.cross.at(0), "fig03_case2_optimum_free_wake",
                               "Fig. 3: the case-II optimum (study seed) evaluated with the free "
                               "wake, against the free-wake baseline."));
   f.push_back(caseReductions(r, 3, "fig04_case3_reductions", "Case III: min-max, free wake",
                              "Fig. 4: case III (min-max, free wake), the 4/rev reductions of the "
-                             "best design of each seed."));
+                             "best design of each run."));
   f.push_back(crossReductions(r.cross.at(1), "fig05_case3_optimum_linear",
                               "Fig. 5: the case-III optimum (study seed) evaluated with linear "
                               "inflow, against the linear-inflow baseline."));

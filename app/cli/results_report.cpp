@@ -65,21 +65,67 @@ double objectiveReduction(const CaseRun& run) {
   return 100.0 * (1.0 - run.best_objective / run.baseline_objective);
 }
 
+// The share, in percent, of `best`'s objective reduction that `run` reached (100 when best made
+// none).
+double achieved(const CaseRun& run, const CaseRun& best) {
+  const double possible = objectiveReduction(best);
+  return possible > 0.0 ? 100.0 * objectiveReduction(run) / possible : 100.0;
+}
+
+bool byPaperGa(const CaseRun& run) {
+  return run.optimizer == "paper_ga";
+}
+
+// The paper's GA's runs of the case, one per seed.
 std::vector<const CaseRun*> runsOf(const Reproduction& r, int case_number) {
   std::vector<const CaseRun*> out;
   for (const CaseRun& run : r.runs) {
-    if (run.case_number == case_number)
+    if (run.case_number == case_number && byPaperGa(run))
       out.push_back(&run);
   }
   return out;
 }
 
-double meanSpread(const Reproduction& r, int case_number) {
-  const auto runs = runsOf(r, case_number);
+double meanSpread(const std::vector<const CaseRun*>& runs) {
   double sum = 0.0;
   for (const CaseRun* run : runs)
     sum += spreadOf(run->reduction);
   return runs.empty() ? 0.0 : sum / static_cast<double>(runs.size());
+}
+
+// What one list of verdicts is computed from: a run per case, the runs whose spread of
+// reductions conclusion 1 averages, and the cross-evaluations of the case II and III designs.
+struct Basis {
+  const CaseRun *one, *two, *three;
+  std::vector<const CaseRun*> ones, twos;
+  const CrossEvaluation *two_free_wake, *three_linear;
+  std::string which;  // "seed 2" or "the best of all runs"
+};
+
+Basis basisOf(const Reproduction& r, ConclusionBasis b) {
+  Basis out{};
+  if (b == ConclusionBasis::PaperGa) {
+    out.one = &r.primary(1);
+    out.two = &r.primary(2);
+    out.three = &r.primary(3);
+    out.ones = runsOf(r, 1);
+    out.twos = runsOf(r, 2);
+  } else {
+    out.one = &r.best(1);
+    out.two = &r.best(2);
+    out.three = &r.best(3);
+    out.ones = {out.one};
+    out.twos = {out.two};
+  }
+  out.two_free_wake = &r.crossOf(*out.two, "free_wake");
+  out.three_linear = &r.crossOf(*out.three, "linear");
+  return out;
+}
+
+// "seed 2" for the paper's GA, "cmaes, seed 2" for another optimizer.
+std::string runName(const CaseRun& run) {
+  const std::string seed = "seed " + std::to_string(run.seed);
+  return byPaperGa(run) ? seed : run.optimizer + ", " + seed;
 }
 
 std::string reductionsText(const std::array<double, 6>& reduction) {
@@ -97,27 +143,27 @@ std::string designText(const model::DesignVector& x) {
   return s.str();
 }
 
-Conclusion minMaxIsEven(const Reproduction& r) {
-  const CaseRun &one = r.primary(1), &two = r.primary(2);
+Conclusion minMaxIsEven(const Basis& b) {
+  const CaseRun &one = *b.one, &two = *b.two;
   const bool all_down =
       std::all_of(two.reduction.begin(), two.reduction.end(), [](double v) { return v > 0.0; });
-  const double s1 = meanSpread(r, 1), s2 = meanSpread(r, 2);
+  const double s1 = meanSpread(b.ones), s2 = meanSpread(b.twos);
   Conclusion c;
   c.claim =
       "1. The min-max formulation reduces all six hub loads, and more evenly than the Euclidean "
       "norm.";
   c.holds = all_down && s2 < s1;
-  c.evidence = "Case II (min-max, seed " + std::to_string(two.seed) +
-               ") reductions: " + reductionsText(two.reduction) +
-               (all_down ? " (all six down)" : " (not all down)") + "; case I (Euclidean, seed " +
-               std::to_string(one.seed) + "): " + reductionsText(one.reduction) +
-               ". Spread (largest minus smallest reduction), mean over seeds: case I " +
-               number(s1, 1) + " points, case II " + number(s2, 1) + " points.";
+  c.evidence =
+      "Case II (min-max, " + runName(two) + ") reductions: " + reductionsText(two.reduction) +
+      (all_down ? " (all six down)" : " (not all down)") + "; case I (Euclidean, " + runName(one) +
+      "): " + reductionsText(one.reduction) + ". Spread (largest minus smallest reduction)" +
+      (b.ones.size() > 1 ? ", mean over seeds" : "") + ": case I " + number(s1, 1) +
+      " points, case II " + number(s2, 1) + " points.";
   return c;
 }
 
-Conclusion freeWakeChangesTheDesign(const Reproduction& r) {
-  const CaseRun &two = r.primary(2), &three = r.primary(3);
+Conclusion freeWakeChangesTheDesign(const Basis& basis) {
+  const CaseRun &two = *basis.two, &three = *basis.three;
   const auto x2 = two.best_design.asArray(), x3 = three.best_design.asArray(),
              b = two.baseline_design.asArray();
   double largest = 0.0;
@@ -137,8 +183,8 @@ Conclusion freeWakeChangesTheDesign(const Reproduction& r) {
   return c;
 }
 
-Conclusion freeWakeReducesLess(const Reproduction& r) {
-  const CaseRun &two = r.primary(2), &three = r.primary(3);
+Conclusion freeWakeReducesLess(const Basis& b) {
+  const CaseRun &two = *b.two, &three = *b.three;
   Conclusion c;
   c.claim =
       "2b. The vibration reduction of the min-max optimization (15-30 % with linear inflow) is "
@@ -159,8 +205,8 @@ bool untrimmed(const CrossEvaluation& x, Conclusion& c) {
   return true;
 }
 
-Conclusion caseTwoOptimumWithTheWake(const Reproduction& r) {
-  const CrossEvaluation& x = r.cross.at(0);
+Conclusion caseTwoOptimumWithTheWake(const Basis& b) {
+  const CrossEvaluation& x = *b.two_free_wake;
   Conclusion c;
   c.claim =
       "2c. The case-II optimum evaluated with the free wake raises Fz and Mz above the "
@@ -173,9 +219,9 @@ Conclusion caseTwoOptimumWithTheWake(const Reproduction& r) {
   return c;
 }
 
-Conclusion linearOverPredicts(const Reproduction& r) {
-  const CrossEvaluation& x = r.cross.at(1);
-  const CaseRun& three = r.primary(3);
+Conclusion linearOverPredicts(const Basis& b) {
+  const CrossEvaluation& x = *b.three_linear;
+  const CaseRun& three = *b.three;
   Conclusion c;
   c.claim =
       "2d. The case-III optimum shows larger reductions with linear inflow than with the "
@@ -190,11 +236,18 @@ Conclusion linearOverPredicts(const Reproduction& r) {
   return c;
 }
 
+// Judged on the paper's GA's run of case III whatever the basis: the claim is about the GA.
 Conclusion gaIsEfficient(const Reproduction& r) {
   const CaseRun& three = r.primary(3);
+  const CaseRun& best = r.best(3);
   Conclusion c;
   c.claim = "3. The real-coded GA is efficient for aeroelastic optimization with the free wake.";
   c.holds = three.best_objective < three.baseline_objective;
+  const std::string against =
+      &best == &three ? std::string(" No other run of case III found a better design.")
+                      : " The best case-III design found (" + runName(best) + ") reaches " +
+                            number(best.best_objective, 4) + ": the GA reached " +
+                            number(achieved(three, best), 0) + " % of that reduction.";
   c.evidence = "Case III (study seed) improved the min-max objective to " +
                number(three.best_objective, 4) + " in " + std::to_string(three.generations) +
                " generations, " + std::to_string(three.evaluations) + " candidates of which " +
@@ -202,20 +255,22 @@ Conclusion gaIsEfficient(const Reproduction& r) {
                std::to_string(three.failed) + " did not converge; " + number(three.wall_s, 0) +
                " s on this machine when it was computed" +
                ". Whether that is efficient is a judgement, not a measurement: the verdict only "
-               "says that the run improved on the baseline.";
+               "says that the run improved on the baseline." +
+               against;
   return c;
 }
 
 void runsTable(std::ostream& md, const Reproduction& r) {
-  md << "| case | seed | objective | inflow | population | generations | candidates | computed | "
-        "failed | baseline J | best J | best design [EIy, EIz, GJ, m] | wall (s) |\n"
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  md << "| case | optimizer | seed | objective | inflow | population | generations | candidates "
+        "| computed | failed | baseline J | best J | best design [EIy, EIz, GJ, m] | wall (s) |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const CaseRun& run : r.runs) {
-    md << "| " << run.case_number << " | " << run.seed << " | " << run.objective << " | "
-       << run.inflow << " | " << run.population << " | " << run.generations << " | "
-       << run.evaluations << " | " << run.computed << " | " << run.failed << " | "
-       << number(run.baseline_objective, 5) << " | " << number(run.best_objective, 5) << " | "
-       << designText(run.best_design) << " | " << number(run.wall_s, 0) << " |\n";
+    md << "| " << run.case_number << " | " << run.optimizer << " | " << run.seed << " | "
+       << run.objective << " | " << run.inflow << " | " << run.population << " | "
+       << run.generations << " | " << run.evaluations << " | " << run.computed << " | "
+       << run.failed << " | " << number(run.baseline_objective, 5) << " | "
+       << number(run.best_objective, 5) << " | " << designText(run.best_design) << " | "
+       << number(run.wall_s, 0) << " |\n";
   }
 }
 
@@ -270,6 +325,33 @@ void crossTable(std::ostream& md, const Reproduction& r) {
   }
 }
 
+void verdictList(std::ostream& md, const std::vector<Conclusion>& verdicts) {
+  for (const Conclusion& c : verdicts) {
+    md << "- **" << c.claim << "** " << (c.holds ? "Holds." : "Does not hold.") << ' ' << c.evidence
+       << '\n';
+  }
+}
+
+// Per case: the best run and, for each run, its objective reduction as a share of the best's.
+void achievedTable(std::ostream& md, const Reproduction& r) {
+  md << "| case | best J found (run) | run | best J | objective reduction (%) | share of the best "
+        "reduction (%) |\n|---|---|---|---|---|---|\n";
+  for (int c = 1; c <= 3; ++c) {
+    const CaseRun& best = r.best(c);
+    for (const CaseRun& run : r.runs) {
+      if (run.case_number != c)
+        continue;
+      md << "| " << c << " | " << number(best.best_objective, 5) << " (" << runName(best) << ") | "
+         << runName(run) << " | " << number(run.best_objective, 5) << " | "
+         << number(objectiveReduction(run), 1) << " | " << number(achieved(run, best), 0) << " |\n";
+    }
+  }
+  md << "\nThe reference optimizer ("
+     << optim::kOptimizerNames[static_cast<std::size_t>(kReferenceOptimizer)]
+     << ", docs/optimizers.md) runs each case once with the study's seed and the same budget of "
+        "evaluations as the paper's GA.\n";
+}
+
 // What makes our numbers differ from the paper's: the model, not the optimizer.
 constexpr const char* kModellingDifferences = R"(## Modelling differences that explain the gaps
 
@@ -281,10 +363,11 @@ constexpr const char* kModellingDifferences = R"(## Modelling differences that e
   30 deg on its own lifting line, the blade's own included and solved implicitly with the blade
   elements (no Prandtl factor), then a free tip vortex per blade and a prescribed, lumped inboard
   sheet. At the baseline (mu = 0.3) its induced power factor is 1.45 and its time-mean inflow
-  between the blades 0.96 of Glauert's (engine 0.4.0; engine 0.3.9 left the blade's own near
-  wake out and gave 0.34). Its hover wake is too short and its sheet prescribed: kappa 0.89,
-  below momentum theory's (validation.md item 12). Free-wake conclusions rest on this model and
-  on the engine version the report names.
+  between the blades 0.96 of Glauert's (engine 0.4.1; engine 0.3.9 left the blade's own near
+  wake out and gave 0.34). In hover, even with the far wake closed by vortex cylinders, its
+  induced power factor is 0.91, below momentum theory's bound of 1 (docs/validation.md item 12:
+  the prescribed, lumped inboard sheet and a tip vortex carrying the peak bound circulation).
+  Free-wake conclusions rest on this model and on the engine version the report names.
 - **Structure and aerodynamics.** Modal reduction (9 modes), finite elements in time, quasi-
   steady or Leishman-Beddoes aerodynamics as docs/evaluation.md describes; with linear inflow,
   doubling the time elements or the aerodynamic stations, or 12 modes instead of 9, changes no
@@ -294,24 +377,27 @@ constexpr const char* kModellingDifferences = R"(## Modelling differences that e
   retreating blade, near reverse flow, carries much of it).
 - **Optimizer.** The paper's operators and settings (population 20, 30 generations), but the
   paper does not give its seeds, selection details or how many runs it made ("the GA needed more
-  runs" for case III); we report several seeds.
+  runs" for case III); we report several seeds, and a reference optimizer's run per case that
+  shows how far from the best design found each seed of the GA stopped.
 )";
 
 }  // namespace
 
-std::vector<Conclusion> testConclusions(const Reproduction& r) {
-  return {minMaxIsEven(r),        freeWakeChangesTheDesign(r),
-          freeWakeReducesLess(r), caseTwoOptimumWithTheWake(r),
-          linearOverPredicts(r),  gaIsEfficient(r)};
+std::vector<Conclusion> testConclusions(const Reproduction& r, ConclusionBasis basis) {
+  const Basis b = basisOf(r, basis);
+  return {minMaxIsEven(b),        freeWakeChangesTheDesign(b),
+          freeWakeReducesLess(b), caseTwoOptimumWithTheWake(b),
+          linearOverPredicts(b),  gaIsEfficient(r)};
 }
 
 void writeResultsJson(const Reproduction& r, const std::filesystem::path& dir) {
   using nlohmann::json;
   const auto design = [](const model::DesignVector& x) { return json{x.EIy, x.EIz, x.GJ, x.mass}; };
-  json runs = json::array(), cross = json::array(), verdicts = json::array();
+  json runs = json::array(), cross = json::array();
   for (const CaseRun& run : r.runs) {
     runs.push_back({{"case", run.case_number},
                     {"seed", run.seed},
+                    {"optimizer", run.optimizer},
                     {"primary", run.primary},
                     {"run_id", run.run_id},
                     {"status", run.status},
@@ -332,6 +418,7 @@ void writeResultsJson(const Reproduction& r, const std::filesystem::path& dir) {
   for (const CrossEvaluation& c : r.cross) {
     cross.push_back({{"label", c.label},
                      {"from_case", c.from_case},
+                     {"from_run", c.from_run},
                      {"inflow", c.inflow},
                      {"design", design(c.design)},
                      {"converged", c.converged},
@@ -341,10 +428,19 @@ void writeResultsJson(const Reproduction& r, const std::filesystem::path& dir) {
                      {"reduction_percent", loadsJson(c.reduction)},
                      {"minmax", c.minmax}});
   }
-  for (const Conclusion& c : testConclusions(r))
-    verdicts.push_back({{"claim", c.claim}, {"holds", c.holds}, {"evidence", c.evidence}});
-  const json doc = {{"engine", kVersion}, {"quick", r.quick}, {"wall_s", r.wall_s},
-                    {"runs", runs},       {"cross", cross},   {"conclusions", verdicts}};
+  const auto verdicts = [&r](ConclusionBasis basis) {
+    json out = json::array();
+    for (const Conclusion& c : testConclusions(r, basis))
+      out.push_back({{"claim", c.claim}, {"holds", c.holds}, {"evidence", c.evidence}});
+    return out;
+  };
+  const json doc = {{"engine", kVersion},
+                    {"quick", r.quick},
+                    {"wall_s", r.wall_s},
+                    {"runs", runs},
+                    {"cross", cross},
+                    {"conclusions", verdicts(ConclusionBasis::PaperGa)},
+                    {"conclusions_best", verdicts(ConclusionBasis::BestFound)}};
   const std::filesystem::path file = dir / "results.json";
   std::ofstream out(file);
   out << doc.dump(2) << '\n';
@@ -385,12 +481,15 @@ void writeResultsMarkdown(const Reproduction& r, const std::vector<Figure>& figu
     paperTable(md, r, c);
   md << "\n## Cross-evaluations\n\n";
   crossTable(md, r);
+  md << "\n## How much of the achievable reduction the paper's GA reached\n\n";
+  achievedTable(md, r);
   md << "\n## The paper's conclusions, tested\n\nEach verdict is computed from the numbers "
-        "above; none is tuned into agreement.\n\n";
-  for (const Conclusion& c : testConclusions(r)) {
-    md << "- **" << c.claim << "** " << (c.holds ? "Holds." : "Does not hold.") << ' ' << c.evidence
-       << '\n';
-  }
+        "above; none is tuned into agreement. First on the paper's GA with each study's own seed "
+        "(the paper's method), then on the best design any run found per case.\n\n"
+        "### On the paper's GA (study seeds)\n\n";
+  verdictList(md, testConclusions(r, ConclusionBasis::PaperGa));
+  md << "\n### On the best design found\n\n";
+  verdictList(md, testConclusions(r, ConclusionBasis::BestFound));
   md << '\n' << kModellingDifferences;
   md << "\n## Figures\n\n";
   for (const Figure& f : figures) {

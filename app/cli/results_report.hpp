@@ -24,7 +24,11 @@ struct Conclusion {
   std::string evidence;  // the numbers behind the verdict
 };
 
-std::vector<Conclusion> testConclusions(const Reproduction& r);
+// Which runs the verdicts are computed from: the paper's GA with each study's own seed (the
+// primary runs and their cross-evaluations), or the best design any run found per case.
+enum class ConclusionBasis { PaperGa, BestFound };
+
+std::vector<Conclusion> testConclusions(const Reproduction& r, ConclusionBasis basis);
 
 // Writes dir/results.json: the runs, cross-evaluations and verdicts as numbers, for scripts and
 // tests (throws std::runtime_error naming the file if it cannot).

@@ -113,7 +113,9 @@ TEST(Reproduce, QuickRunsCrossEvaluatesAndReports) {
   const auto dir = std::filesystem::temp_directory_path() /
                    ("rotorstudio_reproduce_quick_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
-  const auto result = runCli("reproduce --quick --threads 2 --out " + dir.string());
+  // Without the reference optimizer's runs, which would double the free-wake case's minutes; the
+  // report's handling of them is ResultsReport's.
+  const auto result = runCli("reproduce --quick --no-reference --threads 2 --out " + dir.string());
   ASSERT_EQ(result.exit_code, 0) << result.err;
   const json r = json::parse(readFile(dir / "results.json"));
   {
