@@ -21,9 +21,10 @@ endfunction()
 rotorstudio_gtest(engine engine 120 rotorstudio_engine nlohmann_json::nlohmann_json)
 # 600 s: the FET-against-time-marching test takes about 15 s here and 15 times that under
 # AddressSanitizer (the CI's second pass).
-rotorstudio_gtest(validation validation 600 rotorstudio_engine)
+rotorstudio_gtest(validation validation 600 rotorstudio_engine nlohmann_json::nlohmann_json)
 # Many full evaluations (minutes): run by ./dev test, left out of the sanitizer pass.
-rotorstudio_gtest(slow slow 600 rotorstudio_engine rotorstudio_database SQLite::SQLite3)
+rotorstudio_gtest(slow slow 600 rotorstudio_engine rotorstudio_database SQLite::SQLite3
+  nlohmann_json::nlohmann_json)
 rotorstudio_gtest(database database 120 rotorstudio_database SQLite::SQLite3)
 rotorstudio_gtest(cli cli 120 rotorstudio_engine nlohmann_json::nlohmann_json)
 # `reproduce --quick` end to end (minutes): run by ./dev test, left out of the sanitizer pass.

@@ -12,6 +12,7 @@
 #include "rotorstudio/aeroelastic/rotor_evaluation.hpp"
 #include "rotorstudio/model/design_vector.hpp"
 #include "rotorstudio/numerics/thread_pool.hpp"
+#include "support/regression_baseline.hpp"
 #include "support/test_rotors.hpp"
 
 using namespace rotorstudio;
@@ -78,6 +79,9 @@ TEST(FreeWakeEvaluation, BaselineTrimsWithTheWakeCoupled) {
       "ky %.3f; %d couplings, %.0f ms\n",
       linear.inflow.lambda0, linear.inflow.kx, linear.inflow.ky, wake.inflow.lambda0,
       wake.inflow.kx, wake.inflow.ky, wake.wake.couplings, wake.wall_ms);
+  // The regression baseline (support/regression_baseline.hpp) of the free-wake case.
+  test::expectRegressionBaseline("baseline_free_wake",
+                                 test::regressionFigures(wake, test::rotatingFrequencies(rotor)));
 }
 
 // docs/validation.md, item 13 (Munk's bound): at the mu = 0.3 baseline the induced power is at
