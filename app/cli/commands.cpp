@@ -9,6 +9,7 @@ void register_commands(CLI::App& app, CommandRunner& runner) {
   addReportCommand(app, runner);
   addCrossEvaluateCommand(app, runner);
   addReproduceCommand(app, runner);
+  addSweepCommand(app, runner);
 }
 
 }  // namespace rotorstudio::cli

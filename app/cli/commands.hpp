@@ -27,5 +27,6 @@ void addOptimizeCommand(CLI::App& app, CommandRunner& runner);
 void addReportCommand(CLI::App& app, CommandRunner& runner);
 void addCrossEvaluateCommand(CLI::App& app, CommandRunner& runner);
 void addReproduceCommand(CLI::App& app, CommandRunner& runner);
+void addSweepCommand(CLI::App& app, CommandRunner& runner);
 
 }  // namespace rotorstudio::cli

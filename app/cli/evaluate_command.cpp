@@ -35,23 +35,6 @@ struct EvaluateOptions {
   bool json = false;
 };
 
-// Applies a --flag value that must be one of `names` to `target`.
-template <typename Enum>
-void choose(const std::string& flag, const std::string& value,
-            std::initializer_list<const char*> names, Enum& target) {
-  if (value.empty())
-    return;
-  int i = 0;
-  for (const char* n : names) {
-    if (value == n) {
-      target = static_cast<Enum>(i);
-      return;
-    }
-    ++i;
-  }
-  throw InputError(flag, "", "unknown value \"" + value + "\"");
-}
-
 int runEvaluate(const EvaluateOptions& o) {
   model::RotorSpec rotor = o.rotor.load();
   choose("--inflow", o.inflow, model::kInflowNames, rotor.analysis.inflow);
