@@ -10,6 +10,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "evaluation_tuning.hpp"
 #include "initial_trim.hpp"
 #include "rotorstudio/aero/compressibility.hpp"
 #include "rotorstudio/aeroelastic/blade_airloads.hpp"
@@ -32,80 +33,6 @@ namespace {
 // six; wind-tunnel trim for the first three at the rotor file's shaft tilt; no trim (TrimKind::
 // None) flies the rotor file's controls at its shaft tilt and solves for nothing.
 using TrimVector = Eigen::Matrix<double, 6, 1>;
-constexpr double kMaxAngleStep = 0.035;    // rad (2 deg) per trim iteration
-constexpr int kWarmJacobianInterval = 20;  // FET Jacobian reuse from a warm start
-constexpr int kColdJacobianInterval = 3;   // and from rest (slow convergence rebuilds)
-// FET tangents at about 12 points per revolution (FetOptions::tangent_stride): at the preset's
-// 12 x 7 quadrature points every 7th, one per time element, at 16 x 7 every 9th, at 8 x 7 every
-// 4th. 14 up to engine 0.3.8: 12 take one response solve fewer at the baseline (10 against 11)
-// and the same trim iterations over the 16 linear-inflow corners of the paper's bounds (89),
-// the same solves with quasi-steady aerodynamics and the free wake. With 8 time elements every
-// 8th (7 points) had left the cold solve of a corner stalling.
-constexpr int kTangentSamples = 12;
-// The first Jacobian of a solve from rest at about 7 (FetOptions::first_jacobian_tangent_
-// stride): the same corrections at the baseline and the 16 corners (89 trim iterations, 169
-// solves either way), 2.7 ms less for the baseline (engine 0.3.8).
-constexpr int kFirstTangentSamples = 7;
-constexpr int kTipFlapSamples = 36;     // for the wind-tunnel trim's flapping
-constexpr int kSteadySamples = 9;       // per blade, for the trim's steady hub loads
-constexpr int kAccelerationPasses = 3;  // equilibrium recovery of p'' for the output loads
-// The trim's steady hub loads take one: each pass cuts the error of p'' about 1000 times; the
-// trimmed baseline with 1 instead of 3 moves by 8e-7 deg, its 4/rev loads by 1.5e-7 (2 passes:
-// 4e-9 deg, 5e-10), some 200 times below what the steady loads' sampling at kSteadySamples
-// azimuths per blade leaves (the baseline's trim 1.6e-4 deg, its 4/rev loads 2e-5 from 36 per
-// blade; docs/performance.md, engine 0.3.8).
-constexpr int kSteadyAccelerationPasses = 1;
-constexpr double kWakeInflowTolerance = 2e-3;    // change of lambda_i between couplings / peak
-constexpr double kCouplingTrimTolerance = 1e-5;  // trims inside the wake coupling (/ weight)
-constexpr double kCouplingRelaxation = 0.4;      // free wake: the second attempt's relaxation
-constexpr int kMaxRelaxedCouplings = 20;         // and its wake solves at most
-// The first coupling's wake is solved for the circulation of the uniform-inflow trim, a first
-// guess: converged only to this multiple of the rotor file's tolerance (docs/free_wake.md); the
-// second coupling's, for a circulation that still moves by percents, to the second multiple
-// (docs/performance.md, engine 0.3.8). The coupling converges only on a wake solved to the full
-// tolerance.
-constexpr double kFirstCouplingLooseness = 10.0;
-constexpr double kSecondCouplingLooseness = 5.0;
-// The multiple of the rotor file's wake tolerance that coupling `coupling` (from 1) solves to.
-constexpr double wakeLooseness(int coupling) {
-  return coupling == 1 ? kFirstCouplingLooseness : coupling == 2 ? kSecondCouplingLooseness : 1.0;
-}
-// Inexact Newton on the trim (docs/performance.md): the response of a trim step is converged to
-// kTrimForcing times the trim residual before the step (normalised loads move by about the
-// response's relative error), between the FET tolerance and kLoosestTrimSolve. A step that
-// lands within the trim tolerance from a response looser than that tolerance is re-solved at
-// the full FET tolerance before it is accepted. 3e-2 is about the trim Jacobian's own error (the
-// baseline's trim residual falls by 25-45 times per iteration): against 1e-3 (engine 0.3.8) the
-// baseline takes 6 iterations and 11 solves instead of 5 and 10 in 1 ms less, a warm-started nearby
-// design 12 % less time, the 16 linear-inflow corners of the paper's bounds 89 iterations
-// against 84 in 2 % less time.
-constexpr double kTrimForcing = 3e-2;
-// 1e-4 since engine 0.3.8 (1e-5 before; 1e-4 was then also the columns' tolerance): the
-// baseline's first two trim steps took one correction fewer each (48.4 against 51.3 ms, the same
-// 5 iterations; the trimmed loads moved by 1e-11); over the 16 corners of the paper's bounds 3
-// trim iterations more, in 1 % less time (linear and uniform inflow, wind-tunnel trim; quasi-
-// steady the same time); the free-wake baseline a solve more in 2 % less time.
-constexpr double kLoosestTrimSolve = 1e-4;
-// An evaluation's first solve, from rest or warm-started, to 1e-6 instead of the FET tolerance
-// (engine 0.3.8). From rest it is the trim Jacobian's base: its error enters a column as the
-// base's remaining correction over the response's change by the column's step, some 4e-3 of the
-// response, so 1e-6 leaves 3e-4 of a column, below the column's own error; the corners of the
-// paper's bounds took 2 to 4 corrections fewer (one tangent build fewer where convergence had
-// slowed near 1e-8). Warm-started, 1e-6 is below the forcing of the trim step that follows
-// (kTrimForcing times a trim residual of 1e-4 at a nearby design): 2 corrections fewer there
-// (30.7 -> 27.5 ms), the same GA run's results to 1e-12 in 7 % less time.
-constexpr double kStartingSolveTolerance = 1e-6;
-// The trim Jacobian's finite-difference columns (steps of 1e-4): their responses to an estimated
-// 3e-4 (FetOptions::estimated_stop). At the baseline and the corners of the paper's bounds the
-// estimate stops them after one correction from the base solution with its cached Jacobian J
-// (a cached rate below 0.5): the response's linearised sensitivity -J^-1 dR/dx, off by J's
-// contraction rate. The trim Jacobian is some 4 % off at the solution anyway (its columns are taken
-// at the start). Over the 32 linear-inflow corners of the paper's bounds the trims took 166
-// iterations against 158 with 3e-6 (two corrections, engine 0.3.7), for four residual assemblies
-// fewer per cold evaluation (docs/performance.md). 1e-4 up to engine 0.3.8: with the looser solve
-// from rest (kStartingSolveTolerance) the estimate from the cached rate (0.013 instead of
-// 0.008) asked two of the baseline's four columns for a second correction.
-constexpr double kJacobianColumnTolerance = 3e-4;
 
 // Broyden's rank-one update of the linear map `a` (change ~ a step) by an observed step and the
 // change it caused: a += (change - a step) step^T / |step|^2.
@@ -207,8 +134,9 @@ class Evaluator {
     if (use_warm) {
       x = warm->trim;
       resumeWake(*warm, x);
-      current = solve(x, &*warm->response,
-                      loosenessFor(kStartingSolveTolerance, kStartingSolveTolerance));
+      current =
+          solve(x, &*warm->response,
+                loosenessFor(kTuning.starting_solve_tolerance, kTuning.starting_solve_tolerance));
     }
     if (!current.solution)
       current = startingSolve(x);
@@ -228,9 +156,10 @@ class Evaluator {
       return fail(out, failure_);
     }
     // With the free wake the trims before the wake has converged only need to be as accurate as
-    // the wake coupling: a residual of kCouplingTrimTolerance moves the circulation far less than
-    // the coupling's inflow tolerance. The last trim is then tightened.
-    trim(x, current, jacobian, out, wake_ ? kCouplingTrimTolerance : options_.trim_tolerance);
+    // the wake coupling: a residual of kTuning.coupling_trim_tolerance moves the circulation far
+    // less than the coupling's inflow tolerance. The last trim is then tightened.
+    trim(x, current, jacobian, out,
+         wake_ ? kTuning.coupling_trim_tolerance : options_.trim_tolerance);
     if (out.converged && wake_) {
       // Plain fixed-point couplings first; if they end in a cycle instead of converging (a
       // close vortex passage that jumps between two states, docs/free_wake.md), once more from
@@ -244,7 +173,8 @@ class Evaluator {
         current = untrimmed_wake;
         jacobian = start_jacobian;
         restartWake(x);
-        coupleWake(x, current, jacobian, out, kCouplingRelaxation, kMaxRelaxedCouplings);
+        coupleWake(x, current, jacobian, out, kTuning.coupling_relaxation,
+                   kTuning.max_relaxed_couplings);
       }
       if (out.converged)
         trim(x, current, jacobian, out, options_.trim_tolerance);
@@ -287,15 +217,17 @@ class Evaluator {
         failure_ = "the trim Jacobian is singular";
         return;
       }
-      // Limit the step of the controls and the shaft tilt to kMaxAngleStep; halve the step if the
-      // response fails there. Not the roll: it enters the trim equations alone, not the response
-      // (at the baseline its first step is 2.3 deg; limited with the others, the first step fell
-      // 14 % short and the trim residual after it was 0.029 of the weight instead of 0.0009).
+      // Limit the step of the controls and the shaft tilt to kTuning.max_angle_step; halve the step
+      // if the response fails there. Not the roll: it enters the trim equations alone, not the
+      // response (at the baseline its first step is 2.3 deg; limited with the others, the first
+      // step fell 14 % short and the trim residual after it was 0.029 of the weight instead of
+      // 0.0009).
       const double largest = dx.head<4>().cwiseAbs().maxCoeff();
-      if (largest > kMaxAngleStep)
-        dx *= kMaxAngleStep / largest;
+      if (largest > kTuning.max_angle_step)
+        dx *= kTuning.max_angle_step / largest;
       const double looseness =
-          loosenessFor(kTrimForcing * current.residual.cwiseAbs().maxCoeff(), kLoosestTrimSolve);
+          loosenessFor(kTuning.trim_forcing * current.residual.cwiseAbs().maxCoeff(),
+                       kTuning.loosest_trim_solve);
       Solve next;
       for (int halving = 0; halving < 5; ++halving, dx *= 0.5) {
         const auto predicted = predictedResponse(*current.solution, dx);
@@ -342,15 +274,16 @@ class Evaluator {
 
   // The trim-wake coupling (model.md section 6): the wake is solved for the bound circulation of
   // the trimmed response, the trim is redone with that inflow frozen, and so on until the
-  // induced inflow changes by less than kWakeInflowTolerance of its peak between couplings (from
-  // the third on: the first two wakes are solved loosely, kFirstCouplingLooseness and
-  // kSecondCouplingLooseness). From the third coupling on, the wake is solved for the circulation
-  // relaxed by `relaxation`, G + relaxation (G_trimmed - G), G the one of the previous coupling
-  // (the same for the lifting line's height); the change between couplings is then measured as the
-  // unrelaxed step's, the measured change over `relaxation`. Cycled: no convergence in `couplings`.
-  // A resumed wake (resumeWake) enters as the first coupling's: the first coupling here counts as
-  // the second (solved to kSecondCouplingLooseness, its change from the resumed inflow measured),
-  // and the coupling converges, as ever, only on a wake solved to the full tolerance.
+  // induced inflow changes by less than kTuning.wake_inflow_tolerance of its peak between couplings
+  // (from the third on: the first two wakes are solved loosely, kTuning.first_coupling_looseness
+  // and kTuning.second_coupling_looseness). From the third coupling on, the wake is solved for the
+  // circulation relaxed by `relaxation`, G + relaxation (G_trimmed - G), G the one of the previous
+  // coupling (the same for the lifting line's height); the change between couplings is then
+  // measured as the unrelaxed step's, the measured change over `relaxation`. Cycled: no convergence
+  // in `couplings`. A resumed wake (resumeWake) enters as the first coupling's: the first coupling
+  // here counts as the second (solved to kTuning.second_coupling_looseness, its change from the
+  // resumed inflow measured), and the coupling converges, as ever, only on a wake solved to the
+  // full tolerance.
   CouplingEnd coupleWake(TrimVector& x, Solve& current, Eigen::MatrixXd& jacobian, Evaluation& out,
                          double relaxation, int couplings) {
     std::optional<Eigen::MatrixXd> previous;
@@ -364,7 +297,7 @@ class Evaluator {
         relax(circulation, *circulation_, step);
       try {
         wake_->update(inflowState(x, &circulation),
-                      wakeLooseness(coupling) * rotor_.analysis.free_wake.tolerance);
+                      kTuning.wakeLooseness(coupling) * rotor_.analysis.free_wake.tolerance);
         circulation_ = std::move(circulation);
       } catch (const inflow::InflowNotConverged& e) {
         out.converged = false;
@@ -384,17 +317,18 @@ class Evaluator {
         out.converged = false;
         return CouplingEnd::Failed;
       }
-      trim(x, current, jacobian, out, kCouplingTrimTolerance);
+      trim(x, current, jacobian, out, kTuning.coupling_trim_tolerance);
       if (!out.converged)
         return CouplingEnd::Failed;
-      if (wakeLooseness(coupling) == 1.0 && out.wake.inflow_change < kWakeInflowTolerance)
+      if (kTuning.wakeLooseness(coupling) == 1.0 &&
+          out.wake.inflow_change < kTuning.wake_inflow_tolerance)
         return CouplingEnd::Converged;
     }
     out.converged = false;
     failure_ = "the free wake and the trim did not converge together in " +
                std::to_string(options_.plain_wake_couplings) + " plain and " +
-               std::to_string(kMaxRelaxedCouplings) + " relaxed couplings (inflow change " +
-               std::to_string(out.wake.inflow_change) + ")";
+               std::to_string(kTuning.max_relaxed_couplings) +
+               " relaxed couplings (inflow change " + std::to_string(out.wake.inflow_change) + ")";
     return CouplingEnd::Cycled;
   }
 
@@ -514,16 +448,16 @@ class Evaluator {
   static response::FetOptions fetOptions(const model::RotorSpec& rotor,
                                          const EvaluationOptions& options, bool warm) {
     response::FetOptions o = options.fet;
-    o.jacobian_interval =
-        std::max(o.jacobian_interval, warm ? kWarmJacobianInterval : kColdJacobianInterval);
+    o.jacobian_interval = std::max(o.jacobian_interval, warm ? kTuning.warm_jacobian_interval
+                                                             : kTuning.cold_jacobian_interval);
     o.elements = rotor.analysis.time_elements;
     o.order = rotor.analysis.time_order;
     o.tangent_stride =
-        std::max(o.tangent_stride, o.elements * o.quadraturePoints() / kTangentSamples);
+        std::max(o.tangent_stride, o.elements * o.quadraturePoints() / kTuning.tangent_samples);
     if (!warm) {
       o.first_jacobian_tangent_stride =
           std::max(o.first_jacobian_tangent_stride,
-                   o.elements * o.quadraturePoints() / kFirstTangentSamples);
+                   o.elements * o.quadraturePoints() / kTuning.first_tangent_samples);
     }
     o.estimated_stop = true;  // saves most solves their last residual assembly
     // and the memory march on the returned iterate: the trim's steady hub loads then see the
@@ -562,11 +496,12 @@ class Evaluator {
     return state;
   }
 
-  // The first periodic solve, from rest, to kStartingSolveTolerance. If Newton fails from p = 0 (a
-  // soft blade far from its loaded shape), the controls are ramped up from a quarter of their
-  // values, each stage warm-starting the next (a continuation in the blade loading).
+  // The first periodic solve, from rest, to kTuning.starting_solve_tolerance. If Newton fails from
+  // p = 0 (a soft blade far from its loaded shape), the controls are ramped up from a quarter of
+  // their values, each stage warm-starting the next (a continuation in the blade loading).
   Solve startingSolve(const TrimVector& x) {
-    const double looseness = loosenessFor(kStartingSolveTolerance, kStartingSolveTolerance);
+    const double looseness =
+        loosenessFor(kTuning.starting_solve_tolerance, kTuning.starting_solve_tolerance);
     Solve s = solve(x, nullptr, looseness);
     if (s.solution)
       return s;
@@ -620,7 +555,7 @@ class Evaluator {
     Solve s;
     // A warm start is close to the solution: modified Newton (the Jacobian is rebuilt only when
     // convergence slows) saves most of the tangent evaluations; a cold start rebuilds it every
-    // kColdJacobianInterval iterations.
+    // kTuning.cold_jacobian_interval iterations.
     if (!warm)
       jacobian_cache_.valid = false;
     response::PeriodicSolution solution =
@@ -653,7 +588,7 @@ class Evaluator {
   loads::Harmonic tipFlapHarmonic(const BladeResponseSystem& system,
                                   const response::PeriodicResponse& solution) const {
     std::vector<double> flap;
-    for (const auto& point : solution.sample(kTipFlapSamples)) {
+    for (const auto& point : solution.sample(kTuning.tip_flap_samples)) {
       flap.push_back(blade_.displacementAt(system.bladeState(point).q, 1.0).w);
     }
     return loads::harmonic(flap, 1);
@@ -664,8 +599,8 @@ class Evaluator {
     loads::LoadVector mean{};
     // The means need far fewer azimuths than the Nb/rev content: with N samples only the N-th
     // and higher harmonics of the rotating loads alias into them.
-    const auto fixed =
-        hubLoads(system, solution, kSteadySamples * rotor_.blades, kSteadyAccelerationPasses);
+    const auto fixed = hubLoads(system, solution, kTuning.steady_samples * rotor_.blades,
+                                kTuning.steady_acceleration_passes);
     for (const auto& l : fixed) {
       for (std::size_t i = 0; i < 6; ++i)
         mean[i] += l[i] / static_cast<double>(fixed.size());
@@ -684,7 +619,8 @@ class Evaluator {
       TrimVector xp = x;
       xp(c) += steps[c];
       if (c < 4) {
-        const Solve s = solve(xp, &*base.solution, loosenessFor(kJacobianColumnTolerance, 1.0));
+        const Solve s =
+            solve(xp, &*base.solution, loosenessFor(kTuning.jacobian_column_tolerance, 1.0));
         if (!s.solution)
           return false;
         j.col(c) = (s.residual - base.residual) / steps[c];
@@ -737,7 +673,7 @@ class Evaluator {
     // (memoryTrajectoryPoints).
     system.beginIteration(solution.sample(memoryTrajectoryPoints(rotor_.analysis.azimuth_steps)));
     const int n = rotor_.analysis.azimuth_steps;
-    out.hub_loads = hubLoads(system, solution, n, kAccelerationPasses);
+    out.hub_loads = hubLoads(system, solution, n, kTuning.acceleration_passes);
     try {
       out.vibratory = loads::vibratoryLoads(out.hub_loads, rotor_.blades);
     } catch (const std::exception& e) {
