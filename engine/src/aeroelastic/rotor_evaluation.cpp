@@ -11,14 +11,13 @@
 #include <stdexcept>
 
 #include "evaluation_tuning.hpp"
+#include "inflow_coupling.hpp"
 #include "initial_trim.hpp"
 #include "rotorstudio/aero/compressibility.hpp"
 #include "rotorstudio/aeroelastic/blade_airloads.hpp"
 #include "rotorstudio/aeroelastic/blade_response_system.hpp"
 #include "rotorstudio/aeroelastic/modal_blade.hpp"
-#include "rotorstudio/inflow/drees_inflow.hpp"
-#include "rotorstudio/inflow/free_wake_inflow.hpp"
-#include "rotorstudio/inflow/uniform_inflow.hpp"
+#include "rotorstudio/inflow/momentum_inflow.hpp"
 #include "rotorstudio/input_error.hpp"
 #include "rotorstudio/loads/fixed_frame.hpp"
 #include "rotorstudio/response/fet_solver.hpp"
@@ -44,48 +43,6 @@ OperatingPoint toOperatingPoint(const TrimVector& x) {
   return {x(0), x(1), x(2), x(3), x(4)};
 }
 
-// The free wake of the rotor (free_wake.hpp): the rotor file's analysis.free_wake settings, the
-// blade's chord and root cut-out, air's viscosity at the rotor's speed and radius.
-inflow::FreeWakeConfig wakeConfig(const model::RotorSpec& rotor) {
-  inflow::FreeWakeConfig c;
-  c.settings = rotor.analysis.free_wake;
-  c.chord = rotor.chord_over_radius;
-  c.root_cutout = rotor.root_cutout;
-  // Every blade's trailed near wake, the reference blade's own included, on the near-wake
-  // lattice from the root cut-out to the tip (docs/free_wake.md: the indicial aerodynamics
-  // carries the near shed wake only, so the trailed part must be the wake's), solved implicitly
-  // with the blade elements through the circulation's sensitivity (circulationOf). The tip loss
-  // is then the wake's: the airloads apply no Prandtl factor (FreeWakeInflow::resolvesTipVortex).
-  // Without the own near wake the baseline's induced power was 0.34 of the momentum minimum
-  // (docs/free_wake.md).
-  // Near-wake trailers where the slowest tangential speed rho - mu reaches 0.1 (at mu = 0.3 from
-  // 0.4 R out; in hover the whole span): inboard, where the sections slow to u_t < 0.1 or reverse,
-  // the attached-flow sensitivity is not their response and the near wake's Newton step cycled.
-  // With trailers down to the root cut-out, 59 of the first 799 candidates of a case-III GA
-  // ended unconverged (0.35-26 % inflow change after 30 couplings); five of them converge in 6-7
-  // couplings with 0.1, the baseline in 6 instead of 8, its induced power factor 1.45 against
-  // 1.48 (docs/free_wake.md).
-  c.near_wake = inflow::NearWake::Trailers;
-  c.near_wake_min_speed = 0.1;
-  c.far_wake_cylinder = rotor.analysis.free_wake.far_wake == model::FarWake::Cylinder;
-  c.viscosity =
-      inflow::modelViscosity(inflow::kAirKinematicViscosity, rotor.omega_rad_s, rotor.radius_m);
-  return c;
-}
-
-std::unique_ptr<inflow::InflowModel> makeInflow(const model::RotorSpec& rotor,
-                                                numerics::ThreadPool* pool) {
-  switch (rotor.analysis.inflow) {
-    case model::InflowKind::Uniform:
-      return std::make_unique<inflow::UniformInflow>();
-    case model::InflowKind::Linear:
-      return std::make_unique<inflow::DreesInflow>();
-    case model::InflowKind::FreeWake:
-      return std::make_unique<inflow::FreeWakeInflow>(wakeConfig(rotor), pool);
-  }
-  throw InputError("rotor", "analysis.inflow", "unknown inflow model");
-}
-
 // One periodic solve at a trim state and what the trim needs of it.
 struct Solve {
   std::optional<response::PeriodicSolution> solution;
@@ -104,8 +61,7 @@ class Evaluator {
                                        structure::ModeSelection::WithoutAxial)),
         airloads_(rotor),
         modal_(std::make_shared<const ModalBlade>(blade_, basis_, airloads_.stations())),
-        inflow_(makeInflow(rotor, options.pool)),
-        wake_(dynamic_cast<inflow::FreeWakeInflow*>(inflow_.get())),
+        coupling_(makeInflowCoupling(rotor, options.pool)),
         trim_(rotor),
         fet_(fetOptions(rotor, options, false)),
         fet_warm_(fetOptions(rotor, options, true)),
@@ -133,7 +89,7 @@ class Evaluator {
     Solve current;
     if (use_warm) {
       x = warm->trim;
-      resumeWake(*warm, x);
+      coupling_->resume(*warm, stateAt(x));
       current =
           solve(x, &*warm->response,
                 loosenessFor(kTuning.starting_solve_tolerance, kTuning.starting_solve_tolerance));
@@ -158,24 +114,12 @@ class Evaluator {
     // With the free wake the trims before the wake has converged only need to be as accurate as
     // the wake coupling: a residual of kTuning.coupling_trim_tolerance moves the circulation far
     // less than the coupling's inflow tolerance. The last trim is then tightened.
+    const bool coupled = coupling_->coupled();
     trim(x, current, jacobian, out,
-         wake_ ? kTuning.coupling_trim_tolerance : options_.trim_tolerance);
-    if (out.converged && wake_) {
-      // Plain fixed-point couplings first; if they end in a cycle instead of converging (a
-      // close vortex passage that jumps between two states, docs/free_wake.md), once more from
-      // the same trim with the circulation under-relaxed.
-      const TrimVector trimmed = x;
-      const Solve untrimmed_wake = current;
-      const Eigen::MatrixXd start_jacobian = jacobian;
-      if (coupleWake(x, current, jacobian, out, 1.0, options_.plain_wake_couplings) ==
-          CouplingEnd::Cycled) {
-        x = trimmed;
-        current = untrimmed_wake;
-        jacobian = start_jacobian;
-        restartWake(x);
-        coupleWake(x, current, jacobian, out, kTuning.coupling_relaxation,
-                   kTuning.max_relaxed_couplings);
-      }
+         coupled ? kTuning.coupling_trim_tolerance : options_.trim_tolerance);
+    if (out.converged && coupled) {
+      TrimHost host(*this, x, current, jacobian);
+      coupling_->couple(host, out, failure_, options_.plain_wake_couplings);
       if (out.converged)
         trim(x, current, jacobian, out, options_.trim_tolerance);
     }
@@ -186,10 +130,7 @@ class Evaluator {
       next->jacobian = jacobian;
       next->response = *current.solution;
       next->response_sensitivity = sensitivity_;
-      if (wake_ && circulation_) {
-        next->wake = wake_->sharedWake();
-        next->circulation = circulation_;
-      }
+      coupling_->keep(*next);
       out.warm_start = std::move(next);
     }
     return out;
@@ -270,135 +211,13 @@ class Evaluator {
     return current.solution && within();
   }
 
-  enum class CouplingEnd { Converged, Failed, Cycled };
-
-  // The trim-wake coupling (model.md section 6): the wake is solved for the bound circulation of
-  // the trimmed response, the trim is redone with that inflow frozen, and so on until the
-  // induced inflow changes by less than kTuning.wake_inflow_tolerance of its peak between couplings
-  // (from the third on: the first two wakes are solved loosely, kTuning.first_coupling_looseness
-  // and kTuning.second_coupling_looseness). From the third coupling on, the wake is solved for the
-  // circulation relaxed by `relaxation`, G + relaxation (G_trimmed - G), G the one of the previous
-  // coupling (the same for the lifting line's height); the change between couplings is then
-  // measured as the unrelaxed step's, the measured change over `relaxation`. Cycled: no convergence
-  // in `couplings`. A resumed wake (resumeWake) enters as the first coupling's: the first coupling
-  // here counts as the second (solved to kTuning.second_coupling_looseness, its change from the
-  // resumed inflow measured), and the coupling converges, as ever, only on a wake solved to the
-  // full tolerance.
-  CouplingEnd coupleWake(TrimVector& x, Solve& current, Eigen::MatrixXd& jacobian, Evaluation& out,
-                         double relaxation, int couplings) {
-    std::optional<Eigen::MatrixXd> previous;
-    const int first = resumed_wake_ ? 2 : 1;
-    if (resumed_wake_)
-      previous = wake_->wake().induced_lambda;
-    for (int coupling = first; coupling < first + couplings; ++coupling) {
-      inflow::CirculationGrid circulation = circulationOf(x, *current.solution);
-      const double step = coupling >= 3 && circulation_ ? relaxation : 1.0;
-      if (step < 1.0)
-        relax(circulation, *circulation_, step);
-      try {
-        wake_->update(inflowState(x, &circulation),
-                      kTuning.wakeLooseness(coupling) * rotor_.analysis.free_wake.tolerance);
-        circulation_ = std::move(circulation);
-      } catch (const inflow::InflowNotConverged& e) {
-        out.converged = false;
-        failure_ = std::string("free wake: ") + e.what();
-        return CouplingEnd::Failed;
-      }
-      ++out.wake.couplings;
-      const Eigen::MatrixXd& induced = wake_->wake().induced_lambda;
-      if (previous) {
-        const double peak = std::max(induced.cwiseAbs().maxCoeff(), 1e-12);
-        out.wake.inflow_change = (induced - *previous).cwiseAbs().maxCoeff() / peak / step;
-      }
-      previous = induced;
-      // Re-trim with the new inflow (warm: the response and the Jacobian carry over).
-      current = solve(x, &*current.solution);
-      if (!current.solution) {
-        out.converged = false;
-        return CouplingEnd::Failed;
-      }
-      trim(x, current, jacobian, out, kTuning.coupling_trim_tolerance);
-      if (!out.converged)
-        return CouplingEnd::Failed;
-      if (kTuning.wakeLooseness(coupling) == 1.0 &&
-          out.wake.inflow_change < kTuning.wake_inflow_tolerance)
-        return CouplingEnd::Converged;
-    }
-    out.converged = false;
-    failure_ = "the free wake and the trim did not converge together in " +
-               std::to_string(options_.plain_wake_couplings) + " plain and " +
-               std::to_string(kTuning.max_relaxed_couplings) +
-               " relaxed couplings (inflow change " + std::to_string(out.wake.inflow_change) + ")";
-    return CouplingEnd::Cycled;
-  }
-
-  // A new free wake, as before the first coupling (its geometry solved from scratch again).
-  void restartWake(const TrimVector& x) {
-    inflow_ = makeInflow(rotor_, options_.pool);
-    wake_ = dynamic_cast<inflow::FreeWakeInflow*>(inflow_.get());
-    circulation_.reset();
-    resumed_wake_ = false;
-    updateInflow(x);
-  }
-
-  // With the free wake, the warm start's wake and circulation become this evaluation's first
-  // coupling (FreeWakeInflow::resume) at trim state x. A warm start without them, or of another
-  // wake grid or station layout, leaves the wake to start cold.
-  void resumeWake(const EvaluationWarmStart& warm, const TrimVector& x) {
-    if (!wake_ || !warm.wake || !warm.circulation)
-      return;
-    try {
-      wake_->resume(warm.wake, inflowState(x, &*warm.circulation));
-    } catch (const InputError&) {
-      return;  // not this wake's grid: the wake starts cold
-    }
-    circulation_ = warm.circulation;
-    resumed_wake_ = true;
-  }
-
-  // grid <- previous + factor (grid - previous), for the circulation and the lifting line's
-  // height (the same grid shape: the wake's azimuth grid and the airload stations).
-  static void relax(inflow::CirculationGrid& grid, const inflow::CirculationGrid& previous,
-                    double factor) {
-    if (previous.gamma.rows() != grid.gamma.rows() || previous.gamma.cols() != grid.gamma.cols())
-      throw std::logic_error("free wake coupling: the circulation grid changed shape");
-    grid.gamma = previous.gamma + factor * (grid.gamma - previous.gamma);
-    if (previous.height.size() == grid.height.size())
-      grid.height = previous.height + factor * (grid.height - previous.height);
-  }
-
-  // The Drees form lambda_i = lambda_0 (1 + kx x cos psi + ky x sin psi) fitted by least
-  // squares to the free wake's induced inflow at the aerodynamic stations (area weights x dx),
-  // so that the free wake's inflow compares with the linear model in the same three numbers.
-  void fitLinearInflow(InflowSummary& s) const {
-    Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
-    Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
-    const int steps = 72;
-    for (std::size_t j = 0; j < airloads_.stations().size(); ++j) {
-      const double x = airloads_.stations()[j], w = x * airloads_.weights()[j];
-      for (int k = 0; k < steps; ++k) {
-        const double psi = 2.0 * std::numbers::pi * k / steps;
-        const Eigen::Vector3d basis(1.0, x * std::cos(psi), x * std::sin(psi));
-        normal += w * basis * basis.transpose();
-        rhs += w * basis * inflow_->inducedLambda(x, psi);
-      }
-    }
-    const Eigen::Vector3d c = normal.ldlt().solve(rhs);  // lambda_0, lambda_0 kx, lambda_0 ky
-    s.lambda0 = c(0);
-    s.kx = c(0) != 0.0 ? c(1) / c(0) : 0.0;
-    s.ky = c(0) != 0.0 ? c(2) / c(0) : 0.0;
-  }
-
   // The bound circulation of the reference blade on the wake's azimuth grid, and the height of
   // its lifting line there (the elastic axis in shaft axes: x sin(beta_p) + w cos(beta_p)).
   inflow::CirculationGrid circulationOf(const TrimVector& x,
-                                        const response::PeriodicSolution& solution) {
-    BladeResponseSystem system(blade_, modal_, airloads_, *inflow_, toOperatingPoint(x),
+                                        const response::PeriodicSolution& solution, int steps) {
+    const inflow::InflowModel& inflow = coupling_->inflow();
+    BladeResponseSystem system(blade_, modal_, airloads_, inflow, toOperatingPoint(x),
                                rotor_.flight.advance_ratio);
-    const int steps =
-        wake_->wake().geometry.empty()
-            ? static_cast<int>(std::lround(2.0 * std::numbers::pi / rotor_.analysis.free_wake.dpsi))
-            : wake_->wake().geometry.azimuths;
     system.beginIteration(solution.sample(memoryTrajectoryPoints(steps)));
     inflow::CirculationGrid grid;
     grid.x = airloads_.stations();
@@ -424,9 +243,9 @@ class Evaluator {
         // d(U alpha)/d lambda = -(c a / 2) PG(M) u_t |u_t| / (u_t^2 + lambda^2) with the rigid
         // blade's u_t (the sign turns in reverse flow, where Gamma = F / u_t grows with lambda).
         // Only the speed of the near wake's implicit step depends on it (WakeInfluence).
-        const double lambda = inflow_->lambda(xj, point.psi);
+        const double lambda = inflow.lambda(xj, point.psi);
         const double ut = xj + mu * std::sin(point.psi);
-        grid.induced(row, k) = inflow_->inducedLambda(xj, point.psi);
+        grid.induced(row, k) = inflow.inducedLambda(xj, point.psi);
         grid.sensitivity(row, k) = -slope * aero::prandtlGlauertFactor(sections[j].mach) * ut *
                                    std::abs(ut) / (ut * ut + lambda * lambda);
       }
@@ -470,17 +289,14 @@ class Evaluator {
     return o;
   }
 
-  // The inflow follows the thrust that the trim state requires (trim equations, vertical force),
-  // so the trim residual is a fixed function of the trim state and the inflow is consistent with
-  // the rotor thrust at convergence.
-  // With the free wake, once it has been solved, the wake's induced inflow stays frozen during a
-  // trim (geometry and circulation of the last coupling); only the through-flow mu tan(alpha_s)
-  // follows the trim state.
-  void updateInflow(const TrimVector& x) {
-    if (wake_ && circulation_)
-      wake_->updateFrozenGeometry(inflowState(x, &*circulation_));
-    else
-      inflow_->update(inflowState(x, nullptr));
+  // The inflow at trim state x for a response solve (InflowCoupling::update: the thrust the trim
+  // state requires; the free wake's frozen geometry once solved).
+  void updateInflow(const TrimVector& x) { coupling_->update(stateAt(x)); }
+
+  StateAt stateAt(const TrimVector& x) const {
+    return [this, x](const inflow::CirculationGrid* circulation) {
+      return inflowState(x, circulation);
+    };
   }
 
   inflow::InflowState inflowState(const TrimVector& x,
@@ -549,7 +365,7 @@ class Evaluator {
   Solve solve(const TrimVector& x, const response::PeriodicResponse* warm, double looseness = 1.0) {
     ++solves_;
     updateInflow(x);
-    BladeResponseSystem system(blade_, modal_, airloads_, *inflow_, toOperatingPoint(x),
+    BladeResponseSystem system(blade_, modal_, airloads_, coupling_->inflow(), toOperatingPoint(x),
                                rotor_.flight.advance_ratio);
     system.setIterationHook([this] { budget_.charge(); });
     Solve s;
@@ -666,7 +482,7 @@ class Evaluator {
     out.response_solves = solves_;
     out.response = report_;
     const OperatingPoint op = toOperatingPoint(x);
-    BladeResponseSystem system(blade_, modal_, airloads_, *inflow_, op,
+    BladeResponseSystem system(blade_, modal_, airloads_, coupling_->inflow(), op,
                                rotor_.flight.advance_ratio);
     const auto& solution = *s.solution;
     // The unsteady memory of the converged solution, on a trajectory through the output azimuths
@@ -709,7 +525,7 @@ class Evaluator {
       const auto k = static_cast<Eigen::Index>(out.psi.size() - 1);
       for (std::size_t j = 0; j < sections.size(); ++j) {
         const double xj = airloads_.stations()[j];
-        const double li = inflow_->inducedLambda(xj, point.psi);
+        const double li = coupling_->inflow().inducedLambda(xj, point.psi);
         induced_power += airloads_.weights()[j] * sections[j].out_of_plane * li;
         lambda_i_sum += li;
         ++lambda_i_count;
@@ -720,7 +536,7 @@ class Evaluator {
           airloads.cl(row, k) = sections[j].coefficients.cl;
           airloads.cd(row, k) = sections[j].coefficients.cd;
           airloads.cm(row, k) = sections[j].coefficients.cm;
-          airloads.lambda(row, k) = inflow_->lambda(xj, point.psi);
+          airloads.lambda(row, k) = coupling_->inflow().lambda(xj, point.psi);
         }
       }
     }
@@ -730,23 +546,7 @@ class Evaluator {
     out.trim.beta1s = b1.sin;
 
     out.inflow.model = model::nameOf(rotor_.analysis.inflow);
-    if (wake_ && wake_->usesWake()) {
-      out.wake.used = true;
-      out.wake.iterations = wake_->wake().iterations;
-      out.wake.rms_change = wake_->wake().rms_change;
-      out.wake.geometry = wake_->wake().geometry;
-      if (circulation_)
-        out.wake.disk_mean_lambda_i =
-            wake_->meanInflowBetweenBlades(inflowState(x, &*circulation_));
-      fitLinearInflow(out.inflow);
-    }
-    if (const auto* drees = dynamic_cast<const inflow::DreesInflow*>(inflow_.get())) {
-      out.inflow.lambda0 = drees->lambda0();
-      out.inflow.kx = drees->coefficients().kx;
-      out.inflow.ky = drees->coefficients().ky;
-    } else if (const auto* uniform = dynamic_cast<const inflow::UniformInflow*>(inflow_.get())) {
-      out.inflow.lambda0 = uniform->solution().induced_lambda;
-    }
+    coupling_->summarize(out, stateAt(x), airloads_);
     out.inflow.mean_lambda_i = lambda_i_sum / static_cast<double>(lambda_i_count);
 
     auto& p = out.performance;
@@ -763,15 +563,52 @@ class Evaluator {
     p.induced_power_factor = ideal > 0.0 ? p.cp_induced / ideal : 0.0;
   }
 
+  // The evaluation as the inflow coupling sees it (InflowCoupling::couple): run()'s trim state,
+  // response and trim Jacobian, re-trimmed to the coupling's tolerance.
+  class TrimHost final : public CouplingHost {
+   public:
+    TrimHost(Evaluator& e, TrimVector& x, Solve& current, Eigen::MatrixXd& jacobian)
+        : e_(e), x_(x), current_(current), jacobian_(jacobian) {}
+    StateAt stateAtTrim() const override { return e_.stateAt(x_); }
+    inflow::CirculationGrid circulation(int steps) override {
+      return e_.circulationOf(x_, *current_.solution, steps);
+    }
+    bool retrim(Evaluation& out) override {
+      current_ = e_.solve(x_, &*current_.solution);
+      if (!current_.solution) {
+        out.converged = false;
+        return false;
+      }
+      e_.trim(x_, current_, jacobian_, out, kTuning.coupling_trim_tolerance);
+      return out.converged;
+    }
+    void saveTrim() override {
+      saved_x_ = x_;
+      saved_current_ = current_;
+      saved_jacobian_ = jacobian_;
+    }
+    void restoreTrim() override {
+      x_ = saved_x_;
+      current_ = saved_current_;
+      jacobian_ = saved_jacobian_;
+    }
+
+   private:
+    Evaluator& e_;
+    TrimVector& x_;
+    Solve& current_;
+    Eigen::MatrixXd& jacobian_;
+    TrimVector saved_x_;
+    Solve saved_current_;
+    Eigen::MatrixXd saved_jacobian_;
+  };
+
   const model::RotorSpec& rotor_;
   structure::BladeModel blade_;
   structure::ModalBasis basis_;
   BladeAirloads airloads_;
-  std::shared_ptr<const ModalBlade> modal_;  // shared by every response system of the evaluation
-  std::unique_ptr<inflow::InflowModel> inflow_;
-  inflow::FreeWakeInflow* wake_;  // inflow_ when it is the free wake, else null
-  std::optional<inflow::CirculationGrid> circulation_;  // of the last wake coupling
-  bool resumed_wake_ = false;  // the wake was resumed from a warm start (resumeWake)
+  std::shared_ptr<const ModalBlade> modal_;   // shared by every response system of the evaluation
+  std::unique_ptr<InflowCoupling> coupling_;  // the inflow model and its coupling to the blade
   trim::PropulsiveTrim trim_;
   response::FetSolver fet_, fet_warm_;
   response::FetJacobianCache jacobian_cache_;  // shared by the warm-started solves

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 #include "aero/check_input.hpp"
 #include "rotorstudio/input_error.hpp"
@@ -62,6 +63,22 @@ MomentumSolution solveMomentumInflow(double ct, double mu, double shaft_tilt,
   solution.lambda = sign * eta;
   solution.induced_lambda = solution.lambda - through_flow;
   solution.residual = std::abs(g);
+  return solution;
+}
+
+MomentumSolution solveMomentumInflowOrThrow(const InflowState& state,
+                                            const MomentumOptions& options) {
+  const MomentumSolution solution =
+      solveMomentumInflow(state.ct, state.mu, state.shaft_tilt, options);
+  if (!solution.converged) {
+    std::ostringstream message;
+    message.precision(6);
+    message << "momentum inflow did not converge in " << solution.iterations
+            << " iterations (CT = " << state.ct << ", mu = " << state.mu
+            << ", shaft tilt = " << state.shaft_tilt << " rad, residual " << solution.residual
+            << ")";
+    throw InflowNotConverged(message.str());
+  }
   return solution;
 }
 

@@ -1,24 +1,6 @@
 #include "rotorstudio/inflow/uniform_inflow.hpp"
 
-#include <sstream>
-
 namespace rotorstudio::inflow {
-
-MomentumSolution solveMomentumInflowOrThrow(const InflowState& state,
-                                            const MomentumOptions& options) {
-  const MomentumSolution solution =
-      solveMomentumInflow(state.ct, state.mu, state.shaft_tilt, options);
-  if (!solution.converged) {
-    std::ostringstream message;
-    message.precision(6);
-    message << "momentum inflow did not converge in " << solution.iterations
-            << " iterations (CT = " << state.ct << ", mu = " << state.mu
-            << ", shaft tilt = " << state.shaft_tilt << " rad, residual " << solution.residual
-            << ")";
-    throw InflowNotConverged(message.str());
-  }
-  return solution;
-}
 
 UniformInflow::UniformInflow(const MomentumOptions& options) : options_(options) {
   options_.validate();

@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "rotorstudio/inflow/inflow_state.hpp"
+
 namespace rotorstudio::inflow {
 
 struct MomentumOptions {
@@ -38,5 +40,10 @@ class InflowNotConverged : public std::runtime_error {
 // max_iterations was not enough.
 MomentumSolution solveMomentumInflow(double ct, double mu, double shaft_tilt,
                                      const MomentumOptions& options = {});
+
+// The momentum solution for a validated state, or InflowNotConverged naming the state: what every
+// inflow model (uniform, linear, the free wake's first guess) starts from.
+MomentumSolution solveMomentumInflowOrThrow(const InflowState& state,
+                                            const MomentumOptions& options);
 
 }  // namespace rotorstudio::inflow

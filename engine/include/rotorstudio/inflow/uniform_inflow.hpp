@@ -24,9 +24,4 @@ class UniformInflow : public InflowModel {
   MomentumSolution solution_;
 };
 
-// The momentum solution for a validated state, or InflowNotConverged naming the state: shared by
-// the uniform and linear models.
-MomentumSolution solveMomentumInflowOrThrow(const InflowState& state,
-                                            const MomentumOptions& options);
-
 }  // namespace rotorstudio::inflow
