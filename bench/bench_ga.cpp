@@ -1,7 +1,7 @@
 // Evaluations the hybrid real-coded GA (genetic_algorithm.hpp) needs to bring the best fitness
-// within 1e-6 of the optimum (all four optima are f = 0) of the validation.md item 19 functions
-// in 4 bounded variables, for a few settings. Each benchmark runs seeds 1..11 with a cap of
-// 60000 evaluations; counters:
+// within 1e-6 of the optimum (all four optima are f = 0) of the docs/validation.md item 19
+// functions in 4 bounded variables, for a few settings. Each benchmark runs seeds 1..11 with a cap
+// of 60000 evaluations; counters:
 //   evaluations  median over the seeds of the evaluations to f < 1e-6 (the cap for a seed that
 //                does not get there, so a median equal to the cap means most did not);
 //   reached      seeds (of 11) that got below 1e-6 within the cap;

@@ -1,7 +1,7 @@
 // The pagmo optimizers (pagmo_optimizers.hpp) beside the paper's GA (bench_ga.cpp).
 // BM_OptimizerToOneMillionth: evaluations to bring the best fitness below 1e-6 on the
-// validation.md item 19 functions, population 20, seeds 1..11, cap 60000 evaluations; counters as
-// bench_ga's (evaluations: median to 1e-6, the cap for a seed that does not get there; reached:
+// docs/validation.md item 19 functions, population 20, seeds 1..11, cap 60000 evaluations; counters
+// as bench_ga's (evaluations: median to 1e-6, the cap for a seed that does not get there; reached:
 // seeds of 11; best: median best at the end).
 // BM_CaseTwo: the paper's case II (min-max, linear inflow, unsteady aerodynamics) at the paper's
 // budget of 1820 evaluations on 2 threads, one optimizer and one seed per benchmark (minutes

@@ -1,5 +1,5 @@
 // rotorstudio-cli evaluate: one full aeroelastic evaluation (trim, response, hub loads) of a
-// rotor and design, as interfaces.md describes.
+// rotor and design, as docs/interfaces.md describes.
 #include <nlohmann/json.hpp>
 
 #include <cmath>

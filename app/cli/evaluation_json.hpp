@@ -1,5 +1,5 @@
 #pragma once
-// The JSON documents of the CLI that several commands print (interfaces.md): one evaluation as
+// The JSON documents of the CLI that several commands print (docs/interfaces.md): one evaluation as
 // `evaluate` prints it, and a load vector keyed by load name.
 #include <nlohmann/json.hpp>
 

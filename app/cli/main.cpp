@@ -1,4 +1,4 @@
-// rotorstudio-cli: the headless front end of the engine (docs/interfaces.md of the design).
+// rotorstudio-cli: the headless front end of the engine (docs/interfaces.md).
 // Exit codes: 0 success; 1 the computation failed; 2 bad usage or bad input, with a one-line
 // message on stderr naming the file, the key and the problem (printable: quoted bytes escaped;
 // --verbose adds the list of a damaged session's problems).

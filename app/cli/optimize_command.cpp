@@ -1,4 +1,4 @@
-// rotorstudio-cli optimize: one optimization run of a study (interfaces.md) with its optimizer
+// rotorstudio-cli optimize: one optimization run of a study (docs/interfaces.md) with its optimizer
 // (the paper's GA, CMA-ES or differential evolution), with a
 // progress line per generation on stderr and the result on stdout.
 #include <nlohmann/json.hpp>

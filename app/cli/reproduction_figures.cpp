@@ -14,7 +14,7 @@ namespace {
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
 
-// The paper's optimal designs (model.md section 10), Eq. 18 and Section 6.
+// The paper's optimal designs (docs/model.md section 10), Eq. 18 and Section 6.
 constexpr std::array<std::array<double, 4>, 3> kPaperOptima = {{{0.0122, 0.0189, 0.00689, 1.09},
                                                                 {0.0120, 0.0206, 0.005965, 1.15},
                                                                 {0.0124, 0.0306, 0.00633, 1.16}}};

@@ -19,7 +19,7 @@ namespace rotorstudio::cli {
 
 namespace {
 
-// model.md section 10: the paper's reported numbers, as the paper states them.
+// docs/model.md section 10: the paper's reported numbers, as the paper states them.
 struct PaperCase {
   const char* title;
   std::array<double, 4> design;
@@ -474,7 +474,7 @@ void writeResultsMarkdown(const Reproduction& r, const std::vector<Figure>& figu
         "and III, where the baseline is 1). A failed candidate (its trim, response or wake did not "
         "converge) gets an infinite objective; `failed` counts the candidates sent, a design the "
         "GA proposed again counted again.\n";
-  md << "\n## The paper's numbers beside ours\n\nThe paper's values are those of model.md "
+  md << "\n## The paper's numbers beside ours\n\nThe paper's values are those of docs/model.md "
         "section 10 (read from its text and figures: approximate where marked ~ or given as "
         "ranges).\n";
   for (int c = 1; c <= 3; ++c)

@@ -1,6 +1,6 @@
 #pragma once
-// results.md of a reproduction: the runs, the paper's numbers (model.md section 10) beside ours
-// for every case, the spread over seeds, the cross-evaluations, the three conclusions of the
+// results.md of a reproduction: the runs, the paper's numbers (docs/model.md section 10) beside
+// ours for every case, the spread over seeds, the cross-evaluations, the three conclusions of the
 // paper tested against our numbers, and the figures.
 #include <filesystem>
 #include <string>

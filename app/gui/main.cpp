@@ -1,4 +1,4 @@
-// rotorstudio: the desktop application (docs/interfaces.md of the design).
+// rotorstudio: the desktop application (docs/interfaces.md).
 //   rotorstudio [FILE.rotorstudy]                  open a study session (runs kept in memory
 //                                                  when no file is given)
 //   rotorstudio --screenshot OUT.png [--run-demo] [--tab NAME]

@@ -1,5 +1,5 @@
 #pragma once
-// What the optimizer benchmarks share: the validation.md item 19 test functions in 4 bounded
+// What the optimizer benchmarks share: the docs/validation.md item 19 test functions in 4 bounded
 // variables (all optima f = 0) with their boxes, the median of a sample, and the seed loop that
 // counts the evaluations to 1e-6.
 #include <benchmark/benchmark.h>

@@ -1,5 +1,5 @@
-// The CLI contract of interfaces.md: --help, --version, and exit code 2 with a one-line message
-// for unknown flags and missing commands.
+// The CLI contract of docs/interfaces.md: --help, --version, and exit code 2 with a one-line
+// message for unknown flags and missing commands.
 #include <gtest/gtest.h>
 
 #include <algorithm>

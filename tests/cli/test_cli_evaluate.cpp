@@ -1,4 +1,4 @@
-// rotorstudio-cli evaluate (interfaces.md): the JSON document of one trimmed evaluation, and
+// rotorstudio-cli evaluate (docs/interfaces.md): the JSON document of one trimmed evaluation, and
 // exit code 2 for bad flags (a wake geometry asked of a model without a wake among them).
 #include <gtest/gtest.h>
 

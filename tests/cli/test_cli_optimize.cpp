@@ -1,5 +1,5 @@
-// rotorstudio-cli optimize (interfaces.md): the result document of a (tiny) run with progress on
-// stderr, and exit code 2 with one line for every bad flag or study file.
+// rotorstudio-cli optimize (docs/interfaces.md): the result document of a (tiny) run with progress
+// on stderr, and exit code 2 with one line for every bad flag or study file.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>

@@ -1,5 +1,5 @@
 // Study session databases: the round trip of every stored quantity, refusal of files that are
-// not usable sessions (validation.md item 22) without touching them, read-only opening, the
+// not usable sessions (docs/validation.md item 22) without touching them, read-only opening, the
 // migration of a version-1 fixture, and a reader reading while a writer writes.
 #include <gtest/gtest.h>
 

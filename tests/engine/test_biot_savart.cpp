@@ -1,5 +1,5 @@
-// Biot-Savart kernels (validation.md items 9, 10 and the no-NaN part of 13) and the thread pool
-// that runs them.
+// Biot-Savart kernels (docs/validation.md items 9, 10 and the no-NaN part of 13) and the thread
+// pool that runs them.
 #include <gtest/gtest.h>
 
 #include <algorithm>

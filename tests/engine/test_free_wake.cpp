@@ -1,5 +1,5 @@
 // Free vortex wake: geometry relaxation, inflow at the blade, the InflowModel wrapper
-// (validation.md items 12 and 13; free_wake.hpp, free_wake_inflow.hpp, docs/free_wake.md).
+// (docs/validation.md items 12 and 13; free_wake.hpp, free_wake_inflow.hpp, docs/free_wake.md).
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// The hybrid real-coded GA (genetic_algorithm.hpp). validation.md item 19: sphere, shifted
+// The hybrid real-coded GA (genetic_algorithm.hpp). docs/validation.md item 19: sphere, shifted
 // ellipsoid, Rosenbrock and Rastrigin in 4 bounded variables, fixed seeds, the paper's settings
 // (population 20, c = 0.5, m = 0.2, tournament 2, elitism 1); the thresholds are what the
 // algorithm reaches for these seeds (docs/genetic_algorithm.md), evaluation counts are in
@@ -143,7 +143,7 @@ TEST(GeneticAlgorithm, InitialGenomesStartThePopulation) {
   EXPECT_THROW(GeneticAlgorithm(bounds, too_many), std::invalid_argument);
 }
 
-// ---- validation.md item 19: known optima, 24020 evaluations (400 generations) ----
+// ---- docs/validation.md item 19: known optima, 24020 evaluations (400 generations) ----
 
 TEST(GeneticAlgorithm, SphereReachesItsOptimum) {
   // Bounds [-3, 7]: the optimum is off the centre of the box.
@@ -177,7 +177,7 @@ TEST(GeneticAlgorithm, RosenbrockEntersTheValleyButCreepsAlongIt) {
   EXPECT_GE(close, 4);
 }
 
-// ---- validation.md item 20: reproducibility ----
+// ---- docs/validation.md item 20: reproducibility ----
 
 // Sphere with failures: NaN where x0 > 2, +infinity where x1 > 2.
 double sphereWithFailures(const Genome& x) {

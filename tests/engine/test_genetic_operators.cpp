@@ -1,6 +1,6 @@
-// Operators of the real-coded GA (genetic_operators.hpp; validation.md item 18): offspring inside
-// the bounds for parents anywhere (at the bounds included) and any rate; averaging offspring on
-// the segment between the parents; the displacement distributions of heuristic crossover and
+// Operators of the real-coded GA (genetic_operators.hpp; docs/validation.md item 18): offspring
+// inside the bounds for parents anywhere (at the bounds included) and any rate; averaging offspring
+// on the segment between the parents; the displacement distributions of heuristic crossover and
 // heuristic mutation against their formulas (mean, spread, range, independence) for fixed seeds;
 // mutation changes exactly one gene; tournament selection probabilities. Tolerances are about
 // five standard errors of the sampled statistic.

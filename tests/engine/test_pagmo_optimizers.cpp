@@ -1,5 +1,5 @@
 // The pagmo optimizers (pagmo_optimizers.hpp): CMA-ES and SaDE on the shifted sphere and
-// ellipsoid of validation.md item 19 (the thresholds are what they reach for these seeds:
+// ellipsoid of docs/validation.md item 19 (the thresholds are what they reach for these seeds:
 // docs/optimizers.md); every generation one batch of `population` candidates and nothing
 // evaluated alone; bit-identical runs in order or shuffled over two threads, another seed another
 // run; resume by replay equal to the uninterrupted run; stop; the initial genomes; failed

@@ -1,4 +1,4 @@
-// Study files (interfaces.md `rotorstudio.study/1`): the shipped cases, the round trip, rotor
+// Study files (docs/interfaces.md `rotorstudio.study/1`): the shipped cases, the round trip, rotor
 // paths relative to the study file, and every kind of broken input refused with the file and
 // the key named. Also the design space's genes and the evaluation cache's keys.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Vatistas core and viscous core growth (validation.md item 11; vortex_core.hpp).
+// Vatistas core and viscous core growth (docs/validation.md item 11; vortex_core.hpp).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// validation.md item 21: a CLI run killed with SIGKILL at several points leaves a session that
+// docs/validation.md item 21: a CLI run killed with SIGKILL at several points leaves a session that
 // passes PRAGMA integrity_check, and `optimize --resume` then ends with the same result as an
 // uninterrupted run with the same seed, bit for bit. A small, coarse model keeps each run to
 // seconds.

@@ -1,6 +1,6 @@
 // The study runner on real aeroelastic evaluations (label `slow`): bit-identical runs for one and
-// two threads (validation.md item 20), the cache serving repeated designs, a stop request ending
-// a run with a valid partial result, and a short case-II run (min-max, linear inflow) that
+// two threads (docs/validation.md item 20), the cache serving repeated designs, a stop request
+// ending a run with a valid partial result, and a short case-II run (min-max, linear inflow) that
 // reduces every 4/rev hub load below the baseline; CMA-ES and DE runs resumed from a session
 // equal to their uninterrupted runs.
 #include <gtest/gtest.h>

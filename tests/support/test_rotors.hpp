@@ -1,6 +1,6 @@
 #pragma once
 // Rotors built in code for the structural tests: the shipped baseline, and idealised uniform
-// blades for the closed-form oracles of validation.md.
+// blades for the closed-form oracles of docs/validation.md.
 #include <fstream>
 #include <sstream>
 #include <string>

@@ -1,4 +1,4 @@
-// validation.md items 15 and 17 on the full baseline evaluation (quasi-steady aerodynamics,
+// docs/validation.md items 15 and 17 on the full baseline evaluation (quasi-steady aerodynamics,
 // linear inflow, propulsive trim at mu = 0.3): the fixed-frame hub loads hold harmonics p Nb only,
 // the trim residuals vanish, and the propulsive trim tilts the shaft and the cyclic forward.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// validation.md item 5: Drees's linear inflow coefficients (Drees 1949; Leishman 2006 ch. 3).
+// docs/validation.md item 5: Drees's linear inflow coefficients (Drees 1949; Leishman 2006 ch. 3).
 // The reference numbers were checked against the closed form by hand: they agree to 1e-6.
 #include <gtest/gtest.h>
 

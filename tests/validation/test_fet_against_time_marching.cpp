@@ -1,4 +1,4 @@
-// validation.md item 16: the finite-element-in-time solution of the blade's modal equations
+// docs/validation.md item 16: the finite-element-in-time solution of the blade's modal equations
 // equals a time-marching integration of the same equations run to periodic steady state: tip
 // responses within 1e-4 of their peak and 4/rev hub loads within 1 %. Fixed controls near the
 // baseline trim (quasi-steady aerodynamics, linear inflow, mu = 0.3). The lag mode of the

@@ -1,8 +1,8 @@
-// validation.md item 6 at section level: blade-element thrust with uniform inflow in hover,
+// docs/validation.md item 6 at section level: blade-element thrust with uniform inflow in hover,
 // linear twist, no tip loss (Johnson 1980, sec. 2.4; Leishman 2006, ch. 3):
 //   CT/sigma = (a/2) [theta_0.75 / 3 - lambda / 2],   lambda = sqrt(CT/2).
 // The section loads are integrated over 0 <= x <= 1 by Gauss-Legendre quadrature; thrust in
-// model units converts by T = (CT/sigma) gamma Nb / (3 a) (model.md section 1).
+// model units converts by T = (CT/sigma) gamma Nb / (3 a) (docs/model.md section 1).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// validation.md item 6, trimmed: a very stiff blade in hover with uniform momentum inflow, no
+// docs/validation.md item 6, trimmed: a very stiff blade in hover with uniform momentum inflow, no
 // tip loss and linear twist, trimmed (wind-tunnel trim: thrust and zero 1/rev flapping) to
 // CT/sigma; the collective at 0.75 R equals the blade-element momentum result
 //   CT/sigma = (a/2) [theta_0.75 / 3 - lambda / 2],  lambda = sqrt(CT/2),

@@ -1,4 +1,4 @@
-// validation.md item 8: the indicial (Leishman-Beddoes) attached-flow lift.
+// docs/validation.md item 8: the indicial (Leishman-Beddoes) attached-flow lift.
 //
 // What is compared with Theodorsen: the model is driven by a plunge-equivalent harmonic angle of
 // attack alpha(s) = alpha0 sin(k s) with zero pitch rate, so the three-quarter-chord angle equals

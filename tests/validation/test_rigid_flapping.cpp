@@ -1,4 +1,4 @@
-// validation.md item 7: rigid flapping with uniform inflow, nu = 1 (a stiff blade hinged at
+// docs/validation.md item 7: rigid flapping with uniform inflow, nu = 1 (a stiff blade hinged at
 // e = 0), quasi-steady aerodynamics, no root cut-out, no tip loss, negligible Mach number, at
 // mu = 0.15: the periodic FET response of the full model against the closed-form flapping
 // coefficients (Johnson 1980, ch. 5), within 2 %. This checks the airload kinematics and signs

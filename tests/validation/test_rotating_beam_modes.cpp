@@ -1,4 +1,5 @@
-// validation.md items 1-4: rotating-beam frequencies against published tables and closed forms.
+// docs/validation.md items 1-4: rotating-beam frequencies against published tables and closed
+// forms.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -29,7 +30,7 @@ struct WrightRow {
 };
 
 // Wright et al. 1982 / Hodges & Rutkowski 1981: omega / sqrt(EI / (m L^4)) of a uniform
-// rotating cantilever, zero hub offset (validation.md item 1).
+// rotating cantilever, zero hub offset (docs/validation.md item 1).
 constexpr WrightRow kWright[] = {{4.0, {5.5850, 24.2733, 63.9668}},
                                  {8.0, {9.2568, 29.9954, 70.2930}},
                                  {12.0, {13.1702, 37.6031, 79.6145}}};
@@ -77,7 +78,7 @@ TEST(RotatingCantilever, NonRotatingRowMatchesEulerBernoulli) {
   }
 }
 
-// validation.md item 2: uniform torsion with k_m1 = 0,
+// docs/validation.md item 2: uniform torsion with k_m1 = 0,
 // omega/Omega = sqrt(((2n - 1) pi / 2)^2 GJ / k_m^2 + 1).
 TEST(UniformTorsion, FrequenciesIncludeThePropellerMoment) {
   for (const double GJ : {0.00615, 0.02}) {
@@ -94,7 +95,7 @@ TEST(UniformTorsion, FrequenciesIncludeThePropellerMoment) {
   }
 }
 
-// validation.md item 3: the baseline rotor as a uniform, untwisted blade. The published values
+// docs/validation.md item 3: the baseline rotor as a uniform, untwisted blade. The published values
 // are those of the inextensional Euler-Bernoulli beam, so EA is made very large here; the
 // baseline's own EA = 400 stretches the blade by 0.08 % and raises the first lag frequency by
 // 0.11 % (BaselineRotor.ExtensibilityRaisesLagSlightly).
@@ -134,8 +135,8 @@ TEST(BaselineRotor, ExtensibilityRaisesLagSlightly) {
   EXPECT_LT(rise, 0.003);
 }
 
-// validation.md item 3: pretwist couples flap and lag only through EIz - EIy; with EIy = EIz the
-// twisted blade's bending frequencies equal the untwisted blade's.
+// docs/validation.md item 3: pretwist couples flap and lag only through EIz - EIy; with EIy = EIz
+// the twisted blade's bending frequencies equal the untwisted blade's.
 TEST(BaselineRotor, PretwistShiftVanishesForEqualBendingStiffness) {
   auto twisted = test::baselineRotor();
   twisted.precone = 0.0;
@@ -164,7 +165,7 @@ TEST(BaselineRotor, PretwistShiftVanishesForEqualBendingStiffness) {
   EXPECT_GT(shift, 1e-4);
 }
 
-// validation.md item 4: a blade hinged at e = 0 flaps at exactly 1/rev, elastic or not (rigid
+// docs/validation.md item 4: a blade hinged at e = 0 flaps at exactly 1/rev, elastic or not (rigid
 // rotation about the hinge bends nothing, and the FE space holds it exactly). In the
 // moderate-deflection strain the centrifugal stretch (N/EA) perturbs this at second order, so
 // the baseline's flexible blade is taken with a large EA.
@@ -181,9 +182,9 @@ TEST(ArticulatedRoot, HingeAtCentreFlapsAtExactlyOnePerRev) {
   EXPECT_NEAR(flap[0], 1.0, 1e-6);
 }
 
-// validation.md item 4: a rigid blade hinged at e has omega^2 = 1 + (3/2) e / (1 - e). The blade
-// is made stiff (EI = 1e3: the elastic effect is below 1e-6) but not so stiff that round-off in
-// the eigenproblem matters.
+// docs/validation.md item 4: a rigid blade hinged at e has omega^2 = 1 + (3/2) e / (1 - e). The
+// blade is made stiff (EI = 1e3: the elastic effect is below 1e-6) but not so stiff that round-off
+// in the eigenproblem matters.
 TEST(ArticulatedRoot, RigidBladeFlapFrequencyFromHingeOffset) {
   for (const double e : {0.0, 0.05, 0.1}) {
     auto rotor = test::uniformBlade(1e3, 1e3, 10.0, 1e7, 0.01, 2);

@@ -62,7 +62,7 @@ StationInflow BladeAirloads::stationInflow(const Azimuth& at, const inflow::Infl
   if (use == InflowUse::Memory)
     return out;
   out.tip_loss.assign(stations_.size(), 1.0);
-  // Prandtl's factor is for inflow models without a tip vortex (model.md section 5), with the
+  // Prandtl's factor is for inflow models without a tip vortex (docs/model.md section 5), with the
   // local tip inflow angle of the inflow model (hover form).
   if (rotor_.analysis.tip_loss && !inflow.resolvesTipVortex()) {
     const double tip_angle = std::max(std::abs(inflow.lambda(1.0, at.psi)), 1e-3);

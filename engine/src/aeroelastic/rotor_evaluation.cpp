@@ -272,8 +272,8 @@ class Evaluator {
 
   enum class CouplingEnd { Converged, Failed, Cycled };
 
-  // The trim-wake coupling (model.md section 6): the wake is solved for the bound circulation of
-  // the trimmed response, the trim is redone with that inflow frozen, and so on until the
+  // The trim-wake coupling (docs/model.md section 6): the wake is solved for the bound circulation
+  // of the trimmed response, the trim is redone with that inflow frozen, and so on until the
   // induced inflow changes by less than kTuning.wake_inflow_tolerance of its peak between couplings
   // (from the third on: the first two wakes are solved loosely, kTuning.first_coupling_looseness
   // and kTuning.second_coupling_looseness). From the third coupling on, the wake is solved for the

@@ -1,4 +1,4 @@
-// Rotor file reading, writing and validation (interfaces.md, `rotorstudio.rotor/1`).
+// Rotor file reading, writing and validation (docs/interfaces.md, `rotorstudio.rotor/1`).
 #include "rotorstudio/model/rotor_file.hpp"
 
 #include <nlohmann/json.hpp>

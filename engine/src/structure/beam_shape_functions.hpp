@@ -1,6 +1,6 @@
 #pragma once
 // Shape functions of the 15-degree-of-freedom beam element (Bir, Chopra et al. 1992, UMARC
-// theory manual; model.md section 3): w and v cubic Hermite (value and slope at both ends),
+// theory manual; docs/model.md section 3): w and v cubic Hermite (value and slope at both ends),
 // phi quadratic Lagrange (ends and mid-point), u cubic Lagrange (ends and thirds).
 //
 // Local element order: [u(0), u(1/3), u(2/3), u(1), v(0), v'(0), v(1), v'(1),

@@ -1,4 +1,4 @@
-// Study file reading and writing (interfaces.md, `rotorstudio.study/1`).
+// Study file reading and writing (docs/interfaces.md, `rotorstudio.study/1`).
 #include "rotorstudio/study/study_file.hpp"
 
 #include <nlohmann/json.hpp>

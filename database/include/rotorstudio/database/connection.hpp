@@ -1,6 +1,6 @@
 #pragma once
 // Connection: one SQLite connection on the system libsqlite3, configured as every RotorStudio
-// connection must be (architecture.md of the design): WAL journal, synchronous=NORMAL,
+// connection must be (docs/architecture.md, "SQLite"): WAL journal, synchronous=NORMAL,
 // foreign_keys=ON and a busy timeout. One connection per thread; not copyable.
 //
 // A read-write connection folds the WAL into the main file when it closes (checkpoint(), as

@@ -6,7 +6,7 @@
 // baseline and of every new best design, and finally its status. Resume is a replay: the run
 // starts again from generation 0 with every stored evaluation in the cache, so the GA, which is
 // bit-reproducible, retraces the stored generations without computing them and continues from
-// there; the final result is that of an uninterrupted run with the same seed (validation.md
+// there; the final result is that of an uninterrupted run with the same seed (docs/validation.md
 // item 21), whether the run was killed, stopped, or finished and is now extended.
 #include <optional>
 #include <stop_token>

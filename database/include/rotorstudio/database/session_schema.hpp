@@ -1,6 +1,6 @@
 #pragma once
-// The schema of a study session database (`*.rotorstudy`, interfaces.md; architecture.md of the
-// design, SQLite section). PRAGMA application_id marks the file as a RotorStudio session and
+// The schema of a study session database (`*.rotorstudy`, docs/interfaces.md; docs/architecture.md,
+// "SQLite"). PRAGMA application_id marks the file as a RotorStudio session and
 // PRAGMA user_version is its schema version; each migration step (version v -> v + 1) runs in its
 // own transaction, so a file is always at a whole version.
 //

@@ -1,5 +1,5 @@
 #pragma once
-// Airfoil: the parametric section model of a rotor file's `airfoil` key (interfaces.md).
+// Airfoil: the parametric section model of a rotor file's `airfoil` key (docs/interfaces.md).
 // Angles are stored in radians; the rotor file gives them in degrees.
 
 namespace rotorstudio::aero {

@@ -8,7 +8,7 @@
 namespace rotorstudio::aero {
 
 // Mach numbers above this are treated as this value: Prandtl-Glauert is singular at M = 1 and
-// meaningless beyond about 0.9 (model.md section 5).
+// meaningless beyond about 0.9 (docs/model.md section 5).
 inline constexpr double kMachCap = 0.9;
 
 // Local Mach number of a section: tip_mach * speed, with speed = sqrt(U_T^2 + U_P^2) the

@@ -1,7 +1,7 @@
 #pragma once
 // Leishman-Beddoes unsteady attached flow with Kirchhoff trailing-edge separation
 // (Leishman & Beddoes 1989, "A semi-empirical model for dynamic stall", J. AHS 34(3);
-// Leishman 2006, Principles of Helicopter Aerodynamics, ch. 8 and 9; model.md section 5 (b)).
+// Leishman 2006, Principles of Helicopter Aerodynamics, ch. 8 and 9; docs/model.md section 5 (b)).
 //
 // Circulatory part, by Duhamel superposition of phiC(s) = 1 - A1 e^{-b1 beta^2 s}
 // - A2 e^{-b2 beta^2 s} on the three-quarter-chord angle alpha_3/4 (IndicialInput):

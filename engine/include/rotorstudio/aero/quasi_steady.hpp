@@ -1,5 +1,5 @@
 #pragma once
-// Quasi-steady attached-flow section aerodynamics (model.md section 5 (a); Johnson 1980,
+// Quasi-steady attached-flow section aerodynamics (docs/model.md section 5 (a); Johnson 1980,
 // ch. 5; Leishman 2006, ch. 3):
 //   c_l = a_eff alpha_a,  a_eff = lift_slope / sqrt(1 - M^2)  (Prandtl-Glauert, M capped at 0.9)
 //   c_d = cd0 + cd2 alpha_a^2,  c_m = cm0,

@@ -1,7 +1,7 @@
 #pragma once
 // The flow seen by a blade section and the angles derived from it.
 //
-// Sign conventions (blade frame of model.md section 1: y toward the leading edge, z up):
+// Sign conventions (blade frame of docs/model.md section 1: y toward the leading edge, z up):
 // - u_t: tangential velocity, positive when the air meets the leading edge first (U_T = x +
 //   mu sin psi + ... for a forward-flying rotor). Nondimensional (by Omega R).
 // - u_p: perpendicular velocity, positive when the air passes DOWN through the disk, like the

@@ -1,12 +1,12 @@
 #pragma once
-// Section coefficients resolved into loads per unit span in model units (model.md section 1).
+// Section coefficients resolved into loads per unit span in model units (docs/model.md section 1).
 //
 // Scaling: with the Lock number gamma = rho a c R^4 / I_b and I_b = m0 R^3 / 3, the dynamic
 // pressure times chord is (gamma / (6 a)) U^2 in units of m0 Omega^2 R (force per length), so
 //   lift = (gamma / (6 a)) U^2 c_l,   drag = (gamma / (6 a)) U^2 c_d     [m0 Omega^2 R]
 //   moment = (gamma / (6 a)) U^2 (c/R) c_m                                [m0 Omega^2 R^2]
 // where a is the lift slope that defines gamma (SectionScaling::lock_lift_slope), an input
-// independent of the airfoil's lift slope used in c_l (model.md section 1).
+// independent of the airfoil's lift slope used in c_l (docs/model.md section 1).
 //
 // Directions (blade frame, y toward the leading edge, z up; SectionFlow conventions): drag acts
 // along the relative wind, lift perpendicular to it, positive up for forward flow at alpha > 0:

@@ -1,5 +1,5 @@
 #pragma once
-// BladeAirloads: blade-element airloads along the deformed, moving blade (model.md section 5),
+// BladeAirloads: blade-element airloads along the deformed, moving blade (docs/model.md section 5),
 // strip theory at Gauss points over the aerodynamic span [root cut-out, 1]: a composite rule of
 // root points inboard of analysis.aero_root_segment_end (the reverse-flow region) and outer points
 // outboard, their counts model::airloadStations (analysis.aero_root_stations and aero_stations,

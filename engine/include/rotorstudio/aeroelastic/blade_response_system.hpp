@@ -1,6 +1,6 @@
 #pragma once
 // BladeResponseSystem: the blade's periodic aeroelastic equations in modal coordinates
-// (model.md sections 3-5), the ModalSystem the response solvers work on.
+// (docs/model.md sections 3-5), the ModalSystem the response solvers work on.
 //
 // The FE state is q = q_s + Phi p (q_s the static equilibrium under rotation the modes were
 // computed about, Phi the mass-normalised modes), and the modal residual is

@@ -1,12 +1,12 @@
 #pragma once
-// The full aeroelastic evaluation (model.md sections 3-8): rotor (with its design applied) and
+// The full aeroelastic evaluation (docs/model.md sections 3-8): rotor (with its design applied) and
 // flight condition in; trimmed periodic blade response, hub loads and vibration objectives out.
 // This is the function the optimizer calls for every candidate.
 //
 // Free wake: the trim converges first with uniform momentum inflow, then the wake is solved for
 // the trimmed bound circulation and the trim redone with that inflow frozen, until the induced
-// inflow changes by less than 0.2 % of its peak between two such couplings (model.md section 6).
-// Loop: the inflow model is updated from the current thrust and shaft tilt; the periodic
+// inflow changes by less than 0.2 % of its peak between two such couplings (docs/model.md section
+// 6). Loop: the inflow model is updated from the current thrust and shaft tilt; the periodic
 // response is solved by finite elements in time (warm-started from the previous one); the
 // steady hub loads enter the trim equations; Newton on the trim unknowns with a
 // finite-difference Jacobian built once and Broyden-updated after that. Converged when the trim

@@ -1,12 +1,12 @@
 #pragma once
-// Free vortex wake of the rotor (model.md section 6; docs/free_wake.md has every modelling choice
-// and the numbers behind it). Model units: lengths by R, time by 1/Omega (wake age zeta and
+// Free vortex wake of the rotor (docs/model.md section 6; docs/free_wake.md has every modelling
+// choice and the numbers behind it). Model units: lengths by R, time by 1/Omega (wake age zeta and
 // azimuth psi in radians), velocity by Omega R, circulation by Omega R^2.
 //
-// Frames (model.md section 1): hub/shaft axes, x aft (downstream), y to starboard, z up. The rotor
-// turns counter-clockwise seen from above; the reference blade at azimuth psi lies along
-// (cos psi, sin psi, 0) (psi = 0 points aft, psi = 90 deg is the advancing side), so a point at
-// radius r on it is r (cos psi, sin psi, 0) plus the height z(r, psi) of the circulation grid
+// Frames (docs/model.md section 1): hub/shaft axes, x aft (downstream), y to starboard, z up. The
+// rotor turns counter-clockwise seen from above; the reference blade at azimuth psi lies along (cos
+// psi, sin psi, 0) (psi = 0 points aft, psi = 90 deg is the advancing side), so a point at radius r
+// on it is r (cos psi, sin psi, 0) plus the height z(r, psi) of the circulation grid
 // (CirculationGrid::height: precone and flap deflection; none means the shaft plane); blade k
 // sits at psi + 2 pi k / Nb. The free stream relative to the rotor is, in shaft axes,
 //   V_inf = (mu, 0, -mu tan(alpha_s)),
@@ -29,8 +29,8 @@
 //   with V_inf and the mean momentum inflow (0, 0, -lambda_0) of state.ct) plus rho / tip_radius
 //   times the tip vortex's distortion from its own rigid-wake position, so that it contracts and
 //   descends with the tip vortex. It starts at the near-wake cut (near_wake_cut; the first part
-//   behind each blade is the unsteady aerodynamic model's, model.md section 6) and runs to the end
-//   of the wake; a core of half the trailer spacing smooths it.
+//   behind each blade is the unsteady aerodynamic model's, docs/model.md section 6) and runs to the
+//   end of the wake; a core of half the trailer spacing smooths it.
 // - with far_wake_cylinder, the wake beyond the last marker: the tip vortex's and each sheet
 //   trailer's helices as semi-infinite cylinders of tangential vorticity (vortex_cylinder.hpp),
 //   convected with the free stream and their own far-wake velocity.

@@ -3,7 +3,7 @@
 //
 // Contract: update() receives the rotor state (and, for wake models, the bound circulation on
 // the aerodynamic grid) and recomputes the inflow; lambda(x, psi) then returns the total inflow
-// ratio in shaft axes, positive down through the disk (model.md section 1):
+// ratio in shaft axes, positive down through the disk (docs/model.md section 1):
 //   lambda = mu tan(alpha_s) + lambda_i(x, psi),
 // at x = r/R and azimuth psi (rad, psi = 0 downstream, 90 deg advancing side). Before the first
 // update an implementation returns 0 everywhere. Implementations hold plain values only, so a

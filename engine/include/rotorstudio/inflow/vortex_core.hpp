@@ -1,5 +1,5 @@
 #pragma once
-// Vortex core models for the free wake (model.md section 6), nondimensional: lengths by R,
+// Vortex core models for the free wake (docs/model.md section 6), nondimensional: lengths by R,
 // time (wake age) by 1/Omega, so a wake age zeta is in radians of rotor azimuth, circulation by
 // Omega R^2 and kinematic viscosity by Omega R^2 (nu_model = nu / (Omega R^2)).
 //

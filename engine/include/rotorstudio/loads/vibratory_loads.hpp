@@ -1,5 +1,5 @@
 #pragma once
-// Vibratory hub loads (model.md section 7; Murugan & Ganguli section 5): the Nb/rev cosine and
+// Vibratory hub loads (docs/model.md section 7; Murugan & Ganguli section 5): the Nb/rev cosine and
 // sine components of the six fixed-frame hub loads, their amplitudes, and the amplitudes
 // normalised as in the paper: forces by the steady thrust, moments by the steady rotor torque
 // (|mean Mz|) of the same trimmed design.

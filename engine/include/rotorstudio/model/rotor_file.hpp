@@ -1,5 +1,5 @@
 #pragma once
-// Reading and writing rotor files (`"format": "rotorstudio.rotor/1"`, interfaces.md).
+// Reading and writing rotor files (`"format": "rotorstudio.rotor/1"`, docs/interfaces.md).
 // Every problem is reported as InputError(file, key, problem): missing key, wrong type, NaN,
 // non-positive stiffness or mass, stations not increasing from 0 to 1, unknown enum value,
 // unknown format. Optional keys take the defaults of the structs in rotor_spec.hpp.

@@ -1,7 +1,7 @@
 #pragma once
 // RotorSpec: everything that defines a rotor and its flight condition, as a rotor file
-// (`rotorstudio.rotor/1`, interfaces.md) holds it. Angles are radians here (degrees in the file);
-// blade properties are nondimensional (model.md section 1).
+// (`rotorstudio.rotor/1`, docs/interfaces.md) holds it. Angles are radians here (degrees in the
+// file); blade properties are nondimensional (docs/model.md section 1).
 #include <string>
 #include <vector>
 

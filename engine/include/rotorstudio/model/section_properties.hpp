@@ -1,7 +1,7 @@
 #pragma once
 // SectionProperties: one spanwise station of the blade (rotor file `sections[]`), in model units
-// (model.md section 1): stiffness by m0 Omega^2 R^4 (EA by m0 Omega^2 R^2), mass by m0, lengths
-// by R. Between stations every property varies linearly.
+// (docs/model.md section 1): stiffness by m0 Omega^2 R^4 (EA by m0 Omega^2 R^2), mass by m0,
+// lengths by R. Between stations every property varies linearly.
 
 namespace rotorstudio::model {
 

@@ -1,6 +1,6 @@
 #pragma once
-// The hybrid real-coded genetic algorithm of Murugan & Ganguli (section 4; model.md section 9),
-// minimising a fitness (lower is better) over a box of real variables.
+// The hybrid real-coded genetic algorithm of Murugan & Ganguli (section 4; docs/model.md section
+// 9), minimising a fitness (lower is better) over a box of real variables.
 //
 // Generation 0 is `population` genomes uniform within the bounds. Each later generation g:
 //   - the `elitism` fittest individuals of generation g - 1 are copied unchanged (with their

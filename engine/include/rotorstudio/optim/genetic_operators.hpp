@@ -1,5 +1,5 @@
 #pragma once
-// Operators of the real-coded genetic algorithm (Murugan & Ganguli, section 4.0.1; model.md
+// Operators of the real-coded genetic algorithm (Murugan & Ganguli, section 4.0.1; docs/model.md
 // section 9). A genome is the vector of real design variables; every operator returns offspring
 // clipped into the bounds [lower, upper]; Delta_i = (upper_i - lower_i) / 2.
 //   averaging crossover:  X' = X + a (Y - X), Y' = Y + a (X - Y), one a ~ U[0, 1] per pair, so

@@ -1,5 +1,5 @@
 #pragma once
-// Vibration objectives of the paper (Murugan & Ganguli, section 5; model.md section 8), on the
+// Vibration objectives of the paper (Murugan & Ganguli, section 5; docs/model.md section 8), on the
 // six normalised Nb/rev hub loads f = [Fx, Fy, Fz, Mx, My, Mz]:
 //   Euclidean:    J = W1 |F - F_o| + W2 |M - M_o|, F = (Fx, Fy, Fz), M = (Mx, My, Mz);
 //   min-max:      J = max_i f_i / f_i,baseline;

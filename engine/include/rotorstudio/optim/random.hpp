@@ -1,5 +1,5 @@
 #pragma once
-// The optimizer's own pseudo-random numbers (model.md section 9: "the same seed gives
+// The optimizer's own pseudo-random numbers (docs/model.md section 9: "the same seed gives
 // bit-identical runs for any number of threads"). The standard distributions
 // (std::uniform_real_distribution, std::uniform_int_distribution) are implementation-defined, so
 // the genetic algorithm never uses them; everything here is specified to the bit and gives the

@@ -1,5 +1,5 @@
 #pragma once
-// Options of the finite-element-in-time solver (fet_solver.hpp; model.md section 4).
+// Options of the finite-element-in-time solver (fet_solver.hpp; docs/model.md section 4).
 #include <string>
 
 namespace rotorstudio::response {

@@ -1,6 +1,6 @@
 #pragma once
 // FetSolver: the periodic solution of a ModalSystem (modal_system.hpp) over one revolution by
-// finite elements in time with Newton-Raphson (model.md section 4; Borri 1986, Comput. Math.
+// finite elements in time with Newton-Raphson (docs/model.md section 4; Borri 1986, Comput. Math.
 // Appl. 12A; Panda & Chopra 1987, J. AHS 32(1); Bir, Chopra et al. 1992, UMARC theory manual).
 //
 // Weak form (Hamilton's principle, the constant mass term integrated by parts; periodicity

@@ -1,6 +1,6 @@
 #pragma once
 // ModalSystem: a periodic second-order system in n generalised (modal) coordinates p(psi),
-// psi in [0, 2 pi) the azimuth (model.md section 3):
+// psi in [0, 2 pi) the azimuth (docs/model.md section 3):
 //     r(p, p', p'', psi) = M p'' + C p' + K p - f(p, p', p'', psi) = 0,
 // with M, C, K constant (the linearised modal matrices) and f every nonlinear, aerodynamic and
 // periodic term. The response solvers (finite element in time, time marching) see the blade only

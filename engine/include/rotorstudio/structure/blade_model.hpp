@@ -1,6 +1,6 @@
 #pragma once
 // BladeModel: the elastic blade discretised into 15-DOF Hodges-Dowell beam elements
-// (model.md section 3), with its root condition applied.
+// (docs/model.md section 3), with its root condition applied.
 //
 // State: q, q', q'' over the free (unconstrained) degrees of freedom, derivatives with respect
 // to azimuth psi = Omega t (model units: lengths by R, time by 1/Omega, mass by m0).

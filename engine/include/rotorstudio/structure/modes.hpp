@@ -1,5 +1,5 @@
 #pragma once
-// Normal modes of the rotating blade (model.md section 3): the mass and stiffness matrices
+// Normal modes of the rotating blade (docs/model.md section 3): the mass and stiffness matrices
 // linearised about the static equilibrium under rotation (centrifugal terms included), the
 // generalised symmetric eigenproblem K phi = omega^2 M phi, the first N modes, each classified
 // by its dominant kinetic-energy share and mass-normalised (phi^T M phi = 1).

@@ -28,7 +28,7 @@ struct DesignResult {
 // The result of an evaluation (failed unless it converged with finite, positive loads).
 DesignResult toDesignResult(const model::DesignVector& x, const aeroelastic::Evaluation& e);
 
-// The study objective of a result: +infinity when it did not converge (model.md section 9).
+// The study objective of a result: +infinity when it did not converge (docs/model.md section 9).
 // `baseline` holds the baseline's normalised loads (min-max and weighted objectives).
 double objectiveOf(const DesignResult& r, const ObjectiveSpec& objective,
                    const loads::LoadVector& baseline);

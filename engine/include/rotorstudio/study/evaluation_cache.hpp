@@ -1,7 +1,7 @@
 #pragma once
 // EvaluationCache: results of evaluated designs keyed on the exact design (its four doubles, bit
 // for bit) and the model they were computed with (modelKey), so that an optimizer evaluates an
-// identical design once (model.md section 9) and a resumed run can replay stored evaluations.
+// identical design once (docs/model.md section 9) and a resumed run can replay stored evaluations.
 // Thread-safe: any number of threads may look up and insert concurrently.
 #include <array>
 #include <cstddef>

@@ -1,5 +1,5 @@
 #pragma once
-// Reading and writing study files (`"format": "rotorstudio.study/1"`, interfaces.md):
+// Reading and writing study files (`"format": "rotorstudio.study/1"`, docs/interfaces.md):
 //   { "format", "name", "rotor": { rotor file object } | "path/relative/to/the/study.rotor.json",
 //     "model": { "inflow", "aerodynamics" }   (optional overrides of the rotor's analysis),
 //     "variables": [ { "name": "EIy" | "EIz" | "GJ" | "mass", "active", "lower", "upper" } ],

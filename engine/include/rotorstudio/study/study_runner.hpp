@@ -1,5 +1,5 @@
 #pragma once
-// StudyRunner: one optimization run of a study (model.md sections 8-9): the baseline evaluated
+// StudyRunner: one optimization run of a study (docs/model.md sections 8-9): the baseline evaluated
 // once with the run's model, then the study's optimizer (the paper's genetic algorithm,
 // genetic_algorithm.hpp, or a pagmo optimizer, pagmo_optimizers.hpp) over the study's design
 // space, every batch of candidates evaluated in parallel on a thread pool.

@@ -1,5 +1,5 @@
 #pragma once
-// StudySpec: one optimization study (the study file of interfaces.md, `rotorstudio.study/1`):
+// StudySpec: one optimization study (the study file of docs/interfaces.md, `rotorstudio.study/1`):
 // the rotor with its numerical model, the four design variables of the paper's Eq. 14 with
 // their absolute bounds, the vibration objective and the genetic algorithm's settings.
 #include <array>
@@ -15,7 +15,7 @@
 namespace rotorstudio::study {
 
 // One design variable: optimized (active) within [lower, upper], or fixed at the rotor's
-// baseline value. Bounds are absolute, in model units (model.md section 1).
+// baseline value. Bounds are absolute, in model units (docs/model.md section 1).
 struct VariableSpec {
   bool active = true;
   double lower = 0.0;
@@ -26,7 +26,7 @@ struct VariableSpec {
 enum class ObjectiveKind { Euclidean, MinMax, Weighted };
 inline constexpr std::array<const char*, 3> kObjectiveNames = {"euclidean", "minmax", "weighted"};
 
-// The vibration objective (model.md section 8; objectives.hpp): Euclidean with its two weights
+// The vibration objective (docs/model.md section 8; objectives.hpp): Euclidean with its two weights
 // and utopia point, min-max against the baseline, or a weighted sum of the loads relative to the
 // baseline with one weight per load.
 struct ObjectiveSpec {

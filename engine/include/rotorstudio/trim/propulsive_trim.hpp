@@ -1,5 +1,5 @@
 #pragma once
-// Propulsive trim equations (model.md section 7; Johnson 1980, ch. 8; UMARC): the vehicle's
+// Propulsive trim equations (docs/model.md section 7; Johnson 1980, ch. 8; UMARC): the vehicle's
 // three force and three moment equilibrium equations with the rotor's steady hub loads, the
 // fuselage drag, the weight and the tail-rotor thrust, in shaft axes, model units.
 //
