@@ -192,7 +192,7 @@ const Hover& hover(double dpsi_deg, inflow::NearWake near_wake = inflow::NearWak
 // (Cauchy-Schwarz), that is kappa x mean lambda_i / sqrt(CT / 2) >= 1 (equal for the actuator
 // disk). The mean here is the lifting line's (the item-12 mean), which stands in for the disk's
 // mass flux: in the free hover wakes it is 0.5-5 % above the disk-plane mean, so the check is
-// lenient. docs/free_wake.md, "Item 12: a momentum bound".
+// lenient. docs/validation.md item 12 (the momentum bound).
 double momentumProduct(const Hover& h) {
   return h.kappa * h.lambda_mean / std::sqrt(h.ct / 2.0);
 }

@@ -1,4 +1,4 @@
-// docs/validation.md item 14: identical blades filter the rotating root loads. A single rotating
+// docs/validation.md item 23: identical blades filter the rotating root loads. A single rotating
 // harmonic n survives in Fz, Mz only for n = p Nb (amplitude Nb A), and in Fx, Fy, Mx, My only
 // for n = p Nb +- 1 (amplitude Nb A / 2); everything else vanishes to round-off.
 #include <gtest/gtest.h>
