@@ -1,6 +1,6 @@
 #pragma once
-// The optimizer's own pseudo-random numbers (docs/model.md section 9: "the same seed gives
-// bit-identical runs for any number of threads"). The standard distributions
+// The optimizer's own pseudo-random numbers (docs/model.md section 9: a run with the same seed is
+// bit-identical for any number of threads). The standard distributions
 // (std::uniform_real_distribution, std::uniform_int_distribution) are implementation-defined, so
 // the genetic algorithm never uses them; everything here is specified to the bit and gives the
 // same sequence with any compiler and standard library:
