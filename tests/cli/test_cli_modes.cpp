@@ -1,4 +1,4 @@
-// rotorstudio-cli modes (interfaces.md): the JSON contract, BO-105-like baseline frequencies,
+// rotorstudio-cli modes (docs/interfaces.md): the JSON contract, BO-105-like baseline frequencies,
 // and exit code 2 with a one-line message naming the file and key for every kind of bad input.
 #include <gtest/gtest.h>
 
