@@ -12,12 +12,13 @@
 #include <optional>
 
 #include "commands.hpp"
-#include "rotorstudio/database/session_run.hpp"
+#include "rotorstudio/database/session.hpp"
 #include "rotorstudio/input_error.hpp"
 #include "rotorstudio/loads/load_vector.hpp"
 #include "rotorstudio/resources.hpp"
 #include "rotorstudio/study/study_file.hpp"
 #include "rotorstudio/study/study_runner.hpp"
+#include "rotorstudio/study/study_service.hpp"
 
 namespace rotorstudio::cli {
 
@@ -100,7 +101,7 @@ void announce(const study::StudySpec& s) {
 }
 
 // The run: in memory, as a new run of a session, or the continuation of a session's run.
-database::RunOutcome execute(const OptimizeOptions& o) {
+study::RunOutcome execute(const OptimizeOptions& o) {
   if (o.db.empty()) {
     if (o.resume || o.run)
       throw InputError("--resume", "", "needs --db FILE (the session to continue)");
@@ -117,7 +118,7 @@ database::RunOutcome execute(const OptimizeOptions& o) {
     if (session.readOnly())
       throw InputError(o.db, "(file)", "is read-only: a run cannot be written to it");
     announce(spec);
-    return database::startRun(session, spec, printProgress);
+    return study::StudyService(session).start(spec, study::RunCallbacks(printProgress));
   }
   if (!o.study.empty() || o.case_number != 0 || o.seed || o.population || !o.optimizer.empty())
     throw InputError("--resume", "",
@@ -132,11 +133,12 @@ database::RunOutcome execute(const OptimizeOptions& o) {
   const long long id = o.run ? *o.run : runs.back().id;
   session.run(id);  // an unknown id is refused here
   std::fprintf(stderr, "resuming run %lld of %s\n", id, o.db.c_str());
-  return database::resumeRun(session, id, o.generations, o.threads, printProgress);
+  return study::StudyService(session).resume(id, o.generations, o.threads,
+                                             study::RunCallbacks(printProgress));
 }
 
 int runOptimize(const OptimizeOptions& o) {
-  const database::RunOutcome outcome = execute(o);
+  const study::RunOutcome outcome = execute(o);
   const study::StudyResult& r = outcome.result;
   const nlohmann::json out = {
       {"run_id", o.db.empty() ? nlohmann::json(nullptr) : nlohmann::json(outcome.run_id)},

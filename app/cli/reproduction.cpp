@@ -8,12 +8,13 @@
 #include <stdexcept>
 
 #include "rotorstudio/aeroelastic/rotor_evaluation.hpp"
-#include "rotorstudio/database/session_run.hpp"
+#include "rotorstudio/database/session.hpp"
 #include "rotorstudio/input_error.hpp"
 #include "rotorstudio/optim/objectives.hpp"
 #include "rotorstudio/resources.hpp"
 #include "rotorstudio/study/study_file.hpp"
 #include "rotorstudio/study/study_runner.hpp"
+#include "rotorstudio/study/study_service.hpp"
 
 namespace rotorstudio::cli {
 
@@ -63,8 +64,8 @@ std::optional<database::RunRecord> findRun(database::Session& session,
   return found;
 }
 
-CaseRun summarize(int case_number, const study::StudySpec& spec,
-                  const database::RunOutcome& outcome, bool primary, bool reused) {
+CaseRun summarize(int case_number, const study::StudySpec& spec, const study::RunOutcome& outcome,
+                  bool primary, bool reused) {
   const study::StudyResult& r = outcome.result;
   CaseRun c;
   c.case_number = case_number;
@@ -146,7 +147,7 @@ CaseRun runCase(database::Session& session, ReplayCache& replay, const study::St
     log(std::string(line) + ": run " + std::to_string(existing->id) +
         " of the session (completed), replayed from its evaluations");
     study::StudyRunner runner(spec, replay.get());
-    database::RunOutcome outcome{existing->id, runner.run(progress)};
+    study::RunOutcome outcome{existing->id, runner.run(progress)};
     const bool replayed = outcome.result.computed == 0;
     outcome.result.computed = static_cast<std::size_t>(existing->computed);
     outcome.result.wall_s = existing->wall_s;
@@ -156,11 +157,14 @@ CaseRun runCase(database::Session& session, ReplayCache& replay, const study::St
     log(std::string(line) + ": run " + std::to_string(existing->id) + " of the session (" +
         existing->status + "), resumed");
     return summarize(case_number, spec,
-                     database::resumeRun(session, existing->id, std::nullopt, s.threads, progress),
+                     study::StudyService(session).resume(existing->id, std::nullopt, s.threads,
+                                                         study::RunCallbacks(progress)),
                      primary, false);
   }
   log(std::string(line) + ": a new run");
-  return summarize(case_number, spec, database::startRun(session, spec, progress), primary, false);
+  return summarize(case_number, spec,
+                   study::StudyService(session).start(spec, study::RunCallbacks(progress)), primary,
+                   false);
 }
 
 ResponseCurves curves(const std::string& label, model::InflowKind inflow, bool optimum,

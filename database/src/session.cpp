@@ -201,20 +201,27 @@ long long Session::beginRun(const study::StudySpec& run_study, const std::string
   return db_.queryInteger("SELECT last_insert_rowid()");
 }
 
-void Session::takeOverRun(long long id) {
+void Session::takeOverRun(long long id, const study::StudySpec& run_study) {
   const RunRecord r = run(id);
   if (r.status == "running") {
     const std::optional<RunOwner> owner = RunOwner::parse(r.owner);
-    throw DatabaseError(path().string() + ": run " + std::to_string(id) +
-                        " is being written by " +
+    throw DatabaseError(path().string() + ": run " + std::to_string(id) + " is being written by " +
                         (owner ? "process " + std::to_string(owner->pid) + " on " + owner->host
                                : std::string("another process")) +
                         "; it can be resumed once that process ends");
   }
-  Statement(db_, "UPDATE runs SET status = 'running', owner = ?, failure = NULL WHERE id = ?")
+  Statement(db_,
+            "UPDATE runs SET status = 'running', owner = ?, failure = NULL, definition = ? "
+            "WHERE id = ?")
       .bind(1, RunOwner::self().text())
-      .bind(2, id)
+      .bind(2, study::writeStudy(run_study))
+      .bind(3, id)
       .run();
+}
+
+study::RecordedRun Session::recordedRun(long long id) {
+  const RunRecord r = run(id);
+  return {r.model_key, r.computed, r.wall_s};
 }
 
 void Session::storeEvaluation(const std::string& model_key, const study::DesignResult& r) {
@@ -371,14 +378,14 @@ std::vector<RunRecord> Session::runs() {
 }
 
 RunRecord Session::run(long long id) {
-  Statement q(db_,
-              "SELECT id, status, seed, model_key, baseline_objective, best_objective, "
-              "best_design, evaluations, computed, wall_s, started_at, "
-              "coalesce(finished_at, ''), engine_version, definition, "
-              "(SELECT coalesce(max(generation), -1) FROM generations WHERE run_id = runs.id), " +
-                  std::string(schema_ >= 3 ? "coalesce(failure, ''), coalesce(owner, '') "
-                                           : "'', '' ") +
-                  "FROM runs WHERE id = ?");
+  Statement q(
+      db_,
+      "SELECT id, status, seed, model_key, baseline_objective, best_objective, "
+      "best_design, evaluations, computed, wall_s, started_at, "
+      "coalesce(finished_at, ''), engine_version, definition, "
+      "(SELECT coalesce(max(generation), -1) FROM generations WHERE run_id = runs.id), " +
+          std::string(schema_ >= 3 ? "coalesce(failure, ''), coalesce(owner, '') " : "'', '' ") +
+          "FROM runs WHERE id = ?");
   q.bind(1, id);
   if (!q.step())
     throw DatabaseError(path().string() + ": no run " + std::to_string(id));

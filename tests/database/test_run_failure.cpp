@@ -6,7 +6,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "rotorstudio/database/session_run.hpp"
+#include "rotorstudio/database/session.hpp"
+#include "rotorstudio/study/study_service.hpp"
 #include "session_files.hpp"
 
 using namespace rotorstudio;
@@ -20,7 +21,8 @@ TEST(RunFailure, ARunThatCannotGoOnIsMarkedFailedWithTheReason) {
   const study::StudyObserver full_disk = [](const study::StudyProgress&) {
     throw std::runtime_error("database or disk is full");
   };
-  EXPECT_THROW(database::startRun(session, s, full_disk), std::runtime_error);
+  EXPECT_THROW(study::StudyService(session).start(s, study::RunCallbacks(full_disk)),
+               std::runtime_error);
   const database::RunRecord run = session.runs().at(0);
   EXPECT_EQ(run.status, "failed");
   EXPECT_EQ(run.failure, "database or disk is full");

@@ -12,9 +12,10 @@
 #include <sstream>
 #include <stop_token>
 
-#include "rotorstudio/database/session_run.hpp"
+#include "rotorstudio/database/session.hpp"
 #include "rotorstudio/study/study_file.hpp"
 #include "rotorstudio/study/study_runner.hpp"
+#include "rotorstudio/study/study_service.hpp"
 #include "support/test_rotors.hpp"
 
 using namespace rotorstudio;
@@ -121,7 +122,7 @@ TEST(StudyRunner, AReopenedSessionGivesTheRunsReductions) {
   study::StudyResult result;
   {
     auto session = database::Session::create(path, smallStudy(1));
-    database::RunOutcome outcome = database::startRun(session, smallStudy(1));
+    study::RunOutcome outcome = study::StudyService(session).start(smallStudy(1));
     id = outcome.run_id;
     result = std::move(outcome.result);
   }
@@ -131,7 +132,7 @@ TEST(StudyRunner, AReopenedSessionGivesTheRunsReductions) {
   for (std::size_t i = 0; i < 6; ++i)
     EXPECT_DOUBLE_EQ((*reduction)[i], result.reduction_percent[i]) << i;
   // Replaying the finished run keeps its history: totals, not the replay's own zero and seconds.
-  database::resumeRun(reopened, id, std::nullopt, 1);
+  study::StudyService(reopened).resume(id, std::nullopt, 1);
   const database::RunRecord after = reopened.run(id);
   EXPECT_EQ(after.computed, static_cast<long long>(result.computed));
   EXPECT_GE(after.wall_s, result.wall_s);
@@ -153,17 +154,16 @@ TEST(StudyRunner, PagmoRunsResumedFromTheirSessionEqualTheUninterruptedRun) {
     std::filesystem::remove(path);
     auto session = database::Session::create(path, s);
     std::stop_source stop;
-    const database::RunOutcome stopped = database::startRun(
-        session, s,
-        [&stop](const study::StudyProgress& p) {
+    const study::RunOutcome stopped = study::StudyService(session).start(
+        s, study::RunCallbacks([&stop](const study::StudyProgress& p) {
           if (p.generation == 1)
             stop.request_stop();
-        },
+        }),
         stop.get_token());
     EXPECT_EQ(stopped.result.ga.status, optim::GaStatus::Stopped);
     EXPECT_EQ(session.runStudy(stopped.run_id).optimizer, kind);
-    const database::RunOutcome resumed =
-        database::resumeRun(session, stopped.run_id, std::nullopt, 1);
+    const study::RunOutcome resumed =
+        study::StudyService(session).resume(stopped.run_id, std::nullopt, 1);
     EXPECT_EQ(resumed.result.ga.status, optim::GaStatus::Completed);
     EXPECT_EQ(resumed.result.ga.best_genome, whole.ga.best_genome);
     EXPECT_EQ(resumed.result.best_objective, whole.best_objective);

@@ -19,7 +19,9 @@
 #include <QThread>
 #include <QtTest>
 
-#include "rotorstudio/database/session_run.hpp"
+#include "answer_question.hpp"
+#include "rotorstudio/database/session.hpp"
+#include "rotorstudio/study/study_service.hpp"
 #include "rotorstudio/ui/azimuth_plot.hpp"
 #include "rotorstudio/ui/convergence_plot.hpp"
 #include "rotorstudio/ui/main_window.hpp"
@@ -31,7 +33,6 @@
 #include "rotorstudio/ui/runs_list.hpp"
 #include "rotorstudio/ui/settings_panel.hpp"
 #include "rotorstudio/ui/variable_editor.hpp"
-#include "answer_question.hpp"
 #include "short_study.hpp"
 
 using rotorstudio::ui::MainWindow;
@@ -110,7 +111,7 @@ class TestMainWindowRun : public QObject {
     {
       const auto spec = shortStudy(4, 1);
       auto session = rotorstudio::database::Session::create(path.toStdString(), spec);
-      rotorstudio::database::startRun(session, spec);
+      rotorstudio::study::StudyService(session).start(spec);
     }
     MainWindow window;
     QVERIFY(window.openSession(path));

@@ -16,8 +16,9 @@
 #include <stop_token>
 
 #include "rotorstudio/database/run_owner.hpp"
-#include "rotorstudio/database/session_run.hpp"
+#include "rotorstudio/database/session.hpp"
 #include "rotorstudio/database/statement.hpp"
+#include "rotorstudio/study/study_service.hpp"
 #include "rotorstudio/ui/main_window.hpp"
 #include "rotorstudio/ui/recent_files.hpp"
 #include "rotorstudio/ui/rotor_document.hpp"
@@ -58,8 +59,10 @@ class TestSessions : public QObject {
     spec.rotor.lock_number = kEditedLockNumber;
     auto session = rotorstudio::database::Session::create(stopped_.toStdString(), spec);
     std::stop_source stop;
-    rotorstudio::database::startRun(
-        session, spec, [&stop](const rotorstudio::study::StudyProgress&) { stop.request_stop(); },
+    rotorstudio::study::StudyService(session).start(
+        spec, rotorstudio::study::RunCallbacks([&stop](const rotorstudio::study::StudyProgress&) {
+          stop.request_stop();
+        }),
         stop.get_token());
     QCOMPARE(session.runs().back().status, std::string("stopped"));
   }
@@ -145,7 +148,8 @@ class TestSessions : public QObject {
     QCOMPARE(window.runsList()->count(), 1);
     QVERIFY2(runTexts(window).at(0).contains(QStringLiteral("interrupted")),
              qPrintable(runTexts(window).at(0)));
-    QVERIFY2(window.message().contains(QStringLiteral("interrupted")), qPrintable(window.message()));
+    QVERIFY2(window.message().contains(QStringLiteral("interrupted")),
+             qPrintable(window.message()));
     window.runsList()->selectRun(1);
     QVERIFY(window.resumeButton()->isEnabled());
   }

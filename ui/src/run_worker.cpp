@@ -6,8 +6,9 @@
 #include <string>
 #include <utility>
 
-#include "rotorstudio/database/session_run.hpp"
+#include "rotorstudio/database/session.hpp"
 #include "rotorstudio/study/study_runner.hpp"
+#include "rotorstudio/study/study_service.hpp"
 
 namespace rotorstudio::ui {
 
@@ -102,35 +103,21 @@ RunSummary RunWorker::runInSession() {
     throw database::DatabaseError(path.string() + ": is read-only: a run cannot be written to it");
   if (resume_run_ != 0)
     spec_ = session.runStudy(resume_run_);  // the snapshots count its generations
-  // startRun writes the run's row before the baseline's response and its first generation: the
-  // newest run of the session is this one when the observer is first called.
-  long long run_id = resume_run_;
-  bool started = false;
+  // The service says the run's id as it starts and hands over every response it records (the
+  // baseline's, then each new best's before the generation that found it).
   AzimuthResponse baseline, best;
-  BestTracker tracker;
-  const auto storedResponse = [&](const std::string& label) {
-    for (const database::ResponseRecord& r : session.responses(run_id)) {
-      if (r.label == label)
-        return azimuthResponse(r);
-    }
-    return AzimuthResponse{};
+  study::RunCallbacks callbacks;
+  callbacks.started = [this](long long id) { emit runStarted(id); };
+  callbacks.response = [&](const std::string& label, const aeroelastic::Evaluation& e) {
+    (label == "baseline" ? baseline : best) = azimuthResponse(e);
   };
-  const study::StudyObserver observe = [&](const study::StudyProgress& p) {
-    if (!started) {
-      started = true;
-      if (run_id == 0)
-        run_id = session.runs().back().id;
-      emit runStarted(run_id);
-      baseline = storedResponse("baseline");
-    }
-    if (tracker.changed(p.best.design))
-      best = storedResponse("best of generation " + std::to_string(p.generation));
+  callbacks.generation = [&](const study::StudyProgress& p) {
     emit generationCompleted(snapshotOf(spec_, p, baseline, best));
   };
-  const database::RunOutcome outcome =
-      resume_run_ != 0
-          ? database::resumeRun(session, resume_run_, std::nullopt, std::nullopt, observe, stop_)
-          : database::startRun(session, spec_, observe, stop_);
+  study::StudyService service(session);
+  const study::RunOutcome outcome =
+      resume_run_ != 0 ? service.resume(resume_run_, std::nullopt, std::nullopt, callbacks, stop_)
+                       : service.start(spec_, callbacks, stop_);
   return summaryOf(spec_, outcome.result, outcome.run_id);
 }
 

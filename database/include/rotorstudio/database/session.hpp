@@ -23,6 +23,7 @@
 #include "rotorstudio/aeroelastic/rotor_evaluation.hpp"
 #include "rotorstudio/database/connection.hpp"
 #include "rotorstudio/study/evaluation_cache.hpp"
+#include "rotorstudio/study/run_recorder.hpp"
 #include "rotorstudio/study/study_runner.hpp"
 #include "rotorstudio/study/study_spec.hpp"
 
@@ -63,7 +64,8 @@ struct ResponseRecord {
   std::vector<loads::LoadVector> hub_loads;
 };
 
-class Session {
+// A session is where StudyService records its runs (study::RunRecorder).
+class Session final : public study::RunRecorder {
  public:
   // A new session file for `study`; refuses a path that exists (nothing is overwritten).
   // Opening a file that is refused leaves no `-wal` or `-shm` file beside it that was not there.
@@ -76,23 +78,25 @@ class Session {
   Connection& connection() { return db_; }
   bool readOnly() const { return db_.readOnly(); }
   const std::filesystem::path& path() const { return db_.path(); }
+  std::string name() const override { return path().string(); }
 
   // The study as the session was created with.
   study::StudySpec study();
 
   // A new run of `run_study` (its settings as they will run), status "running", owned by this
   // process.
-  long long beginRun(const study::StudySpec& run_study, const std::string& model_key);
-  // Run `run` goes on in this process (a resume): status "running", owned by this process.
-  // Refuses (DatabaseError) a run that another live process, or one on another host, is running.
-  void takeOverRun(long long run);
+  long long beginRun(const study::StudySpec& run_study, const std::string& model_key) override;
+  // Run `run` goes on in this process (a resume) with `run_study` as its definition: status
+  // "running", owned by this process. Refuses (DatabaseError) a run that another live process,
+  // or one on another host, is running.
+  void takeOverRun(long long run, const study::StudySpec& run_study) override;
   // One generation of a run in one transaction: its statistics and best, every individual, and
   // every evaluation of its batch (the cache). Replaces a generation already stored (a replay).
-  void recordGeneration(long long run, const study::StudyProgress& progress);
+  void recordGeneration(long long run, const study::StudyProgress& progress) override;
   // The run's final status and summary.
-  void finishRun(long long run, const study::StudyResult& result);
+  void finishRun(long long run, const study::StudyResult& result) override;
   // The run could not go on: status "failed" with `reason`.
-  void failRun(long long run, const std::string& reason);
+  void failRun(long long run, const std::string& reason) override;
   // Marks the runs still "running" whose process is gone as "interrupted" (Session::open does,
   // read-write); returns how many.
   int markInterrupted();
@@ -104,7 +108,8 @@ class Session {
 
   std::vector<RunRecord> runs();
   RunRecord run(long long id);  // DatabaseError for an unknown id
-  study::StudySpec runStudy(long long id);
+  study::StudySpec runStudy(long long id) override;
+  study::RecordedRun recordedRun(long long id) override;  // from run(id)
   std::vector<GenerationRecord> generations(long long run, bool with_population = false);
 
   // The 4/rev reductions (percent) of the run's best design against its baseline, from the
@@ -112,12 +117,12 @@ class Session {
   // before the baseline was stored) or the run has no generation yet.
   std::optional<std::array<double, 6>> bestReduction(long long run);
   // Every stored evaluation into `cache`; returns how many.
-  std::size_t loadCache(study::EvaluationCache& cache);
-  void storeEvaluation(const std::string& model_key, const study::DesignResult& result);
+  std::size_t loadCache(study::EvaluationCache& cache) override;
+  void storeEvaluation(const std::string& model_key, const study::DesignResult& result) override;
   // The azimuthal responses of an evaluated design, under a label unique within the run.
   void storeResponse(std::optional<long long> run, const std::string& label,
                      const std::string& model_key, const model::DesignVector& design,
-                     const aeroelastic::Evaluation& evaluation);
+                     const aeroelastic::Evaluation& evaluation) override;
   std::vector<ResponseRecord> responses(std::optional<long long> run);
 
  private:

@@ -2,15 +2,15 @@
 // RunWorker: one optimization run, executed by run() on the worker thread it was moved to
 // (RunController owns the thread). It reads nothing from widgets: the study, the session path and
 // the stop token are copied in at construction. With a session path the run goes into that
-// session file (database::startRun on a connection of the worker thread; the file is created if
+// session file (study::StudyService on a connection of the worker thread; the file is created if
 // missing), otherwise it runs in memory (study::StudyRunner). A resuming worker continues a run
-// of a session instead (database::resumeRun: the stored generations replay from the evaluation
+// of a session instead (StudyService::resume: the stored generations replay from the evaluation
 // cache, then the run goes on to its requested generations), with the study stored for it.
 //
-// Responses over azimuth: in a session, startRun stores those of the baseline and of every new
-// best design before the observer is called, so the worker reads them back on its own connection
-// (labels "baseline" and "best of generation N"); in memory, the worker computes them once per
-// new best (StudyRunner::evaluateInDetail). Either way each snapshot carries both responses.
+// Responses over azimuth: in a session, the service hands over those of the baseline and of
+// every new best design as it records them, before the generation's callback; in memory, the
+// worker computes them once per new best (StudyRunner::evaluateInDetail). Either way each
+// snapshot carries both responses.
 //
 // Signals are emitted from the worker thread; receivers in the GUI thread get them queued. Every
 // exception ends the run with failed(message) followed by finished (status "failed"); finished is
