@@ -21,9 +21,11 @@
 #include "rotorstudio/ui/comparison_table_model.hpp"
 #include "rotorstudio/ui/design_evaluator.hpp"
 #include "rotorstudio/ui/explore_panel.hpp"
+#include "select_key.hpp"
 #include "short_study.hpp"
 
 using namespace rotorstudio::ui;
+using rotorstudio::ui::testing::selectKey;
 using rotorstudio::ui::testing::shortStudy;
 
 namespace {
@@ -103,7 +105,8 @@ class TestExplorePanel : public QObject {
     QCOMPARE(columns[2].result.design.EIy, hand.EIy);
     QCOMPARE(columns[0].reduction_percent[0], 0.0);
     QVERIFY(columns[2].reduction_percent[0] != 0.0);
-    QVERIFY(panel.message().contains(QStringLiteral("linear inflow")));
+    QVERIFY2(panel.message().contains(QStringLiteral("Linear (Drees) inflow")),
+             qPrintable(panel.message()));
     QVERIFY(panel.evaluateButton()->isEnabled());
     QCOMPARE(panel.plot()->chart()->dataSize(), std::size_t{6});  // one group of bars per load
     const QStringList csv = panel.plot()->csv().split(QLatin1Char('\n'), Qt::SkipEmptyParts);
@@ -145,13 +148,13 @@ class TestExplorePanel : public QObject {
     QVERIFY(!panel.crossEvaluateButton()->isEnabled());  // no run yet
     QVERIFY(!panel.crossEvaluate());
     panel.setRunBest(1, shortStudy(4, 1).baseline(), shortStudy(4, 1));
-    panel.inflowBox()->setCurrentText(QStringLiteral("uniform"));
+    QVERIFY(selectKey(panel.inflowBox(), "uniform"));
     QSignalSpy finished(panel.evaluator(), &DesignEvaluator::finished);
     QVERIFY(panel.crossEvaluateButton()->isEnabled());
     panel.crossEvaluateButton()->click();
     QVERIFY(finished.wait(kEvaluationTimeoutMs));
     const Comparison& c = panel.model()->comparison();
-    QVERIFY2(c.model.startsWith(QStringLiteral("uniform inflow")), qPrintable(c.model));
+    QVERIFY2(c.model.startsWith(QStringLiteral("Uniform momentum inflow")), qPrintable(c.model));
     QCOMPARE(c.columns.size(), std::size_t{2});
     QCOMPARE(c.columns[1].reduction_percent[2], 0.0);  // the baseline design, same model
   }

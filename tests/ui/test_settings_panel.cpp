@@ -12,9 +12,12 @@
 
 #include "rotorstudio/ui/settings_panel.hpp"
 #include "rotorstudio/ui/variable_editor.hpp"
+#include "select_key.hpp"
 #include "short_study.hpp"
 
 using rotorstudio::ui::SettingsPanel;
+using rotorstudio::ui::testing::currentKey;
+using rotorstudio::ui::testing::selectKey;
 using rotorstudio::ui::testing::shortStudy;
 
 class TestSettingsPanel : public QObject {
@@ -28,9 +31,9 @@ class TestSettingsPanel : public QObject {
     QCOMPARE(panel.generationsBox()->value(), 3);
     QCOMPARE(panel.seedBox()->value(), 2);
     QCOMPARE(panel.threadsBox()->value(), 2);
-    QCOMPARE(panel.objectiveBox()->currentText(), QStringLiteral("minmax"));
-    QCOMPARE(panel.inflowBox()->currentText(), QStringLiteral("linear"));
-    QCOMPARE(panel.aerodynamicsBox()->currentText(), QStringLiteral("quasi_steady"));
+    QCOMPARE(currentKey(panel.objectiveBox()), QStringLiteral("minmax"));
+    QCOMPARE(currentKey(panel.inflowBox()), QStringLiteral("linear"));
+    QCOMPARE(currentKey(panel.aerodynamicsBox()), QStringLiteral("quasi_steady"));
     QVERIFY(panel.variable(0)->activeBox()->isChecked());
     QVERIFY(!panel.variable(3)->activeBox()->isChecked());
     QVERIFY(!panel.variable(3)->lowerBox()->isEnabled());  // fixed variable: bounds disabled
@@ -42,15 +45,36 @@ class TestSettingsPanel : public QObject {
     QCOMPARE(back->ga.population, 6);
   }
 
+  // The lists show names a person reads; the key (as files spell it) is the item's data.
+  void listsShowNamesAPersonReads() {
+    SettingsPanel panel(shortStudy(4, 1));
+    const auto texts = [](const QComboBox* box) {
+      QStringList list;
+      for (int i = 0; i < box->count(); ++i)
+        list << box->itemText(i);
+      return list;
+    };
+    QCOMPARE(texts(panel.inflowBox()),
+             (QStringList{"Uniform momentum", "Linear (Drees)", "Free vortex wake"}));
+    QCOMPARE(texts(panel.aerodynamicsBox()), (QStringList{"Quasi-steady", "Unsteady (indicial)"}));
+    QCOMPARE(texts(panel.optimizerBox()),
+             (QStringList{"Paper's GA", "CMA-ES", "Differential evolution (SaDE)"}));
+    QCOMPARE(texts(panel.objectiveBox()), (QStringList{"Euclidean", "Min-max", "Weighted"}));
+    QCOMPARE(panel.inflowBox()->currentText(), QStringLiteral("Linear (Drees)"));
+    QVERIFY(selectKey(panel.inflowBox(), "free_wake"));
+    QCOMPARE(panel.inflowBox()->currentText(), QStringLiteral("Free vortex wake"));
+    QVERIFY(!selectKey(panel.inflowBox(), "Free vortex wake"));  // a label is not a key
+  }
+
   void editsReachTheStudy() {
     SettingsPanel panel(shortStudy(4, 1));
     panel.populationBox()->setValue(12);
     panel.generationsBox()->setValue(7);
     panel.seedBox()->setValue(99);
     panel.threadsBox()->setValue(1);
-    panel.objectiveBox()->setCurrentText(QStringLiteral("euclidean"));
-    panel.inflowBox()->setCurrentText(QStringLiteral("uniform"));
-    panel.aerodynamicsBox()->setCurrentText(QStringLiteral("unsteady"));
+    QVERIFY(selectKey(panel.objectiveBox(), "euclidean"));
+    QVERIFY(selectKey(panel.inflowBox(), "uniform"));
+    QVERIFY(selectKey(panel.aerodynamicsBox(), "unsteady"));
     panel.variable(3)->activeBox()->setChecked(true);
     panel.variable(3)->upperBox()->setValue(1.1);
     const auto s = panel.study();
@@ -70,8 +94,8 @@ class TestSettingsPanel : public QObject {
   // its own settings (issue 35, item 10).
   void theStudyIsNamedAfterItsSettings() {
     SettingsPanel panel(shortStudy(4, 1));
-    panel.inflowBox()->setCurrentText(QStringLiteral("uniform"));
-    panel.aerodynamicsBox()->setCurrentText(QStringLiteral("quasi_steady"));
+    QVERIFY(selectKey(panel.inflowBox(), "uniform"));
+    QVERIFY(selectKey(panel.aerodynamicsBox(), "quasi_steady"));
     const auto s = panel.study();
     QVERIFY(s.has_value());
     QCOMPARE(QString::fromStdString(s->name),
@@ -82,22 +106,22 @@ class TestSettingsPanel : public QObject {
   // paper's GA is 20 x (90 + 1) for CMA-ES or DE; the run is named after it too.
   void theOptimizerCanBeChosenAndKeepsTheBudget() {
     SettingsPanel panel(shortStudy(20, 30));
-    QCOMPARE(panel.optimizerBox()->currentText(), QStringLiteral("paper_ga"));
-    panel.optimizerBox()->setCurrentText(QStringLiteral("cmaes"));
+    QCOMPARE(currentKey(panel.optimizerBox()), QStringLiteral("paper_ga"));
+    QVERIFY(selectKey(panel.optimizerBox(), "cmaes"));
     QCOMPARE(panel.generationsBox()->value(), 90);
     auto s = panel.study();
     QVERIFY(s.has_value());
     QVERIFY(s->optimizer == rotorstudio::optim::OptimizerKind::Cmaes);
     QCOMPARE(s->ga.generations, 90);
     QVERIFY(QString::fromStdString(s->name).endsWith(QStringLiteral(", CMA-ES")));
-    panel.optimizerBox()->setCurrentText(QStringLiteral("de"));
+    QVERIFY(selectKey(panel.optimizerBox(), "de"));
     QCOMPARE(panel.generationsBox()->value(), 90);
     panel.populationBox()->setValue(6);  // SaDE needs 7
     QString error;
     QVERIFY(!panel.study(&error).has_value());
     QVERIFY2(error.contains(QStringLiteral("population")), qPrintable(error));
     panel.populationBox()->setValue(20);
-    panel.optimizerBox()->setCurrentText(QStringLiteral("paper_ga"));
+    QVERIFY(selectKey(panel.optimizerBox(), "paper_ga"));
     QCOMPARE(panel.generationsBox()->value(), 30);
     s = panel.study();
     QVERIFY(s.has_value());
@@ -106,14 +130,15 @@ class TestSettingsPanel : public QObject {
     rotorstudio::study::StudySpec de = shortStudy(8, 5);
     de.optimizer = rotorstudio::optim::OptimizerKind::De;
     panel.setStudy(de);
-    QCOMPARE(panel.optimizerBox()->currentText(), QStringLiteral("de"));
+    QCOMPARE(currentKey(panel.optimizerBox()), QStringLiteral("de"));
     QCOMPARE(panel.generationsBox()->value(), 5);
   }
 
   void freeWakeCanBeChosenAndSaysWhatItCosts() {
     SettingsPanel panel(shortStudy(4, 1));
     QComboBox* inflow = panel.inflowBox();
-    const int index = inflow->findText(QStringLiteral("free_wake"));
+    const int index =
+        inflow->findData(QStringLiteral("free_wake"), rotorstudio::ui::kChoiceKeyRole);
     QVERIFY(index >= 0);
     auto* items = qobject_cast<QStandardItemModel*>(inflow->model());
     QVERIFY(items != nullptr);
@@ -164,7 +189,7 @@ class TestSettingsPanel : public QObject {
   void theWeightedObjectiveTakesItsWeights() {
     SettingsPanel panel(shortStudy(4, 1));
     QVERIFY(!panel.weightBox(0)->isEnabled());  // min-max: no weights
-    panel.objectiveBox()->setCurrentText(QStringLiteral("weighted"));
+    QVERIFY(selectKey(panel.objectiveBox(), "weighted"));
     QVERIFY(panel.weightBox(0)->isEnabled());
     panel.weightBox(2)->setValue(2.5);  // Fz
     panel.weightBox(5)->setValue(0.0);  // Mz
@@ -175,18 +200,18 @@ class TestSettingsPanel : public QObject {
     QCOMPARE(s->objective.weights[5], 0.0);
     QCOMPARE(s->objective.weights[0], 1.0);
     SettingsPanel reopened(*s);  // a weighted study shows as such
-    QCOMPARE(reopened.objectiveBox()->currentText(), QStringLiteral("weighted"));
+    QCOMPARE(currentKey(reopened.objectiveBox()), QStringLiteral("weighted"));
     QCOMPARE(reopened.weightBox(2)->value(), 2.5);
   }
 
   void allWeightsZeroIsRefused() {
     SettingsPanel panel(shortStudy(4, 1));
-    panel.objectiveBox()->setCurrentText(QStringLiteral("weighted"));
+    QVERIFY(selectKey(panel.objectiveBox(), "weighted"));
     for (std::size_t i = 0; i < 6; ++i)
       panel.weightBox(i)->setValue(0.0);
     QVERIFY(panel.problem().contains(QStringLiteral("every weight is zero")));
     QVERIFY(!panel.study().has_value());
-    panel.objectiveBox()->setCurrentText(QStringLiteral("minmax"));  // weights not used
+    QVERIFY(selectKey(panel.objectiveBox(), "minmax"));  // weights not used
     QVERIFY(panel.study().has_value());
   }
 

@@ -5,15 +5,15 @@
 #include <exception>
 
 #include "rotorstudio/study/study_runner.hpp"
+#include "rotorstudio/ui/choice_box.hpp"
 
 namespace rotorstudio::ui {
 
 namespace {
 
 QString modelName(const model::AnalysisSettings& a) {
-  return QStringLiteral("%1 inflow, %2")
-      .arg(QString::fromLatin1(model::nameOf(a.inflow)),
-           QString::fromLatin1(model::nameOf(a.aerodynamics)));
+  return QObject::tr("%1 inflow, %2 aerodynamics")
+      .arg(labelOf(a.inflow), labelOf(a.aerodynamics).toLower());
 }
 
 }  // namespace

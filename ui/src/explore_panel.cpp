@@ -15,11 +15,11 @@
 #include <initializer_list>
 
 #include "rotorstudio/ui/airloads_plots.hpp"
+#include "rotorstudio/ui/choice_box.hpp"
 #include "rotorstudio/ui/comparison_plot.hpp"
 #include "rotorstudio/ui/comparison_table_model.hpp"
 #include "rotorstudio/ui/design_evaluator.hpp"
 #include "rotorstudio/ui/design_spin_box.hpp"
-#include "rotorstudio/ui/enum_names.hpp"
 
 namespace rotorstudio::ui {
 
@@ -48,11 +48,9 @@ ExplorePanel::ExplorePanel(StudySource current_study, QWidget* parent)
   grid->addWidget(baseline_, 1, 0, 1, 2);
   grid->addWidget(take_best_, 1, 2, 1, 2);
 
-  inflow_ = new QComboBox(this);
-  inflow_->setObjectName(QStringLiteral("exploreInflow"));
-  inflow_->addItems(enumNames(model::kInflowNames));
+  inflow_ = choiceBox(inflowChoices(), this, QStringLiteral("exploreInflow"));
   if (study)
-    inflow_->setCurrentIndex(static_cast<int>(study->rotor.analysis.inflow));
+    selectChoice(inflow_, static_cast<int>(study->rotor.analysis.inflow));
   evaluate_ = new QPushButton(tr("Evaluate: baseline, run's best, hand design"), this);
   evaluate_->setObjectName(QStringLiteral("evaluateButton"));
   evaluate_->setToolTip(tr("With the settings and rotor a Run would use, and this inflow"));
@@ -181,7 +179,7 @@ model::DesignVector ExplorePanel::handDesign() const {
 }
 
 model::InflowKind ExplorePanel::chosenInflow() const {
-  return static_cast<model::InflowKind>(inflow_->currentIndex());
+  return selectedChoice<model::InflowKind>(inflow_);
 }
 
 bool ExplorePanel::evaluate() {

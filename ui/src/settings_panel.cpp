@@ -16,7 +16,7 @@
 
 #include "rotorstudio/input_error.hpp"
 #include "rotorstudio/loads/load_vector.hpp"
-#include "rotorstudio/ui/enum_names.hpp"
+#include "rotorstudio/ui/choice_box.hpp"
 #include "rotorstudio/ui/variable_editor.hpp"
 
 namespace rotorstudio::ui {
@@ -32,26 +32,6 @@ QSpinBox* intBox(int low, int high, QWidget* parent, const QString& name) {
   return box;
 }
 
-// A combo box whose items carry the enum value (as int) of what they name.
-QComboBox* choiceBox(const QStringList& names, QWidget* parent, const QString& name) {
-  auto* box = new QComboBox(parent);
-  for (int i = 0; i < names.size(); ++i)
-    box->addItem(names[i], i);
-  box->setObjectName(name);
-  return box;
-}
-
-void selectData(QComboBox* box, int value) {
-  const int index = box->findData(value);
-  if (index >= 0)
-    box->setCurrentIndex(index);
-}
-
-template <class Enum>
-Enum selected(const QComboBox* box) {
-  return static_cast<Enum>(box->currentData().toInt());
-}
-
 }  // namespace
 
 SettingsPanel::SettingsPanel(const study::StudySpec& study, QWidget* parent)
@@ -59,7 +39,7 @@ SettingsPanel::SettingsPanel(const study::StudySpec& study, QWidget* parent)
   setObjectName(QStringLiteral("settingsPanel"));
   auto* ga = new QGroupBox(tr("Optimizer and model"), this);
   auto* form = new QFormLayout(ga);
-  optimizer_ = choiceBox(enumNames(optim::kOptimizerNames), ga, QStringLiteral("optimizer"));
+  optimizer_ = choiceBox(optimizerChoices(), ga, QStringLiteral("optimizer"));
   const std::array<QString, 3> optimizer_tips = {
       tr("the paper's real-coded hybrid GA (what the reproduction runs)"),
       tr("CMA-ES (pagmo2): the one to use to find the optimum (docs/optimizers.md)"),
@@ -71,20 +51,17 @@ SettingsPanel::SettingsPanel(const study::StudySpec& study, QWidget* parent)
   generations_ = intBox(0, 100000, ga, QStringLiteral("generations"));
   seed_ = intBox(0, std::numeric_limits<int>::max(), ga, QStringLiteral("seed"));
   threads_ = intBox(1, 256, ga, QStringLiteral("threads"));
-  objective_ =
-      choiceBox({QStringLiteral("euclidean"), QStringLiteral("minmax"), QStringLiteral("weighted")},
-                ga, QStringLiteral("objective"));
+  objective_ = choiceBox(objectiveChoices(), ga, QStringLiteral("objective"));
   objective_->setItemData(static_cast<int>(study::ObjectiveKind::Weighted),
                           tr("sum of the six 4/rev loads relative to the baseline, each with "
                              "its weight"),
                           Qt::ToolTipRole);
-  inflow_ = choiceBox(enumNames(model::kInflowNames), ga, QStringLiteral("inflow"));
+  inflow_ = choiceBox(inflowChoices(), ga, QStringLiteral("inflow"));
   inflow_->setItemData(static_cast<int>(model::InflowKind::FreeWake),
                        tr("free vortex wake coupled with the trim: about 2 s per evaluation, and "
                           "designs far from the baseline may not converge (docs/free_wake.md)"),
                        Qt::ToolTipRole);
-  aerodynamics_ =
-      choiceBox(enumNames(model::kAerodynamicsNames), ga, QStringLiteral("aerodynamics"));
+  aerodynamics_ = choiceBox(aerodynamicsChoices(), ga, QStringLiteral("aerodynamics"));
   form->addRow(tr("Optimizer"), optimizer_);
   form->addRow(tr("Population"), population_);
   form->addRow(tr("Generations"), generations_);
@@ -138,7 +115,7 @@ void SettingsPanel::setStudy(const study::StudySpec& study) {
   base_ = study;
   {
     const QSignalBlocker block(optimizer_);
-    selectData(optimizer_, static_cast<int>(study.optimizer));
+    selectChoice(optimizer_, static_cast<int>(study.optimizer));
   }
   shown_optimizer_ = study.optimizer;
   population_->setValue(study.ga.population);
@@ -150,10 +127,10 @@ void SettingsPanel::setStudy(const study::StudySpec& study) {
     const QSignalBlocker block(weights_[i]);
     weights_[i]->setValue(study.objective.weights[i]);
   }
-  selectData(objective_, static_cast<int>(study.objective.kind));
+  selectChoice(objective_, static_cast<int>(study.objective.kind));
   enableWeights();
-  selectData(inflow_, static_cast<int>(study.rotor.analysis.inflow));
-  selectData(aerodynamics_, static_cast<int>(study.rotor.analysis.aerodynamics));
+  selectChoice(inflow_, static_cast<int>(study.rotor.analysis.inflow));
+  selectChoice(aerodynamics_, static_cast<int>(study.rotor.analysis.aerodynamics));
   for (std::size_t k = 0; k < 4; ++k)
     variables_[k]->setSpec(study.variables[k]);
   check();
@@ -171,18 +148,18 @@ std::optional<study::StudySpec> SettingsPanel::study(QString* error) const {
     return std::nullopt;
   }
   study::StudySpec s = base_;
-  s.optimizer = selected<optim::OptimizerKind>(optimizer_);
+  s.optimizer = selectedChoice<optim::OptimizerKind>(optimizer_);
   s.ga.population = population_->value();
   s.ga.generations = generations_->value();
   s.ga.seed = static_cast<std::uint64_t>(seed_->value());
   s.threads = threads_->value();
   s.ga.elitism = std::min(s.ga.elitism, s.ga.population - 1);
   s.ga.tournament_size = std::min(s.ga.tournament_size, s.ga.population);
-  s.objective.kind = selected<study::ObjectiveKind>(objective_);
+  s.objective.kind = selectedChoice<study::ObjectiveKind>(objective_);
   for (std::size_t i = 0; i < weights_.size(); ++i)
     s.objective.weights[i] = weights_[i]->value();
-  s.rotor.analysis.inflow = selected<model::InflowKind>(inflow_);
-  s.rotor.analysis.aerodynamics = selected<model::Aerodynamics>(aerodynamics_);
+  s.rotor.analysis.inflow = selectedChoice<model::InflowKind>(inflow_);
+  s.rotor.analysis.aerodynamics = selectedChoice<model::Aerodynamics>(aerodynamics_);
   for (std::size_t k = 0; k < 4; ++k)
     s.variables[k] = variables_[k]->spec();
   s.name = study::settingsName(s);
@@ -237,7 +214,7 @@ void SettingsPanel::keepBudget() {
   s.ga.population = population_->value();
   s.ga.generations = generations_->value();
   s.ga.elitism = std::min(s.ga.elitism, s.ga.population - 1);
-  shown_optimizer_ = selected<optim::OptimizerKind>(optimizer_);
+  shown_optimizer_ = selectedChoice<optim::OptimizerKind>(optimizer_);
   study::switchOptimizer(s, shown_optimizer_);
   generations_->setValue(s.ga.generations);
   check();
@@ -271,7 +248,7 @@ void SettingsPanel::enableWeights() {
 }
 
 bool SettingsPanel::weighted() const {
-  return selected<study::ObjectiveKind>(objective_) == study::ObjectiveKind::Weighted;
+  return selectedChoice<study::ObjectiveKind>(objective_) == study::ObjectiveKind::Weighted;
 }
 
 void SettingsPanel::check() {

@@ -29,7 +29,7 @@ struct ComparisonColumn {
 };
 
 struct Comparison {
-  QString model;                          // "linear inflow, quasi_steady" (what was evaluated)
+  QString model;  // "Linear (Drees) inflow, quasi-steady aerodynamics" (what was evaluated)
   std::vector<ComparisonColumn> columns;  // the baseline first, then the designs in order
   DesignAirloads airloads;                // of the last design, when it converged (else empty)
 };
