@@ -76,7 +76,10 @@ class TestDesignFanPlots : public QObject {
     QVERIFY(plot.title().text().contains(QStringLiteral("baseline")));
     const QStringList lines = plot.csv().split(QLatin1Char('\n'), Qt::SkipEmptyParts);
     QCOMPARE(lines.size(), 22);
-    QVERIFY(lines[0].startsWith(QStringLiteral("omega_ratio,mode1_per_rev")));
+    // Each mode's column says its kind (at the nominal speed), as the curves' colours do.
+    QVERIFY2(lines[0].startsWith(QStringLiteral("omega_ratio,mode1_")), qPrintable(lines[0]));
+    for (const char* kind : {"_flap_", "_lag_", "_torsion_"})
+      QVERIFY2(lines[0].contains(QLatin1String(kind)), kind);
     expectExports(plot, QStringLiteral("fan"));
   }
 
@@ -92,7 +95,10 @@ class TestDesignFanPlots : public QObject {
     }
     QTRY_VERIFY_WITH_TIMEOUT(!plot.isComputing(), kSweepTimeoutMs);
     QCOMPARE(computed.count(), 2);  // the first, then the last waiting one
-    QVERIFY(plot.title().text().contains(QStringLiteral("request 5")));
+    // The title names the design shown: its label and the design over the baseline.
+    QCOMPARE(plot.title().text(),
+             QStringLiteral("Fan plot: request 5 (EIy 1.50, EIz 1.00, GJ 1.00, mass 1.00 \u00d7 "
+                            "baseline)"));
   }
 
   void aRefusedDesignIsAMessage() {

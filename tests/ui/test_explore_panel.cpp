@@ -3,6 +3,7 @@
 // call returns at once) beside the baseline and a run's best; cross-evaluation uses the run's own
 // study with the chosen inflow; refused settings, an engine error and a cancel are messages,
 // never a crash.
+#include <qwt_column_symbol.h>
 #include <qwt_plot_curve.h>
 #include <qwt_plot_multi_barchart.h>
 #include <qwt_text.h>
@@ -79,6 +80,41 @@ class TestExplorePanel : public QObject {
     QCOMPARE(model.columnCount(), 0);
   }
 
+  // A design whose objective is above the baseline's under the model compared (J > 1 with the
+  // min-max objective) is flagged in the table (colour, tooltip, header) and in the plot.
+  void aDesignWorseThanTheBaselineIsFlagged() {
+    Comparison c;
+    c.model = QStringLiteral("Free vortex wake inflow, quasi-steady aerodynamics");
+    c.columns = {column(QStringLiteral("baseline"), 1.0, true),
+                 column(QStringLiteral("best of run 2"), 1.08, true),
+                 column(QStringLiteral("hand design"), 0.9, true),
+                 column(QStringLiteral("odd"), 2.0, false)};
+    QVERIFY(!worseThanBaseline(c, 0));
+    QVERIFY(worseThanBaseline(c, 1));
+    QVERIFY(!worseThanBaseline(c, 2));
+    QVERIFY(!worseThanBaseline(c, 3));  // not trimmed: its failure says so instead
+    ComparisonTableModel model;
+    model.setComparison(c);
+    const QModelIndex worse = model.index(ComparisonTableModel::kObjectiveRow, 1);
+    QVERIFY(worse.data(Qt::BackgroundRole).value<QColor>().isValid());
+    const QString tip = worse.data(Qt::ToolTipRole).toString();
+    QVERIFY2(tip.contains(QStringLiteral("J 1.0800 above the baseline's 1.0000")), qPrintable(tip));
+    QVERIFY(tip.contains(c.model));
+    QVERIFY(model.headerData(1, Qt::Horizontal).toString().contains(QStringLiteral("\u26a0")));
+    QVERIFY(
+        !model.index(ComparisonTableModel::kObjectiveRow, 2).data(Qt::BackgroundRole).isValid());
+    QCOMPARE(model.headerData(2, Qt::Horizontal).toString(), QStringLiteral("hand design"));
+    ComparisonPlot plot;
+    plot.setComparison(c);
+    const QList<QwtText> titles = plot.chart()->barTitles();
+    QVERIFY(titles[1].text().contains(QStringLiteral("worse than the baseline")));
+    QCOMPARE(titles[2].text(), QStringLiteral("hand design"));
+    QCOMPARE(plot.chart()->symbol(1)->palette().brush(QPalette::Window).style(), Qt::BDiagPattern);
+    QCOMPARE(plot.chart()->symbol(2)->palette().brush(QPalette::Window).style(), Qt::SolidPattern);
+    QVERIFY2(plot.footer().text().contains(QStringLiteral("best of run 2: J 1.0800")),
+             qPrintable(plot.footer().text()));
+  }
+
   void aHandDesignIsEvaluatedInTheBackground() {
     ExplorePanel panel(shortStudySource());
     const auto baseline = shortStudy(4, 1).baseline();
@@ -98,7 +134,10 @@ class TestExplorePanel : public QObject {
     ComparisonTableModel* model = panel.model();
     QCOMPARE(model->columnCount(), 3);
     QCOMPARE(model->headerData(0, Qt::Horizontal).toString(), QStringLiteral("baseline"));
-    QCOMPARE(model->headerData(1, Qt::Horizontal).toString(), QStringLiteral("best of run 3"));
+    // GJ 10 % below the baseline's raises a 4/rev load: J above 1, flagged.
+    QCOMPARE(model->headerData(1, Qt::Horizontal).toString(),
+             QStringLiteral("\u26a0 best of run 3"));
+    QVERIFY(model->comparison().columns[1].objective > 1.0);
     QCOMPARE(model->headerData(2, Qt::Horizontal).toString(), QStringLiteral("hand design"));
     const auto& columns = model->comparison().columns;
     QVERIFY(columns[2].result.converged);

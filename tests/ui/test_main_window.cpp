@@ -4,19 +4,21 @@
 #include <qwt_text.h>
 
 #include <QAbstractButton>
+#include <QAction>
 #include <QApplication>
 #include <QImage>
+#include <QMenu>
 #include <QMessageBox>
 #include <QTemporaryDir>
 #include <QTimer>
 #include <QtTest>
 
+#include "answer_question.hpp"
 #include "rotorstudio/ui/main_window.hpp"
 #include "rotorstudio/ui/rotor_document.hpp"
 #include "rotorstudio/ui/rotor_form.hpp"
 #include "rotorstudio/ui/rotor_value_key.hpp"
 #include "rotorstudio/ui/screenshot.hpp"
-#include "answer_question.hpp"
 
 using rotorstudio::ui::testing::answerNextQuestion;
 
@@ -29,6 +31,23 @@ class TestMainWindow : public QObject {
     auto* plot = window.findChild<QwtPlot*>(QStringLiteral("convergencePlot"));
     QVERIFY(plot != nullptr);
     QCOMPARE(plot->title().text(), QStringLiteral("GA convergence"));
+  }
+
+  // The File menu's items answer the platform's standard shortcuts.
+  void fileMenuHasTheStandardShortcuts() {
+    rotorstudio::ui::MainWindow window;
+    auto* file = window.findChild<QMenu*>(QStringLiteral("fileMenu"));
+    QVERIFY(file != nullptr);
+    QMap<QString, QKeySequence> shortcut;
+    for (QAction* action : file->actions())
+      shortcut[action->text().remove(QLatin1Char('&'))] = action->shortcut();
+    QCOMPARE(shortcut.value(QStringLiteral("New session...")), QKeySequence(QKeySequence::New));
+    QCOMPARE(shortcut.value(QStringLiteral("Open session...")), QKeySequence(QKeySequence::Open));
+    QCOMPARE(shortcut.value(QStringLiteral("Save session as...")),
+             QKeySequence(QKeySequence::SaveAs));
+    QCOMPARE(shortcut.value(QStringLiteral("Export rotor...")), QKeySequence(QKeySequence::Save));
+    QCOMPARE(shortcut.value(QStringLiteral("Quit")), QKeySequence(QKeySequence::Quit));
+    QVERIFY(!QKeySequence(QKeySequence::Save).isEmpty());  // the platform has them
   }
 
   void closingWithUnsavedRotorEditsAsksFirst() {

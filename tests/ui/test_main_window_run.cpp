@@ -15,10 +15,12 @@
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QStandardPaths>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QThread>
 #include <QtTest>
 
+#include "answer_question.hpp"
 #include "rotorstudio/database/session_run.hpp"
 #include "rotorstudio/ui/azimuth_plot.hpp"
 #include "rotorstudio/ui/convergence_plot.hpp"
@@ -27,12 +29,13 @@
 #include "rotorstudio/ui/reduction_plot.hpp"
 #include "rotorstudio/ui/rotor_document.hpp"
 #include "rotorstudio/ui/rotor_form.hpp"
+#include "rotorstudio/ui/rotor_panel.hpp"
 #include "rotorstudio/ui/run_controller.hpp"
 #include "rotorstudio/ui/runs_list.hpp"
 #include "rotorstudio/ui/settings_panel.hpp"
 #include "rotorstudio/ui/variable_editor.hpp"
-#include "answer_question.hpp"
 #include "short_study.hpp"
+#include "write_file.hpp"
 
 using rotorstudio::ui::MainWindow;
 using rotorstudio::ui::RunController;
@@ -42,6 +45,25 @@ using rotorstudio::ui::testing::shortStudy;
 namespace {
 
 constexpr int kRunTimeoutMs = 60'000;
+
+// Whether a label of the status bar shows `text` exactly.
+bool statusShows(MainWindow& window, const QString& text) {
+  for (const QLabel* label : window.statusBar()->findChildren<QLabel*>()) {
+    if (label->text() == text)
+      return true;
+  }
+  return false;
+}
+
+// The error box the window opened (not waited for), closed once found; its text.
+QString takeErrorBox(MainWindow& window) {
+  auto* box = window.findChild<QMessageBox*>(QStringLiteral("errorBox"));
+  if (box == nullptr || !box->isVisible())
+    return {};
+  const QString text = box->text();
+  box->close();
+  return text;
+}
 
 }  // namespace
 
@@ -121,6 +143,79 @@ class TestMainWindowRun : public QObject {
     QCOMPARE(window.convergencePlot()->bestCurve()->dataSize(), std::size_t{2});
     QVERIFY(window.tipResponsePlot()->bestCurve(0)->dataSize() > 10);
     QVERIFY(window.hubLoadPlot()->baselineCurve(0)->dataSize() > 10);
+  }
+
+  // The runs list follows the run going, generation by generation; the time left is
+  // "estimating" until a candidate has been timed, then estimated.
+  void theRunsListAndTheTimeLeftFollowTheRun() {
+    QTemporaryDir dir;
+    MainWindow window;
+    window.show();
+    window.settingsPanel()->setStudy(shortStudy(2, 2));
+    QVERIFY(window.newSession(dir.filePath(QStringLiteral("live.rotorstudy"))));
+    QSignalSpy generations(window.runController(), &RunController::generationCompleted);
+    QSignalSpy finished(window.runController(), &RunController::finished);
+    QVERIFY(window.startRun());
+    QVERIFY(statusShows(window, QStringLiteral("time left: estimating\u2026")));
+    QVERIFY(generations.wait(kRunTimeoutMs));  // generation 0: the window has handled it
+    QCOMPARE(window.runsList()->count(), 1);
+    const QString live = window.runsList()->item(0)->text();
+    QVERIFY2(live.contains(QStringLiteral("running, gen. 0/2")), qPrintable(live));
+    QVERIFY(!statusShows(window, QStringLiteral("time left: estimating\u2026")));
+    QVERIFY(generations.wait(kRunTimeoutMs));
+    QVERIFY2(window.runsList()->item(0)->text().contains(QStringLiteral("gen. 1/2")),
+             qPrintable(window.runsList()->item(0)->text()));
+    QVERIFY(finished.wait(kRunTimeoutMs));
+    QVERIFY(window.runsList()->item(0)->text().contains(QStringLiteral("completed, gen. 2/2")));
+  }
+
+  // A run that fails (here the free wake may not iterate enough to converge) says so whatever
+  // tab is in front: the message area, the status bar and a message box; the runs list says
+  // failed, not running; the plots draw nothing of it.
+  void aFailedRunSaysSoWhateverTheTab() {
+    QTemporaryDir dir;
+    MainWindow window;
+    window.show();
+    QVERIFY(window.showTab(QStringLiteral("explore")));
+    rotorstudio::study::StudySpec failing = shortStudy(2, 1);
+    failing.rotor.analysis.inflow = rotorstudio::model::InflowKind::FreeWake;
+    failing.rotor.analysis.free_wake.max_iterations = 1;
+    failing.rotor.analysis.free_wake.tolerance = 1e-12;
+    window.settingsPanel()->setStudy(failing);
+    window.rotorDocument()->load(failing.rotor);
+    QVERIFY(window.newSession(dir.filePath(QStringLiteral("failing.rotorstudy"))));
+    QSignalSpy finished(window.runController(), &RunController::finished);
+    QVERIFY(window.startRun());
+    QVERIFY(finished.wait(kRunTimeoutMs));
+    QCOMPARE(finished.at(0).at(0).value<rotorstudio::ui::RunSummary>().status,
+             QStringLiteral("failed"));
+    QVERIFY2(window.message().startsWith(QStringLiteral("The run failed")),
+             qPrintable(window.message()));
+    QCOMPARE(window.statusBar()->currentMessage(), window.message());
+    QCOMPARE(takeErrorBox(window), window.message());
+    QCOMPARE(window.runsList()->count(), 1);
+    const QString entry = window.runsList()->item(0)->text();
+    QVERIFY2(entry.contains(QStringLiteral("failed")) && !entry.contains(QStringLiteral("running")),
+             qPrintable(entry));
+    QCOMPARE(window.convergencePlot()->bestCurve()->dataSize(), std::size_t{0});
+    QVERIFY(window.convergencePlot()->isEmptyShown());
+    QVERIFY(window.tipResponsePlot()->isEmptyShown());
+  }
+
+  // A rotor file refused while the Plots tab is in front: the error is not only on the Rotor tab.
+  void anImportErrorShowsWhateverTheTab() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("broken.rotor.json"));
+    QVERIFY(rotorstudio::ui::testing::writeFile(path, "{ \"name\": 3 }\n"));
+    MainWindow window;
+    window.show();
+    QVERIFY(window.showTab(QStringLiteral("plots")));
+    QVERIFY(!window.rotorPanel()->importRotor(path));
+    QVERIFY2(window.message().startsWith(QStringLiteral("Not imported")),
+             qPrintable(window.message()));
+    QVERIFY(window.message().contains(path));
+    QCOMPARE(window.statusBar()->currentMessage(), window.message());
+    QCOMPARE(takeErrorBox(window), window.message());
   }
 
   void stopAndCloseEndARun() {

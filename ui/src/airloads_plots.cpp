@@ -15,15 +15,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
 
 #include "rotorstudio/inflow/free_wake.hpp"
+#include "rotorstudio/ui/azimuth_degrees.hpp"
 
 namespace rotorstudio::ui {
 
 namespace {
-
-constexpr double kDeg = 180.0 / std::numbers::pi;
 
 // The total inflow of `data` at radius r and azimuth psi (rad): bilinear, periodic in psi (the
 // free wake's azimuthWeights), held
@@ -92,6 +90,8 @@ SpanwiseAirloadsPlot::SpanwiseAirloadsPlot(QWidget* parent)
   inflow_->setYAxis(QwtAxis::YRight);
   inflow_->attach(this);
   insertLegend(new QwtLegend, QwtPlot::BottomLegend);
+  setEmptyText(tr("Evaluate a design to see its airloads"));
+  setHasData(false);
 }
 
 void SpanwiseAirloadsPlot::setAirloads(const DesignAirloads& airloads) {
@@ -104,7 +104,7 @@ void SpanwiseAirloadsPlot::setAzimuth(double psi_deg) {
   k_ = 0;
   double nearest = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < data_.psi.size(); ++k) {
-    const double d = std::abs(std::remainder(data_.psi[k] * kDeg - psi_deg, 360.0));
+    const double d = std::abs(std::remainder(azimuthDegrees(data_.psi[k]) - psi_deg, 360.0));
     if (d < nearest) {
       nearest = d;
       k_ = k;
@@ -114,7 +114,7 @@ void SpanwiseAirloadsPlot::setAzimuth(double psi_deg) {
 }
 
 double SpanwiseAirloadsPlot::azimuthDeg() const {
-  return data_.psi.empty() ? 0.0 : data_.psi[k_] * kDeg;
+  return data_.psi.empty() ? 0.0 : azimuthDegrees(data_.psi[k_]);
 }
 
 void SpanwiseAirloadsPlot::refresh() {
@@ -135,6 +135,7 @@ void SpanwiseAirloadsPlot::refresh() {
   }
   lift_->setSamples(lift);
   inflow_->setSamples(inflow);
+  setHasData(!data_.empty());
   markDirty();
 }
 
@@ -196,8 +197,8 @@ QString InflowDiskMap::csv() const {
     return out;
   for (std::size_t k = 0; k < data_.psi.size(); ++k) {
     for (std::size_t j = 0; j < data_.airloads.r.size(); ++j) {
-      out += csvNumber(data_.psi[k] * kDeg) + QLatin1Char(',') + csvNumber(data_.airloads.r[j]) +
-             QLatin1Char(',') +
+      out += csvNumber(azimuthDegrees(data_.psi[k])) + QLatin1Char(',') +
+             csvNumber(data_.airloads.r[j]) + QLatin1Char(',') +
              csvNumber(data_.airloads.lambda(static_cast<Eigen::Index>(j),
                                              static_cast<Eigen::Index>(k))) +
              QLatin1Char('\n');

@@ -6,6 +6,7 @@
 #include <QVector>
 
 #include <array>
+#include <cmath>
 #include <utility>
 
 namespace rotorstudio::ui {
@@ -16,8 +17,10 @@ void setSeries(QwtPlotCurve* curve, const AzimuthResponse& r,
                const std::vector<double> AzimuthResponse::*series) {
   const std::vector<double>& y = r.*series;
   QVector<QPointF> points;
-  for (std::size_t i = 0; i < y.size() && i < r.psi_deg.size(); ++i)
-    points.push_back(QPointF(r.psi_deg[i], y[i]));
+  for (std::size_t i = 0; i < y.size() && i < r.psi_deg.size(); ++i) {
+    if (std::isfinite(y[i]))  // a diverged response is left out, never drawn
+      points.push_back(QPointF(r.psi_deg[i], y[i]));
+  }
   curve->setSamples(points);
 }
 
@@ -45,6 +48,7 @@ AzimuthPlot::AzimuthPlot(const QString& title, std::vector<AzimuthChannel> chann
       setAxisVisible(QwtAxis::YRight, true);
   }
   insertLegend(new QwtLegend, QwtPlot::BottomLegend);
+  clear();
 }
 
 void AzimuthPlot::setResponses(const AzimuthResponse& baseline, const AzimuthResponse& best) {
@@ -54,6 +58,7 @@ void AzimuthPlot::setResponses(const AzimuthResponse& baseline, const AzimuthRes
     setSeries(baseline_curves_[k], baseline_, channels_[k].series);
     setSeries(best_curves_[k], best_, channels_[k].series);
   }
+  setHasData(!baseline_.empty() || !best_.empty());
   markDirty();
 }
 
@@ -64,7 +69,7 @@ void AzimuthPlot::clear() {
 QString AzimuthPlot::csv() const {
   QString out = QStringLiteral("psi_deg");
   for (const AzimuthChannel& c : channels_)
-    out += QStringLiteral(",%1 baseline,%1 best").arg(c.name);
+    out += QStringLiteral(",%1 baseline (%2),%1 best (%2)").arg(c.key, c.unit);
   out += QLatin1Char('\n');
   const AzimuthResponse& grid = baseline_.empty() ? best_ : baseline_;
   for (std::size_t i = 0; i < grid.psi_deg.size(); ++i) {
@@ -87,7 +92,7 @@ const std::array<QColor, 3> kChannelColours = {QColor(31, 119, 180), QColor(44, 
                                                QColor(214, 39, 40)};
 
 struct ChannelSpec {
-  QString name;
+  QString name, key, unit;
   std::vector<double> AzimuthResponse::*series;
   QwtAxisId axis;
 };
@@ -97,7 +102,8 @@ AzimuthPlot* makePlot(const QString& object_name, const QString& title, const QS
                       QWidget* parent) {
   std::vector<AzimuthChannel> channels;
   for (std::size_t k = 0; k < specs.size(); ++k)
-    channels.push_back({specs[k].name, specs[k].series, specs[k].axis, kChannelColours[k]});
+    channels.push_back({specs[k].name, specs[k].key, specs[k].unit, specs[k].series, specs[k].axis,
+                        kChannelColours[k]});
   auto* plot = new AzimuthPlot(title, std::move(channels), parent);
   plot->setObjectName(object_name);
   plot->setAxisTitle(QwtAxis::YLeft, left);
@@ -108,23 +114,32 @@ AzimuthPlot* makePlot(const QString& object_name, const QString& title, const QS
 }  // namespace
 
 AzimuthPlot* makeTipResponsePlot(QWidget* parent) {
-  return makePlot(
-      QStringLiteral("tipResponsePlot"), QObject::tr("Blade tip response"),
-      QObject::tr("tip deflection / R"), QObject::tr("tip torsion (deg)"),
-      {{{QObject::tr("flap w/R"), &AzimuthResponse::flap, QwtAxis::YLeft},
-        {QObject::tr("lag v/R"), &AzimuthResponse::lag, QwtAxis::YLeft},
-        {QObject::tr("torsion (deg)"), &AzimuthResponse::torsion_deg, QwtAxis::YRight}}},
-      parent);
+  return makePlot(QStringLiteral("tipResponsePlot"), QObject::tr("Blade tip response"),
+                  QObject::tr("tip deflection / R"), QObject::tr("tip torsion (deg)"),
+                  {{{QObject::tr("flap w/R"), QStringLiteral("flap"), QStringLiteral("w/R"),
+                     &AzimuthResponse::flap, QwtAxis::YLeft},
+                    {QObject::tr("lag v/R"), QStringLiteral("lag"), QStringLiteral("v/R"),
+                     &AzimuthResponse::lag, QwtAxis::YLeft},
+                    {QObject::tr("torsion (deg)"), QStringLiteral("torsion"), QStringLiteral("deg"),
+                     &AzimuthResponse::torsion_deg, QwtAxis::YRight}}},
+                  parent);
 }
 
 AzimuthPlot* makeHubLoadPlot(QWidget* parent) {
-  return makePlot(QStringLiteral("hubLoadPlot"), QObject::tr("Fixed-frame hub loads"),
-                  QObject::tr("force Fz (m\u2080\u03a9\u00b2R\u00b2)"),
-                  QObject::tr("moments Mx, My (m\u2080\u03a9\u00b2R\u00b3)"),
-                  {{{QObject::tr("Fz"), &AzimuthResponse::Fz, QwtAxis::YLeft},
-                    {QObject::tr("Mx"), &AzimuthResponse::Mx, QwtAxis::YRight},
-                    {QObject::tr("My"), &AzimuthResponse::My, QwtAxis::YRight}}},
-                  parent);
+  // The model units of the axes (m0 the reference mass per length, Omega the rotor speed, R the
+  // radius), in ASCII for CSV headers.
+  const QString kForceUnit = QStringLiteral("m0 Omega^2 R^2");
+  const QString kMomentUnit = QStringLiteral("m0 Omega^2 R^3");
+  return makePlot(
+      QStringLiteral("hubLoadPlot"), QObject::tr("Fixed-frame hub loads"),
+      QObject::tr("force Fz (m\u2080\u03a9\u00b2R\u00b2)"),
+      QObject::tr("moments Mx, My (m\u2080\u03a9\u00b2R\u00b3)"),
+      {{{QObject::tr("Fz"), QStringLiteral("Fz"), kForceUnit, &AzimuthResponse::Fz, QwtAxis::YLeft},
+        {QObject::tr("Mx"), QStringLiteral("Mx"), kMomentUnit, &AzimuthResponse::Mx,
+         QwtAxis::YRight},
+        {QObject::tr("My"), QStringLiteral("My"), kMomentUnit, &AzimuthResponse::My,
+         QwtAxis::YRight}}},
+      parent);
 }
 
 }  // namespace rotorstudio::ui

@@ -5,6 +5,7 @@
 #include <qwt_plot_multi_barchart.h>
 #include <qwt_text.h>
 
+#include <QStringList>
 #include <QVector>
 
 #include "rotorstudio/loads/load_vector.hpp"
@@ -21,13 +22,16 @@ QColor colourOf(std::size_t design) {
   return colours[design % colours.size()];
 }
 
+const QColor kWarningColour(176, 0, 32);
+
 }  // namespace
 
 ComparisonPlot::ComparisonPlot(QWidget* parent)
     : LivePlot(tr("4/rev hub loads of the compared designs"), parent) {
   setObjectName(QStringLiteral("comparisonPlot"));
   setLoadNameAxis(*this);
-  setAxisTitle(QwtAxis::YLeft, tr("normalised amplitude"));
+  setAxisTitle(QwtAxis::XBottom, tr("4/rev hub load (fixed frame)"));
+  setAxisTitle(QwtAxis::YLeft, tr("4/rev amplitude (F / T, M / Q)"));
   chart_ = new QwtPlotMultiBarChart;
   chart_->setStyle(QwtPlotMultiBarChart::Grouped);
   chart_->setLayoutPolicy(QwtPlotAbstractBarChart::ScaleSamplesToAxes);
@@ -35,22 +39,36 @@ ComparisonPlot::ComparisonPlot(QWidget* parent)
   chart_->setItemAttribute(QwtPlotItem::Legend, true);
   chart_->attach(this);
   insertLegend(new QwtLegend, QwtPlot::BottomLegend);
-  // Before the first comparison: a neutral scale (Qwt's empty default is 0-1000) and a hint.
-  setAxisScale(QwtAxis::YLeft, 0.0, 1.0);
-  setFooter(tr("Evaluate a design to compare it with the baseline and the run's best"));
+  setEmptyText(tr("Evaluate a design to compare it with the baseline and the run's best"));
+  setHasData(false);
 }
 
 void ComparisonPlot::setComparison(const Comparison& comparison) {
   comparison_ = comparison;
   QList<QwtText> titles;
+  QStringList warnings;
   for (std::size_t d = 0; d < comparison.columns.size(); ++d) {
-    titles.push_back(QwtText(comparison.columns[d].label));
+    const bool worse = worseThanBaseline(comparison, d);
+    titles.push_back(
+        QwtText(worse ? tr("%1 (\u26a0 worse than the baseline)").arg(comparison.columns[d].label)
+                      : comparison.columns[d].label));
     auto* symbol = new QwtColumnSymbol(QwtColumnSymbol::Box);
     symbol->setFrameStyle(QwtColumnSymbol::Plain);
-    symbol->setLineWidth(1);
-    symbol->setPalette(QPalette(colourOf(d)));
+    symbol->setLineWidth(worse ? 2 : 1);
+    QPalette palette(colourOf(d));
+    if (worse) {  // hatched, framed in red
+      palette.setBrush(QPalette::Window, QBrush(colourOf(d), Qt::BDiagPattern));
+      palette.setColor(QPalette::Dark, kWarningColour);  // the frame (Qwt's Plain box)
+      palette.setColor(QPalette::Shadow, kWarningColour);
+      warnings << worseThanBaselineText(comparison, d);
+    }
+    symbol->setPalette(palette);
     chart_->setSymbol(static_cast<int>(d), symbol);
   }
+  QwtText footer(warnings.join(QLatin1Char('\n')));
+  footer.setColor(kWarningColour);
+  footer.setRenderFlags(Qt::AlignCenter | Qt::TextWordWrap);
+  setFooter(footer);
   chart_->setBarTitles(titles);
   chart_->legendChanged();  // one legend entry per design
   QVector<QwtSetSample> samples;
@@ -62,14 +80,19 @@ void ComparisonPlot::setComparison(const Comparison& comparison) {
   }
   chart_->setSamples(samples);
   setAxisAutoScale(QwtAxis::YLeft, true);
-  setFooter(QwtText());
+  setHasData(true);
   markDirty();
 }
 
 QString ComparisonPlot::csv() const {
+  // The 4/rev amplitudes normalised as the engine does: forces by the steady thrust T, moments
+  // by the steady torque Q.
   QString out = QStringLiteral("design,converged");
-  for (const char* name : loads::kLoadNames)
-    out += QLatin1Char(',') + QString::fromLatin1(name);
+  for (std::size_t i = 0; i < loads::kLoadNames.size(); ++i) {
+    out += QStringLiteral(",%1 (%2)")
+               .arg(QString::fromLatin1(loads::kLoadNames[i]),
+                    i < loads::kMx ? QStringLiteral("/T") : QStringLiteral("/Q"));
+  }
   out += QLatin1Char('\n');
   for (const ComparisonColumn& c : comparison_.columns) {
     out += QLatin1Char('"') + c.label + QStringLiteral("\",") +

@@ -1,5 +1,6 @@
 #include "rotorstudio/ui/comparison_table_model.hpp"
 
+#include <QColor>
 #include <QLocale>
 
 #include "rotorstudio/loads/load_vector.hpp"
@@ -9,6 +10,8 @@ namespace rotorstudio::ui {
 namespace {
 
 constexpr int kRows = 8;
+const QColor kWarningBackground(255, 221, 221);
+const QColor kWarningText(150, 0, 20);
 
 }  // namespace
 
@@ -30,12 +33,20 @@ QVariant ComparisonTableModel::data(const QModelIndex& index, int role) const {
   if (!index.isValid() || index.model() != this || index.row() >= rowCount() ||
       index.column() >= columnCount())
     return {};
-  const ComparisonColumn& column = comparison_.columns[static_cast<std::size_t>(index.column())];
+  const auto k = static_cast<std::size_t>(index.column());
+  const ComparisonColumn& column = comparison_.columns[k];
+  const bool warn = index.row() == kObjectiveRow && worseThanBaseline(comparison_, k);
   switch (role) {
     case Qt::DisplayRole:
       return text(column, index.row(), index.column() == 0);
     case Qt::ToolTipRole:
+      if (warn)
+        return worseThanBaselineText(comparison_, k);
       return column.result.converged ? QVariant() : QString::fromStdString(column.result.failure);
+    case Qt::BackgroundRole:
+      return warn ? QVariant(kWarningBackground) : QVariant();
+    case Qt::ForegroundRole:
+      return warn ? QVariant(kWarningText) : QVariant();
     case Qt::TextAlignmentRole:
       return QVariant::fromValue(Qt::Alignment(Qt::AlignRight | Qt::AlignVCenter));
     default:
@@ -62,13 +73,20 @@ QString ComparisonTableModel::text(const ComparisonColumn& column, int row, bool
 
 QVariant ComparisonTableModel::headerData(int section, Qt::Orientation orientation,
                                           int role) const {
-  if (role != Qt::DisplayRole || section < 0)
+  if (section < 0)
     return {};
-  if (orientation == Qt::Horizontal) {
-    if (section >= columnCount())
-      return {};
-    return comparison_.columns[static_cast<std::size_t>(section)].label;
+  if (orientation == Qt::Horizontal && section < columnCount()) {
+    const auto k = static_cast<std::size_t>(section);
+    const bool warn = worseThanBaseline(comparison_, k);
+    if (role == Qt::DisplayRole)
+      return warn ? QStringLiteral("\u26a0 ") + comparison_.columns[k].label
+                  : comparison_.columns[k].label;
+    if (role == Qt::ToolTipRole && warn)
+      return worseThanBaselineText(comparison_, k);
+    return {};
   }
+  if (role != Qt::DisplayRole || orientation == Qt::Horizontal)
+    return {};
   if (section >= rowCount())
     return {};
   if (section == kObjectiveRow)

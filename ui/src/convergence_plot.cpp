@@ -35,7 +35,7 @@ ConvergencePlot::ConvergencePlot(QWidget* parent) : GenerationPlot(tr("GA conver
   best_->attach(this);
   mean_->attach(this);
   insertLegend(new QwtLegend, QwtPlot::BottomLegend);
-  updateCurves();
+  clear();
 }
 
 void ConvergencePlot::updateCurves() {

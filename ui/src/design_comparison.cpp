@@ -1,7 +1,9 @@
 #include "rotorstudio/ui/design_comparison.hpp"
 
+#include <QLocale>
 #include <QObject>
 
+#include <cmath>
 #include <exception>
 
 #include "rotorstudio/study/study_runner.hpp"
@@ -17,6 +19,23 @@ QString modelName(const model::AnalysisSettings& a) {
 }
 
 }  // namespace
+
+bool worseThanBaseline(const Comparison& comparison, std::size_t k) {
+  if (k == 0 || k >= comparison.columns.size())
+    return false;
+  const ComparisonColumn& c = comparison.columns[k];
+  const double reference = comparison.columns.front().objective;
+  return c.result.converged && std::isfinite(c.objective) && std::isfinite(reference) &&
+         c.objective > reference * (1.0 + 1e-9);
+}
+
+QString worseThanBaselineText(const Comparison& comparison, std::size_t k) {
+  const QLocale locale = QLocale::c();
+  return QObject::tr(
+             "\u26a0 %1: J %2 above the baseline's %3 (%4): worse than the baseline")
+      .arg(comparison.columns[k].label, locale.toString(comparison.columns[k].objective, 'f', 4),
+           locale.toString(comparison.columns.front().objective, 'f', 4), comparison.model);
+}
 
 std::optional<Comparison> compareDesigns(const study::StudySpec& study,
                                          const std::vector<NamedDesign>& designs,

@@ -9,17 +9,12 @@
 #include <QVector>
 
 #include <algorithm>
+#include <cmath>
 
 #include "rotorstudio/model/design_vector.hpp"
+#include "rotorstudio/ui/design_colours.hpp"
 
 namespace rotorstudio::ui {
-
-namespace {
-
-const std::array<QColor, 4> kColours = {QColor(31, 119, 180), QColor(44, 160, 44),
-                                        QColor(214, 39, 40), QColor(148, 103, 189)};
-
-}  // namespace
 
 DesignPoint designPoint(int generation, const std::array<double, 4>& design,
                         const std::array<double, 4>& baseline) {
@@ -35,32 +30,35 @@ DesignPlot::DesignPlot(QWidget* parent)
   setObjectName(QStringLiteral("designPlot"));
   setAxisTitle(QwtAxis::XBottom, tr("generation"));
   setAxisTitle(QwtAxis::YLeft, tr("X / X baseline"));
-  auto* one = new QwtPlotMarker;
-  one->setLineStyle(QwtPlotMarker::HLine);
-  one->setYValue(1.0);
-  one->setLinePen(QColor(120, 120, 120), 1.0, Qt::DotLine);
-  one->attach(this);
+  one_ = new QwtPlotMarker;
+  one_->setLineStyle(QwtPlotMarker::HLine);
+  one_->setYValue(1.0);
+  one_->setLinePen(QColor(120, 120, 120), 1.0, Qt::DotLine);
+  one_->attach(this);
   for (std::size_t k = 0; k < 4; ++k) {
     auto* curve = new QwtPlotCurve(QString::fromLatin1(model::kDesignVariableNames[k]));
-    curve->setPen(kColours[k], 2.0);
+    curve->setPen(designColours()[k], 2.0);
     curve->setRenderHint(QwtPlotItem::RenderAntialiased, true);
     curve->setLegendAttribute(QwtPlotCurve::LegendShowLine, true);
-    curve->setSymbol(
-        new QwtSymbol(QwtSymbol::Ellipse, QBrush(kColours[k]), QPen(kColours[k]), QSize(5, 5)));
+    curve->setSymbol(new QwtSymbol(QwtSymbol::Ellipse, QBrush(designColours()[k]),
+                                   QPen(designColours()[k]), QSize(5, 5)));
     curve->attach(this);
     curves_[k] = curve;
   }
   insertLegend(new QwtLegend, QwtPlot::BottomLegend);
-  updateCurves();
+  clear();
 }
 
 void DesignPlot::updateCurves() {
   for (std::size_t k = 0; k < 4; ++k) {
     QVector<QPointF> samples;
-    for (const DesignPoint& p : points())
-      samples.push_back(QPointF(p.generation, p.ratio[k]));
+    for (const DesignPoint& p : points()) {
+      if (std::isfinite(p.ratio[k]))
+        samples.push_back(QPointF(p.generation, p.ratio[k]));
+    }
     curves_[k]->setSamples(samples);
   }
+  one_->setVisible(!points().empty());  // no line at 1 on an empty plot's scale
   scaleGenerationAxis();
   setAxisAutoScale(QwtAxis::YLeft, true);
   markDirty();

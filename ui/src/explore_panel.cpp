@@ -140,8 +140,10 @@ ExplorePanel::ExplorePanel(StudySource current_study, QWidget* parent)
     spanwise_->setAirloads(c.airloads);
     spanwise_->setAzimuth(azimuth_->value());
     disk_->setAirloads(c.airloads);
-    for (LivePlot* p : std::initializer_list<LivePlot*>{plot_, spanwise_, disk_})
+    for (LivePlot* p : std::initializer_list<LivePlot*>{plot_, spanwise_, disk_}) {
+      p->setSubject(c.model);
       p->replotIfDirty();  // one result: no refresher needed
+    }
     showMessage(tr("Evaluated with %1").arg(c.model), false);
     updateButtons();
   });
@@ -230,6 +232,8 @@ QString ExplorePanel::message() const {
 void ExplorePanel::showMessage(const QString& text, bool error) {
   message_->setText(text);
   message_->setStyleSheet(error ? QStringLiteral("color: #b00020;") : QString());
+  if (error)
+    emit errorShown(text);
 }
 
 void ExplorePanel::updateButtons() {

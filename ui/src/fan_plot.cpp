@@ -3,7 +3,9 @@
 #include <qwt_plot_curve.h>
 #include <qwt_text.h>
 
+#include <QLocale>
 #include <QPen>
+#include <QStringList>
 #include <QVector>
 #include <QtConcurrent/QtConcurrentRun>
 
@@ -67,9 +69,23 @@ FanPlot::~FanPlot() {
   watcher_->waitForFinished();
 }
 
+QString FanPlot::designTitle(const model::RotorSpec& rotor, const model::DesignVector& design,
+                             const QString& label) {
+  const auto x = design.asArray();
+  const auto baseline = model::baselineDesign(rotor).asArray();
+  if (x == baseline)
+    return tr("Fan plot: %1").arg(label);
+  QStringList ratios;
+  for (std::size_t k = 0; k < 4; ++k) {
+    ratios << QStringLiteral("%1 %2").arg(QString::fromLatin1(model::kDesignVariableNames[k]),
+                                          QLocale::c().toString(x[k] / baseline[k], 'f', 2));
+  }
+  return tr("Fan plot: %1 (%2 \u00d7 baseline)").arg(label, ratios.join(QStringLiteral(", ")));
+}
+
 void FanPlot::showDesign(const model::RotorSpec& rotor, const model::DesignVector& design,
                          const QString& label) {
-  Request request{rotor, design, label};
+  Request request{rotor, design, designTitle(rotor, design, label)};
   if (busy_)
     pending_ = std::move(request);
   else
@@ -90,7 +106,7 @@ FanPlot::Result FanPlot::sweep(const Request& request) {
 
 void FanPlot::start(Request request) {
   busy_ = true;
-  running_label_ = request.label;
+  running_title_ = request.title;
   watcher_->setFuture(QtConcurrent::run([request = std::move(request)] { return sweep(request); }));
 }
 
@@ -99,7 +115,7 @@ void FanPlot::onFinished() {
   const Result result = watcher_->result();
   points_ = result.points;
   error_ = result.error;
-  setTitle(tr("Fan plot: %1").arg(running_label_));
+  setTitle(running_title_);
   updateCurves();
   if (pending_) {
     Request next = std::move(*pending_);
@@ -143,9 +159,15 @@ void FanPlot::updateCurves() {
 
 QString FanPlot::csv() const {
   QString out = QStringLiteral("omega_ratio");
-  const std::size_t modes = points_.empty() ? 0 : points_.front().frequencies.size();
-  for (std::size_t m = 0; m < modes; ++m)
-    out += QStringLiteral(",mode%1_per_rev").arg(m + 1);
+  if (points_.empty())
+    return out + QLatin1Char('\n');
+  // Each mode named by its kind at the nominal speed, as the curves are coloured.
+  const structure::FanPoint& nominal = nominalPoint(points_);
+  for (std::size_t m = 0; m < nominal.frequencies.size(); ++m) {
+    out += QStringLiteral(",mode%1_%2_per_rev")
+               .arg(m + 1)
+               .arg(QString::fromLatin1(structure::toString(nominal.kinds[m])));
+  }
   out += QLatin1Char('\n');
   for (const auto& p : points_) {
     out += csvNumber(p.omega_ratio);

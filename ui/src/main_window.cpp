@@ -23,6 +23,7 @@
 #include <QVBoxLayout>
 
 #include <algorithm>
+#include <cmath>
 #include <exception>
 #include <filesystem>
 
@@ -67,11 +68,16 @@ std::array<double, 4> designOf(const std::vector<double>& values) {
   return design;
 }
 
+// Whether a generation's best converged (a failed best, J infinite, has no design to show).
+bool hasBestDesign(const database::GenerationRecord& g) {
+  return g.best_design.size() == 4 && std::isfinite(g.best);
+}
+
 std::vector<DesignPoint> designHistoryOf(const std::vector<database::GenerationRecord>& records,
                                          const model::DesignVector& baseline) {
   std::vector<DesignPoint> points;
   for (const database::GenerationRecord& g : records) {
-    if (g.best_design.size() == 4)
+    if (hasBestDesign(g))
       points.push_back(designPoint(g.generation, designOf(g.best_design), baseline.asArray()));
   }
   return points;
@@ -134,6 +140,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     showMessage(
         tr("Imported %1: the design bounds are now +-30 % / +-20 % of its baseline.").arg(path));
   });
+  // Errors of the other tabs reach the message area and the status bar, beside every tab.
+  connect(rotor_panel_, &RotorPanel::fileFailed, this, &MainWindow::reportError);
+  connect(explore_, &ExplorePanel::errorShown, this,
+          [this](const QString& text) { showMessage(text, true); });
   connect(rotor_->undoStack(), &QUndoStack::cleanChanged, this,
           [this](bool clean) { setWindowModified(!clean); });
 
@@ -206,29 +216,55 @@ QWidget* MainWindow::buildPlots() {
   grid->addWidget(fan_plot_, 1, 1);
   grid->addWidget(tip_plot_, 2, 0);
   grid->addWidget(hub_plot_, 2, 1);
-  for (LivePlot* plot : std::initializer_list<LivePlot*>{
-           convergence_plot_, reduction_plot_, design_plot_, fan_plot_, tip_plot_, hub_plot_}) {
+  for (int row = 0; row < 3; ++row)  // equal rows, whatever each plot's size hint
+    grid->setRowStretch(row, 1);
+  for (LivePlot* plot : runPlots()) {
     refresher_->add(plot);
     connect(plot, &LivePlot::exported, this, [this](const QString& text) { showMessage(text); });
   }
+  setEmptyText(tr("No run yet: press Run"));
   return area;
+}
+
+std::array<LivePlot*, 6> MainWindow::runPlots() const {
+  return {convergence_plot_, reduction_plot_, design_plot_, fan_plot_, tip_plot_, hub_plot_};
+}
+
+void MainWindow::setEmptyText(const QString& text) {
+  for (LivePlot* plot : runPlots())
+    plot->setEmptyText(text);
+}
+
+void MainWindow::setPlotsSubject(const QString& study_name, long long run_id) {
+  const QString run = run_id != 0 ? tr("run %1").arg(run_id) : tr("run in memory");
+  for (LivePlot* plot : runPlots()) {
+    if (plot != fan_plot_)  // its title names its design
+      plot->setSubject(tr("%1; %2, best design").arg(study_name, run));
+  }
+  fan_plot_->setSubject(tr("%1; %2").arg(study_name, run));
 }
 
 void MainWindow::buildMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
-  file->addAction(tr("&New session..."), this, &MainWindow::newSessionDialog);
-  file->addAction(tr("&Open session..."), this, &MainWindow::openSessionDialog);
+  file->setObjectName(QStringLiteral("fileMenu"));
+  file->addAction(tr("&New session..."), this, &MainWindow::newSessionDialog)
+      ->setShortcut(QKeySequence::New);
+  file->addAction(tr("&Open session..."), this, &MainWindow::openSessionDialog)
+      ->setShortcut(QKeySequence::Open);
   recent_menu_ = file->addMenu(tr("Open &recent"));
   recent_menu_->setObjectName(QStringLiteral("recentMenu"));
   connect(recent_menu_, &QMenu::aboutToShow, this, &MainWindow::fillRecentMenu);
   connect(recent_, &RecentFiles::changed, this, &MainWindow::fillRecentMenu);
   fillRecentMenu();
-  file->addAction(tr("Save session &as..."), this, &MainWindow::saveSessionAsDialog);
+  file->addAction(tr("Save session &as..."), this, &MainWindow::saveSessionAsDialog)
+      ->setShortcut(QKeySequence::SaveAs);
   file->addSeparator();
   file->addAction(tr("&Import rotor..."), rotor_panel_, &RotorPanel::importDialog);
-  file->addAction(tr("&Export rotor..."), rotor_panel_, &RotorPanel::exportDialog);
+  // The session is written as a run goes: what Save keeps is the rotor's edits (the title's *).
+  file->addAction(tr("&Export rotor..."), rotor_panel_, &RotorPanel::exportDialog)
+      ->setShortcut(QKeySequence::Save);
   file->addSeparator();
-  file->addAction(tr("&Quit"), this, &QWidget::close);
+  file->addAction(tr("&Quit"), this, &QWidget::close)->setShortcut(QKeySequence::Quit);
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
   QUndoStack* stack = rotor_->undoStack();
   undo_ = edit->addAction(tr("&Undo"), stack, &QUndoStack::undo);
@@ -248,6 +284,14 @@ void MainWindow::showMessage(const QString& text, bool error) {
   message_->setText(text);
   message_->setStyleSheet(error ? QStringLiteral("color: #b00020;") : QString());
   statusBar()->showMessage(text);
+}
+
+void MainWindow::reportError(const QString& title, const QString& text) {
+  showMessage(text, true);
+  auto* box = new QMessageBox(QMessageBox::Warning, title, text, QMessageBox::Ok, this);
+  box->setObjectName(QStringLiteral("errorBox"));
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->open();  // window-modal, and returns at once (a run's signals keep coming)
 }
 
 bool MainWindow::showTab(const QString& title) {
@@ -437,9 +481,14 @@ bool MainWindow::startRun() {
   }
   clearPlots();
   live_run_ = 0;
+  runs_before_ = runs_list_->count();
   run_in_memory_ = session_path_.isEmpty();
+  shown_study_ = QString::fromStdString(spec->name);
+  setPlotsSubject(shown_study_, 0);
   controller_->start(*spec, session_path_);
   setRunning(true);
+  showProgress(startingText());
+  setEmptyText(tr("Waiting for the first generation\u2026"));
   showMessage(
       tr("Running: population %1, %2 generations%3")
           .arg(spec->ga.population)
@@ -469,9 +518,18 @@ bool MainWindow::resumeRun(long long run_id) {
     return false;
   }
   clearPlots();
-  live_run_ = 0;
+  live_run_ = run_id;
+  runs_before_ = runs_list_->count();
+  try {
+    shown_study_ = QString::fromStdString(session_->runStudy(run_id).name);
+  } catch (const std::exception&) {  // the worker reads it again, and says why it cannot
+    shown_study_.clear();
+  }
+  setPlotsSubject(shown_study_, run_id);
   controller_->resume(session_path_, run_id);
   setRunning(true);
+  showProgress(startingText());
+  setEmptyText(tr("Waiting for the first generation\u2026"));
   showMessage(tr("Resuming run %1 in %2: its stored generations replay first")
                   .arg(run_id)
                   .arg(session_path_));
@@ -514,44 +572,59 @@ void MainWindow::refreshRuns() {
 
 void MainWindow::onRunStarted(qint64 run_id) {
   live_run_ = run_id;
-  if (!session_ && !session_path_.isEmpty()) {
-    try {  // the worker has just created the file
-      session_ = std::make_unique<database::Session>(
-          database::Session::open(std::filesystem::path(session_path_.toStdString()), true));
-    } catch (const std::exception& e) {
-      showMessage(QString::fromStdString(e.what()), true);
-    }
-  }
+  setPlotsSubject(shown_study_, run_id);
+  openCreatedSession();
   refreshRuns();
+}
+
+void MainWindow::openCreatedSession() {
+  if (session_ || session_path_.isEmpty() || !QFileInfo::exists(session_path_))
+    return;
+  try {  // the worker has just created the file
+    session_ = std::make_unique<database::Session>(
+        database::Session::open(std::filesystem::path(session_path_.toStdString()), true));
+  } catch (const std::exception& e) {
+    showMessage(QString::fromStdString(e.what()), true);
+  }
 }
 
 void MainWindow::onGeneration(const RunSnapshot& s) {
   convergence_plot_->append({s.generation, s.best_objective, s.mean_objective});
-  reduction_plot_->setReductions(s.reduction_percent);
-  design_plot_->append(designPoint(s.generation, s.best_design, s.baseline_design));
-  tip_plot_->setResponses(s.baseline, s.best);
-  hub_plot_->setResponses(s.baseline, s.best);
-  if (live_run_ != 0)
-    reductions_[live_run_] = s.reduction_percent;
-  const ProgressText text = progressText(s);
+  // Nothing converged yet: the best is a failed candidate (J infinite), with no loads to show.
+  if (std::isfinite(s.best_objective)) {
+    reduction_plot_->setReductions(s.reduction_percent);
+    design_plot_->append(designPoint(s.generation, s.best_design, s.baseline_design));
+    if (live_run_ != 0)
+      reductions_[live_run_] = s.reduction_percent;
+  }
+  tip_plot_->setResponses(s.baseline, std::isfinite(s.best_objective) ? s.best : AzimuthResponse{});
+  hub_plot_->setResponses(s.baseline, std::isfinite(s.best_objective) ? s.best : AzimuthResponse{});
+  showProgress(progressText(s));
+  refreshRuns();  // the running run's generation count as it advances
+}
+
+void MainWindow::showProgress(const ProgressText& text) {
   generation_label_->setText(text.generation);
   rate_label_->setText(text.rate);
   remaining_label_->setText(text.remaining);
 }
 
 void MainWindow::onRunFailed(const QString& text) {
-  showMessage(tr("The run failed: %1").arg(text), true);
+  reportError(tr("The run failed"), tr("The run failed: %1").arg(text));
 }
 
 void MainWindow::onRunFinished(const RunSummary& summary) {
   setRunning(false);
   remaining_label_->clear();
-  if (summary.status != QStringLiteral("failed") && summary.run_id == 0) {  // in memory
+  const bool failed = summary.status == QStringLiteral("failed");
+  setEmptyText(failed ? tr("The run failed: no generation to show") : tr("No generation to show"));
+  if (!failed && summary.run_id == 0) {  // in memory
     const auto best = model::DesignVector::fromArray(summary.best_design);
-    fan_plot_->showDesign(summary.study.rotor, best, tr("best of the run"));
+    const QString label = tr("best of the last run");
+    fan_plot_->showDesign(summary.study.rotor, best, label);
     explore_->setRunBest(0, best, summary.study);
   }
-  if (summary.status != QStringLiteral("failed")) {
+  if (!failed) {
     const QLocale c = QLocale::c();
     showMessage(tr("Run %1 after generation %2 in %3 s, best J %4")
                     .arg(summary.status)
@@ -559,14 +632,20 @@ void MainWindow::onRunFinished(const RunSummary& summary) {
                     .arg(c.toString(summary.wall_s, 'f', 1))
                     .arg(c.toString(summary.best_objective, 'f', 4)));
   }
-  if (summary.run_id != 0) {
-    live_run_ = summary.run_id;
-    onRunStarted(summary.run_id);  // opens the session if the run failed before generation 0
+  // A failed run's summary has no id: it is the run that started (live_run_), or, when it failed
+  // before its first generation, the session's newest if the run added one (the database marked
+  // it failed).
+  openCreatedSession();
+  refreshRuns();
+  long long shown = summary.run_id != 0 ? summary.run_id : live_run_;
+  if (shown == 0 && failed && runs_list_->count() > runs_before_)
+    shown = runs_list_->item(runs_list_->count() - 1)->data(Qt::UserRole).toLongLong();
+  if (shown != 0 && session_) {
     {
       const QSignalBlocker quiet(runs_list_);  // shown once, below
-      runs_list_->selectRun(summary.run_id);
+      runs_list_->selectRun(shown);
     }
-    showStoredRun(summary.run_id);
+    showStoredRun(shown);
     updateResume();
   }
   live_run_ = 0;
@@ -578,11 +657,15 @@ void MainWindow::showStoredRun(qint64 run_id) {
   try {
     const std::vector<database::GenerationRecord> generations = session_->generations(run_id);
     const study::StudySpec study = session_->runStudy(run_id);
+    shown_study_ = QString::fromStdString(study.name);
+    setPlotsSubject(shown_study_, run_id);
     convergence_plot_->setHistory(historyOf(generations));
     design_plot_->setHistory(designHistoryOf(generations, study.baseline()));
-    if (!generations.empty() && generations.back().best_design.size() == 4) {
-      const auto best = model::DesignVector::fromArray(designOf(generations.back().best_design));
-      fan_plot_->showDesign(study.rotor, best, tr("best of run %1").arg(run_id));
+    const auto found = std::find_if(generations.rbegin(), generations.rend(), hasBestDesign);
+    if (found != generations.rend()) {
+      const auto best = model::DesignVector::fromArray(designOf(found->best_design));
+      const QString label = tr("best of run %1").arg(run_id);
+      fan_plot_->showDesign(study.rotor, best, label);
       explore_->setRunBest(run_id, best, study);
     } else {
       explore_->clearRunBest();
@@ -621,6 +704,7 @@ std::optional<study::StudySpec> MainWindow::currentStudy(QString* error) {
 void MainWindow::showBaselineFan() {
   const model::RotorSpec& rotor = rotor_->rotor();
   fan_plot_->showDesign(rotor, model::baselineDesign(rotor), tr("baseline of the edited rotor"));
+  fan_plot_->setSubject(QString());
 }
 
 bool MainWindow::confirmUnsavedRotor() {

@@ -25,6 +25,10 @@ QString durationText(double seconds) {
   return tr("%1 h %2 min").arg(s / 3600).arg((s % 3600) / 60, 2, 10, QLatin1Char('0'));
 }
 
+ProgressText startingText() {
+  return {tr("starting"), QString(), tr("time left: estimating\u2026")};
+}
+
 ProgressText progressText(const RunSnapshot& s) {
   ProgressText t;
   t.generation = tr("generation %1 of %2").arg(s.generation).arg(s.generations);
@@ -32,14 +36,15 @@ ProgressText progressText(const RunSnapshot& s) {
   if (s.wall_s > 0.0)
     t.rate =
         tr("%1 evaluations/s").arg(c.toString(static_cast<double>(s.computed) / s.wall_s, 'f', 1));
-  if (s.evaluations > 0 && s.wall_s > 0.0) {
-    const double left = s.total_evaluations > s.evaluations
-                            ? static_cast<double>(s.total_evaluations - s.evaluations)
-                            : 0.0;
-    const double per_evaluation = s.wall_s / static_cast<double>(s.evaluations);
-    t.remaining =
-        left > 0.0 ? tr("about %1 left").arg(durationText(left * per_evaluation)) : tr("finishing");
+  if (s.timing.count == 0) {
+    t.remaining = startingText().remaining;
+    return t;
   }
+  const std::size_t left =
+      s.total_evaluations > s.evaluations ? s.total_evaluations - s.evaluations : 0;
+  const double seconds =
+      static_cast<double>(left) * s.timing.mean() / static_cast<double>(std::max(s.parallel, 1));
+  t.remaining = left > 0 ? tr("about %1 left").arg(durationText(seconds)) : tr("finishing");
   return t;
 }
 

@@ -42,11 +42,11 @@ ReductionPlot::ReductionPlot(QWidget* parent)
   setLoadNameAxis(*this);
   setAxisTitle(QwtAxis::XBottom, tr("4/rev hub load (fixed frame)"));
   setAxisTitle(QwtAxis::YLeft, tr("reduction (%)"));
-  auto* zero = new QwtPlotMarker;
-  zero->setLineStyle(QwtPlotMarker::HLine);
-  zero->setLinePen(Qt::black, 1.0);
-  zero->setYValue(0.0);
-  zero->attach(this);
+  zero_ = new QwtPlotMarker;
+  zero_->setLineStyle(QwtPlotMarker::HLine);
+  zero_->setLinePen(Qt::black, 1.0);
+  zero_->setYValue(0.0);
+  zero_->attach(this);
   chart_ = new SignedBarChart;
   chart_->attach(this);
   clear();
@@ -63,6 +63,8 @@ void ReductionPlot::setReductions(const std::array<double, 6>& percent) {
     high = std::max(high, v);
   }
   chart_->setSamples(samples);
+  zero_->setVisible(true);
+  setHasData(true);
   // Zero always in view, 10 % room beyond the longest bar, at least 10 points of range.
   const double span = std::max(high - low, 10.0);
   const double pad = 0.1 * span;
@@ -76,6 +78,8 @@ void ReductionPlot::clear() {
   reductions_.reset();
   chart_->setSamples(QVector<QPointF>());
   setAxisScale(QwtAxis::YLeft, -10.0, 10.0);
+  zero_->setVisible(false);  // not through the empty plot's text
+  setHasData(false);
   markDirty();
 }
 

@@ -87,18 +87,26 @@ RotorPanel::RotorPanel(RotorDocument* document, QWidget* parent)
 
 bool RotorPanel::importRotor(const QString& path) {
   const QString error = document_->importFile(path);
-  showMessage(error.isEmpty() ? tr("Imported %1").arg(path)
-                              : tr("Not imported (the rotor is unchanged): %1").arg(error),
-              !error.isEmpty());
-  if (error.isEmpty())
-    emit imported(path);
-  return error.isEmpty();
+  if (!error.isEmpty()) {
+    const QString text = tr("Not imported (the rotor is unchanged): %1").arg(error);
+    showMessage(text, true);
+    emit fileFailed(tr("Rotor not imported"), text);
+    return false;
+  }
+  showMessage(tr("Imported %1").arg(path), false);
+  emit imported(path);
+  return true;
 }
 
 bool RotorPanel::exportRotor(const QString& path) {
   const QString error = document_->exportFile(path);
-  showMessage(error.isEmpty() ? tr("Exported %1").arg(path) : error, !error.isEmpty());
-  return error.isEmpty();
+  if (!error.isEmpty()) {
+    showMessage(error, true);
+    emit fileFailed(tr("Rotor not exported"), error);
+    return false;
+  }
+  showMessage(tr("Exported %1").arg(path), false);
+  return true;
 }
 
 void RotorPanel::importDialog() {

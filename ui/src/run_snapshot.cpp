@@ -3,6 +3,7 @@
 #include <numbers>
 
 #include "rotorstudio/loads/load_vector.hpp"
+#include "rotorstudio/ui/azimuth_degrees.hpp"
 
 namespace rotorstudio::ui {
 
@@ -16,7 +17,7 @@ AzimuthResponse fromSeries(const Source& s) {
   r.flap = s.tip_flap;
   r.lag = s.tip_lag;
   for (const double psi : s.psi)
-    r.psi_deg.push_back(psi * kDeg);
+    r.psi_deg.push_back(azimuthDegrees(psi));
   for (const double phi : s.tip_torsion)
     r.torsion_deg.push_back(phi * kDeg);
   for (const loads::LoadVector& l : s.hub_loads) {

@@ -1,5 +1,6 @@
 #include "rotorstudio/ui/run_worker.hpp"
 
+#include <algorithm>
 #include <exception>
 #include <filesystem>
 #include <optional>
@@ -15,7 +16,8 @@ namespace {
 
 // The snapshot of one generation; `baseline` and `best` are the responses to show with it.
 RunSnapshot snapshotOf(const study::StudySpec& spec, const study::StudyProgress& p,
-                       const AzimuthResponse& baseline, const AzimuthResponse& best) {
+                       const CandidateTiming& timing, const AzimuthResponse& baseline,
+                       const AzimuthResponse& best) {
   RunSnapshot s;
   s.generation = p.generation;
   s.generations = spec.ga.generations;
@@ -29,6 +31,8 @@ RunSnapshot snapshotOf(const study::StudySpec& spec, const study::StudyProgress&
   s.total_evaluations = study::evaluationBudget(spec);  // the GA's or a pagmo optimizer's
   s.computed = p.computed;
   s.wall_s = p.wall_s;
+  s.timing = timing;
+  s.parallel = std::max(1, std::min(spec.threads, spec.ga.population));
   s.baseline = baseline;
   s.best = best;
   return s;
@@ -85,10 +89,12 @@ RunSummary RunWorker::runInMemory() {
   const AzimuthResponse baseline = azimuthResponse(runner.baselineEvaluation());
   AzimuthResponse best;
   BestTracker tracker;
+  CandidateTiming timing;
   const study::StudyObserver observe = [&](const study::StudyProgress& p) {
     if (tracker.changed(p.best.design))
       best = azimuthResponse(runner.evaluateInDetail(p.best.design));
-    emit generationCompleted(snapshotOf(spec_, p, baseline, best));
+    timing.add(p.batch, spec_.baseline());
+    emit generationCompleted(snapshotOf(spec_, p, timing, baseline, best));
   };
   return summaryOf(spec_, runner.run(observe, stop_), 0);
 }
@@ -108,6 +114,7 @@ RunSummary RunWorker::runInSession() {
   bool started = false;
   AzimuthResponse baseline, best;
   BestTracker tracker;
+  CandidateTiming timing;
   const auto storedResponse = [&](const std::string& label) {
     for (const database::ResponseRecord& r : session.responses(run_id)) {
       if (r.label == label)
@@ -125,7 +132,8 @@ RunSummary RunWorker::runInSession() {
     }
     if (tracker.changed(p.best.design))
       best = storedResponse("best of generation " + std::to_string(p.generation));
-    emit generationCompleted(snapshotOf(spec_, p, baseline, best));
+    timing.add(p.batch, spec_.baseline());
+    emit generationCompleted(snapshotOf(spec_, p, timing, baseline, best));
   };
   const database::RunOutcome outcome =
       resume_run_ != 0

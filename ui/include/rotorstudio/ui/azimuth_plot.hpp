@@ -13,7 +13,9 @@ class QwtPlotCurve;
 namespace rotorstudio::ui {
 
 struct AzimuthChannel {
-  QString name;                                  // legend and CSV column, e.g. "flap w/R"
+  QString name;                                  // legend, e.g. "flap w/R"
+  QString key;                                   // CSV column, e.g. "flap" ("flap baseline (w/R)")
+  QString unit;                                  // CSV unit, e.g. "w/R", "m0 Omega^2 R^2"
   std::vector<double> AzimuthResponse::*series;  // the values over psi
   QwtAxisId axis = QwtAxis::YLeft;               // left or right axis (different magnitudes)
   QColor colour;

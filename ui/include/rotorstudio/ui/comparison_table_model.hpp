@@ -3,7 +3,9 @@
 // per compared design (the baseline first), one row per 4/rev hub load (its normalised amplitude
 // and, for the other designs, its change against the baseline in percent), then the study's
 // objective and whether the design trimmed. A design that did not trim shows no loads, and its
-// failure as the tooltip. setComparison replaces everything (a model reset).
+// failure as the tooltip. A design worse than the baseline (worseThanBaseline) is flagged: its
+// objective cell in red with the warning as tooltip, a warning sign in its header. setComparison
+// replaces everything (a model reset).
 #include <QAbstractTableModel>
 
 #include "rotorstudio/ui/design_comparison.hpp"

@@ -39,6 +39,14 @@ struct Comparison {
 // nullopt when `stop` is requested (checked between evaluations). Throws what the engine
 // throws: InputError for a study or design it refuses, std::runtime_error when the baseline
 // does not trim (no reference then).
+// Whether column `k` (not the baseline's) trimmed with an objective above the baseline's: under
+// the model compared the design is worse than the one it started from (J > 1 for the min-max
+// objective), as a design optimized with one inflow may be under another.
+bool worseThanBaseline(const Comparison& comparison, std::size_t k);
+// The warning for such a column: "<sign> best of run 2: J 1.0832 above the baseline's 1.0000
+// (<model>): worse than the baseline".
+QString worseThanBaselineText(const Comparison& comparison, std::size_t k);
+
 std::optional<Comparison> compareDesigns(const study::StudySpec& study,
                                          const std::vector<NamedDesign>& designs,
                                          std::stop_token stop);

@@ -8,6 +8,7 @@
 #include "rotorstudio/ui/generation_plot.hpp"
 
 class QwtPlotCurve;
+class QwtPlotMarker;
 
 namespace rotorstudio::ui {
 
@@ -34,6 +35,7 @@ class DesignPlot : public GenerationPlot<DesignPoint> {
   void updateCurves() override;
 
   std::array<QwtPlotCurve*, 4> curves_{};
+  QwtPlotMarker* one_ = nullptr;  // the line at 1 (the baseline)
 };
 
 }  // namespace rotorstudio::ui

@@ -69,6 +69,11 @@ class ExplorePanel : public QWidget {
   QDoubleSpinBox* airloadsAzimuth() const { return azimuth_; }
   QTabWidget* views() const { return views_; }
 
+ signals:
+  // An error the panel shows (an evaluation that failed, settings refused), for the window to
+  // show too: an evaluation may end while another tab is in front.
+  void errorShown(const QString& message);
+
  private:
   struct RunBest {
     QString label;  // "best of run N"

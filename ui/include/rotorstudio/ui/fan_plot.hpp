@@ -34,9 +34,14 @@ class FanPlot : public LivePlot {
   // Waits for a sweep in flight (it holds copies only, but its result has nowhere to go).
   ~FanPlot() override;
 
-  // The fan diagram of `rotor` with its blade scaled to `design`, titled with `label`.
+  // The fan diagram of `rotor` with its blade scaled to `design`, titled with `label` ("best of
+  // run 3") and the design over the rotor's baseline, once its sweep ends.
   void showDesign(const model::RotorSpec& rotor, const model::DesignVector& design,
                   const QString& label);
+  // "Fan plot: best of run 3 (EIy 1.16, EIz 0.92, GJ 1.21, mass 0.92 x baseline)"; the label
+  // alone for the baseline itself.
+  static QString designTitle(const model::RotorSpec& rotor, const model::DesignVector& design,
+                             const QString& label);
   bool isComputing() const { return busy_ || pending_.has_value(); }
 
   const std::vector<structure::FanPoint>& points() const { return points_; }
@@ -52,7 +57,7 @@ class FanPlot : public LivePlot {
   struct Request {
     model::RotorSpec rotor;
     model::DesignVector design;
-    QString label;
+    QString title;
   };
   struct Result {
     std::vector<structure::FanPoint> points;
@@ -68,7 +73,7 @@ class FanPlot : public LivePlot {
   // From start() until its finished signal is handled (the future may have finished before
   // that; a request arriving in between waits, so each result is shown once, in order).
   bool busy_ = false;
-  QString running_label_;
+  QString running_title_;
   std::vector<structure::FanPoint> points_;
   QString error_;
   std::vector<QwtPlotCurve*> mode_curves_;

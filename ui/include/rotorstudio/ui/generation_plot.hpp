@@ -2,7 +2,7 @@
 // GenerationPlot<Point>: a LivePlot of one point per GA generation (Point has an int member
 // `generation`): a live run's points appended as generations arrive, where a replayed generation
 // replaces the one shown and those after it, or a stored run's history set at once. A subclass
-// draws the points in updateCurves, which every change calls.
+// draws the points in updateCurves, which every change calls (and its constructor calls clear).
 #include <algorithm>
 #include <vector>
 
@@ -17,17 +17,17 @@ class GenerationPlot : public LivePlot {
 
   void clear() {
     points_.clear();
-    updateCurves();
+    changed();
   }
   void append(const Point& point) {
     while (!points_.empty() && points_.back().generation >= point.generation)
       points_.pop_back();
     points_.push_back(point);
-    updateCurves();
+    changed();
   }
   void setHistory(const std::vector<Point>& points) {
     points_ = points;
-    updateCurves();
+    changed();
   }
   const std::vector<Point>& points() const { return points_; }
 
@@ -42,6 +42,11 @@ class GenerationPlot : public LivePlot {
   }
 
  private:
+  void changed() {
+    updateCurves();  // first: it fixes the generation axis, which the empty state keeps
+    setHasData(!points_.empty());
+  }
+
   std::vector<Point> points_;
 };
 

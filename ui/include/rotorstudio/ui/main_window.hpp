@@ -25,6 +25,7 @@
 #include <memory>
 
 #include "rotorstudio/study/study_spec.hpp"
+#include "rotorstudio/ui/progress_text.hpp"
 #include "rotorstudio/ui/run_snapshot.hpp"
 
 class QAction;
@@ -44,6 +45,7 @@ class ConvergencePlot;
 class DesignPlot;
 class ExplorePanel;
 class FanPlot;
+class LivePlot;
 class PlotRefresher;
 class RecentFiles;
 class ReductionPlot;
@@ -121,10 +123,18 @@ class MainWindow : public QMainWindow {
   bool confirmRunInMemory();
   QWidget* buildControls(const study::StudySpec& study);
   QWidget* buildPlots();
+  // The plots of the Plots tab, and the text they show while empty (LivePlot::setEmptyText).
+  std::array<LivePlot*, 6> runPlots() const;
+  void setEmptyText(const QString& text);
+  // What the plots show, for the titles of exported images: the study, the run (0: in memory).
+  void setPlotsSubject(const QString& study_name, long long run_id);
   void buildMenus();
   // Shows `study` in the settings and loads its rotor into the rotor editor.
   void showStudy(const study::StudySpec& study);
   void showMessage(const QString& text, bool error = false);
+  // An error that must be seen whatever tab is in front: the message area and the status bar,
+  // and a message box titled `title` (window-modal, not waited for).
+  void reportError(const QString& title, const QString& text);
   void setRunning(bool running);
   void updateTitle();
   // Undo and Redo name the edit they act on, and are off while a run is going (the rotor editor
@@ -144,7 +154,10 @@ class MainWindow : public QMainWindow {
   study::StudySpec attachSession(const QString& path);
   void updateResume();
   void onRunStarted(qint64 run_id);
+  // Opens the session file a run has just created (no effect with a session open or no file).
+  void openCreatedSession();
   void onGeneration(const RunSnapshot& snapshot);
+  void showProgress(const ProgressText& text);
   void onRunFailed(const QString& message);
   void onRunFinished(const RunSummary& summary);
   void showStoredRun(qint64 run_id);
@@ -182,6 +195,8 @@ class MainWindow : public QMainWindow {
   QString session_path_;
   std::unique_ptr<database::Session> session_;  // read-only, GUI thread
   long long live_run_ = 0;                      // the session's id of the run going (0: none)
+  int runs_before_ = 0;                         // runs listed when the last run started
+  QString shown_study_;                         // the name of the study of the run shown
   bool run_in_memory_ = false;  // a run shown was started without a session file (not stored)
   std::map<long long, std::array<double, 6>> reductions_;  // of runs seen live (not stored)
 };

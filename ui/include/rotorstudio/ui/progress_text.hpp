@@ -1,7 +1,9 @@
 #pragma once
 // The status bar's texts for a run's progress: the generation, the evaluation rate and the
-// estimated time left (from the evaluations still to send at the rate seen so far; a run that
-// stalls ends earlier).
+// estimated time left: the candidates still to send times the mean measured time of this run's
+// candidates (CandidateTiming), over the candidates evaluated at once. Until a candidate has been
+// timed it says "estimating". Candidates the cache answers cost nothing, so the estimate is high
+// for an optimizer that revisits designs, and a run that stalls ends earlier.
 #include <QString>
 
 #include "rotorstudio/ui/run_snapshot.hpp"
@@ -15,6 +17,8 @@ struct ProgressText {
 };
 
 ProgressText progressText(const RunSnapshot& snapshot);
+// Before the first generation: "starting", no rate, the time left being estimated.
+ProgressText startingText();
 // A duration for people: "45 s", "3 min 05 s", "2 h 10 min".
 QString durationText(double seconds);
 

@@ -8,6 +8,7 @@
 #include "rotorstudio/ui/live_plot.hpp"
 
 class QwtPlotBarChart;
+class QwtPlotMarker;
 
 namespace rotorstudio::ui {
 
@@ -28,6 +29,7 @@ class ReductionPlot : public LivePlot {
  private:
   std::optional<std::array<double, 6>> reductions_;
   QwtPlotBarChart* chart_ = nullptr;
+  QwtPlotMarker* zero_ = nullptr;  // the line at 0 %, hidden while empty
 };
 
 }  // namespace rotorstudio::ui

@@ -41,6 +41,9 @@ class RotorPanel : public QWidget {
  signals:
   // After a rotor file was imported (and loaded into the document).
   void imported(const QString& path);
+  // An import or export that failed: `title` says which, `message` why (as the panel shows it),
+  // for the window to show whatever tab is in front.
+  void fileFailed(const QString& title, const QString& message);
 
  private:
   void showMessage(const QString& text, bool error);

@@ -11,6 +11,7 @@
 #include "rotorstudio/aeroelastic/rotor_evaluation.hpp"
 #include "rotorstudio/database/session.hpp"
 #include "rotorstudio/study/study_spec.hpp"
+#include "rotorstudio/ui/candidate_timing.hpp"
 
 namespace rotorstudio::ui {
 
@@ -40,6 +41,8 @@ struct RunSnapshot {
   std::size_t total_evaluations = 0;          // designs a run to the last generation sends
   std::size_t computed = 0;                   // evaluations actually computed
   double wall_s = 0.0;                        // since the run started
+  CandidateTiming timing;                     // of the candidates evaluated so far
+  int parallel = 1;                           // candidates evaluated at once (threads, population)
   AzimuthResponse baseline, best;             // responses of the baseline and of the best so far
 };
 
