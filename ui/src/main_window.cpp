@@ -623,6 +623,7 @@ void MainWindow::onRunFinished(const RunSummary& summary) {
     const QString label = tr("best of the last run");
     fan_plot_->showDesign(summary.study.rotor, best, label);
     explore_->setRunBest(0, best, summary.study);
+    rotor_panel_->setDesign(best, label);
   }
   if (!failed) {
     const QLocale c = QLocale::c();
@@ -667,8 +668,10 @@ void MainWindow::showStoredRun(qint64 run_id) {
       const QString label = tr("best of run %1").arg(run_id);
       fan_plot_->showDesign(study.rotor, best, label);
       explore_->setRunBest(run_id, best, study);
+      rotor_panel_->setDesign(best, label);
     } else {
       explore_->clearRunBest();
+      rotor_panel_->setDesign(std::nullopt, QString());
     }
     AzimuthResponse baseline, best;
     for (const database::ResponseRecord& r : session_->responses(run_id)) {

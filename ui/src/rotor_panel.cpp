@@ -11,6 +11,7 @@
 #include <QTableView>
 #include <QVBoxLayout>
 
+#include "rotorstudio/ui/blade_properties_plot.hpp"
 #include "rotorstudio/ui/rotor_document.hpp"
 #include "rotorstudio/ui/rotor_form.hpp"
 #include "rotorstudio/ui/section_delegate.hpp"
@@ -70,6 +71,9 @@ RotorPanel::RotorPanel(RotorDocument* document, QWidget* parent)
   table_side->addWidget(table_, 1);
   table_side->addLayout(buttons);
   table_side->addWidget(message_);
+  properties_ = new BladePropertiesPlot(this);
+  table_side->addWidget(properties_, 2);
+  showBlade();
   auto* layout = new QHBoxLayout(this);
   layout->addWidget(form_scroll, 0);
   layout->addLayout(table_side, 1);
@@ -82,7 +86,23 @@ RotorPanel::RotorPanel(RotorDocument* document, QWidget* parent)
   connect(form_, &RotorForm::editRefused, this, refused);
   connect(model_, &SectionTableModel::editRefused, this, refused);
   connect(delegate, &SectionDelegate::refused, this, refused);
-  connect(document_, &RotorDocument::changed, this, [this] { message_->clear(); });
+  connect(document_, &RotorDocument::changed, this, [this] {
+    message_->clear();
+    showBlade();
+  });
+  connect(properties_, &LivePlot::exported, this,
+          [this](const QString& text) { showMessage(text, false); });
+}
+
+void RotorPanel::setDesign(const std::optional<model::DesignVector>& design, const QString& label) {
+  design_ = design;
+  design_label_ = label;
+  showBlade();
+}
+
+void RotorPanel::showBlade() {
+  properties_->setBlade(document_->rotor(), design_, design_label_);
+  properties_->replotIfDirty();  // one change at a time: no refresher needed
 }
 
 bool RotorPanel::importRotor(const QString& path) {
