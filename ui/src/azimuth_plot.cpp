@@ -115,7 +115,7 @@ AzimuthPlot* makePlot(const QString& object_name, const QString& title, const QS
 
 AzimuthPlot* makeTipResponsePlot(QWidget* parent) {
   return makePlot(QStringLiteral("tipResponsePlot"), QObject::tr("Blade tip response"),
-                  QObject::tr("tip deflection / R"), QObject::tr("tip torsion (deg)"),
+                  QObject::tr("deflection / R"), QObject::tr("torsion (deg)"),
                   {{{QObject::tr("flap w/R"), QStringLiteral("flap"), QStringLiteral("w/R"),
                      &AzimuthResponse::flap, QwtAxis::YLeft},
                     {QObject::tr("lag v/R"), QStringLiteral("lag"), QStringLiteral("v/R"),
