@@ -113,6 +113,11 @@ class TestExplorePanel : public QObject {
     QCOMPARE(plot.chart()->symbol(2)->palette().brush(QPalette::Window).style(), Qt::SolidPattern);
     QVERIFY2(plot.footer().text().contains(QStringLiteral("best of run 2: J 1.0800")),
              qPrintable(plot.footer().text()));
+    // The load names have an axis title below them (without one Qwt clipped their descenders,
+    // "Fv" for Fy), and the amplitudes their normalisation.
+    QCOMPARE(plot.axisTitle(QwtAxis::XBottom).text(),
+             QStringLiteral("4/rev hub load (fixed frame)"));
+    QVERIFY(plot.axisTitle(QwtAxis::YLeft).text().contains(QStringLiteral("F / T, M / Q")));
   }
 
   void aHandDesignIsEvaluatedInTheBackground() {

@@ -167,6 +167,12 @@ class TestMainWindowRun : public QObject {
              qPrintable(window.runsList()->item(0)->text()));
     QVERIFY(finished.wait(kRunTimeoutMs));
     QVERIFY(window.runsList()->item(0)->text().contains(QStringLiteral("completed, gen. 2/2")));
+    // An exported image's title names the plot, the study, the run and the design.
+    const QString title = window.hubLoadPlot()->defaultExport().title;
+    QVERIFY2(title.startsWith(QStringLiteral("Fixed-frame hub loads")), qPrintable(title));
+    QVERIFY2(title.contains(QStringLiteral("min-max objective, linear (Drees) inflow, "
+                                           "quasi-steady aerodynamics; run 1, best design")),
+             qPrintable(title));
   }
 
   // A run that fails (here the free wake may not iterate enough to converge) says so whatever
