@@ -31,8 +31,7 @@ bool worseThanBaseline(const Comparison& comparison, std::size_t k) {
 
 QString worseThanBaselineText(const Comparison& comparison, std::size_t k) {
   const QLocale locale = QLocale::c();
-  return QObject::tr(
-             "\u26a0 %1: J %2 above the baseline's %3 (%4): worse than the baseline")
+  return QObject::tr("\u26a0 %1: J %2 above the baseline's %3 (%4): worse than the baseline")
       .arg(comparison.columns[k].label, locale.toString(comparison.columns[k].objective, 'f', 4),
            locale.toString(comparison.columns.front().objective, 'f', 4), comparison.model);
 }
