@@ -47,9 +47,9 @@ ImageExportDialog::ImageExportDialog(const ImageExport& initial, QWidget* parent
   title_->setMinimumWidth(420);
 
   auto* size = new QHBoxLayout;
-  size->addWidget(width_);
+  size->addWidget(width_, 1);  // width and height as wide as each other
   size->addWidget(new QLabel(QStringLiteral("\u00d7"), this));
-  size->addWidget(height_);
+  size->addWidget(height_, 1);
   size->addWidget(unit_);
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
   auto* form = new QFormLayout(this);
