@@ -15,11 +15,11 @@
 #include <initializer_list>
 
 #include "rotorstudio/ui/airloads_plots.hpp"
+#include "rotorstudio/ui/choice_box.hpp"
 #include "rotorstudio/ui/comparison_plot.hpp"
 #include "rotorstudio/ui/comparison_table_model.hpp"
 #include "rotorstudio/ui/design_evaluator.hpp"
 #include "rotorstudio/ui/design_spin_box.hpp"
-#include "rotorstudio/ui/enum_names.hpp"
 
 namespace rotorstudio::ui {
 
@@ -48,11 +48,9 @@ ExplorePanel::ExplorePanel(StudySource current_study, QWidget* parent)
   grid->addWidget(baseline_, 1, 0, 1, 2);
   grid->addWidget(take_best_, 1, 2, 1, 2);
 
-  inflow_ = new QComboBox(this);
-  inflow_->setObjectName(QStringLiteral("exploreInflow"));
-  inflow_->addItems(enumNames(model::kInflowNames));
+  inflow_ = choiceBox(inflowChoices(), this, QStringLiteral("exploreInflow"));
   if (study)
-    inflow_->setCurrentIndex(static_cast<int>(study->rotor.analysis.inflow));
+    selectChoice(inflow_, static_cast<int>(study->rotor.analysis.inflow));
   evaluate_ = new QPushButton(tr("Evaluate: baseline, run's best, hand design"), this);
   evaluate_->setObjectName(QStringLiteral("evaluateButton"));
   evaluate_->setToolTip(tr("With the settings and rotor a Run would use, and this inflow"));
@@ -142,8 +140,10 @@ ExplorePanel::ExplorePanel(StudySource current_study, QWidget* parent)
     spanwise_->setAirloads(c.airloads);
     spanwise_->setAzimuth(azimuth_->value());
     disk_->setAirloads(c.airloads);
-    for (LivePlot* p : std::initializer_list<LivePlot*>{plot_, spanwise_, disk_})
+    for (LivePlot* p : std::initializer_list<LivePlot*>{plot_, spanwise_, disk_}) {
+      p->setSubject(c.model);
       p->replotIfDirty();  // one result: no refresher needed
+    }
     showMessage(tr("Evaluated with %1").arg(c.model), false);
     updateButtons();
   });
@@ -181,7 +181,7 @@ model::DesignVector ExplorePanel::handDesign() const {
 }
 
 model::InflowKind ExplorePanel::chosenInflow() const {
-  return static_cast<model::InflowKind>(inflow_->currentIndex());
+  return selectedChoice<model::InflowKind>(inflow_);
 }
 
 bool ExplorePanel::evaluate() {
@@ -232,6 +232,8 @@ QString ExplorePanel::message() const {
 void ExplorePanel::showMessage(const QString& text, bool error) {
   message_->setText(text);
   message_->setStyleSheet(error ? QStringLiteral("color: #b00020;") : QString());
+  if (error)
+    emit errorShown(text);
 }
 
 void ExplorePanel::updateButtons() {

@@ -1,5 +1,6 @@
 #include "rotorstudio/ui/run_worker.hpp"
 
+#include <algorithm>
 #include <exception>
 #include <filesystem>
 #include <optional>
@@ -16,7 +17,8 @@ namespace {
 
 // The snapshot of one generation; `baseline` and `best` are the responses to show with it.
 RunSnapshot snapshotOf(const study::StudySpec& spec, const study::StudyProgress& p,
-                       const AzimuthResponse& baseline, const AzimuthResponse& best) {
+                       const CandidateTiming& timing, const AzimuthResponse& baseline,
+                       const AzimuthResponse& best) {
   RunSnapshot s;
   s.generation = p.generation;
   s.generations = spec.ga.generations;
@@ -30,6 +32,8 @@ RunSnapshot snapshotOf(const study::StudySpec& spec, const study::StudyProgress&
   s.total_evaluations = study::evaluationBudget(spec);  // the GA's or a pagmo optimizer's
   s.computed = p.computed;
   s.wall_s = p.wall_s;
+  s.timing = timing;
+  s.parallel = std::max(1, std::min(spec.threads, spec.ga.population));
   s.baseline = baseline;
   s.best = best;
   return s;
@@ -86,10 +90,12 @@ RunSummary RunWorker::runInMemory() {
   const AzimuthResponse baseline = azimuthResponse(runner.baselineEvaluation());
   AzimuthResponse best;
   BestTracker tracker;
+  CandidateTiming timing;
   const study::StudyObserver observe = [&](const study::StudyProgress& p) {
     if (tracker.changed(p.best.design))
       best = azimuthResponse(runner.evaluateInDetail(p.best.design));
-    emit generationCompleted(snapshotOf(spec_, p, baseline, best));
+    timing.add(p.batch, spec_.baseline());
+    emit generationCompleted(snapshotOf(spec_, p, timing, baseline, best));
   };
   return summaryOf(spec_, runner.run(observe, stop_), 0);
 }
@@ -106,13 +112,15 @@ RunSummary RunWorker::runInSession() {
   // The service says the run's id as it starts and hands over every response it records (the
   // baseline's, then each new best's before the generation that found it).
   AzimuthResponse baseline, best;
+  CandidateTiming timing;
   study::RunCallbacks callbacks;
   callbacks.started = [this](long long id) { emit runStarted(id); };
   callbacks.response = [&](const std::string& label, const aeroelastic::Evaluation& e) {
     (label == "baseline" ? baseline : best) = azimuthResponse(e);
   };
   callbacks.generation = [&](const study::StudyProgress& p) {
-    emit generationCompleted(snapshotOf(spec_, p, baseline, best));
+    timing.add(p.batch, spec_.baseline());
+    emit generationCompleted(snapshotOf(spec_, p, timing, baseline, best));
   };
   study::StudyService service(session);
   const study::RunOutcome outcome =
