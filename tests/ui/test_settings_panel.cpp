@@ -92,6 +92,24 @@ class TestSettingsPanel : public QObject {
 
   // Case II's name says "linear (Drees) inflow": a run with the inflow changed is named after
   // its own settings (issue 35, item 10).
+  // Issue 35 item 5: the budget per candidate is the study's, shown and edited here.
+  void theCandidateBudgetReachesTheStudy() {
+    auto spec = rotorstudio::ui::testing::shortStudy(4, 2);
+    spec.budget.response_iterations = 500;
+    spec.budget.wall_s = 0.0;
+    SettingsPanel panel(spec);
+    QCOMPARE(panel.budgetIterationsBox()->value(), 500);
+    QCOMPARE(panel.budgetSecondsBox()->text(), QStringLiteral("no limit"));
+    panel.budgetIterationsBox()->setValue(250);
+    panel.budgetSecondsBox()->setValue(12.5);
+    const auto s = panel.study();
+    QVERIFY(s.has_value());
+    QCOMPARE(s->budget.response_iterations, 250);
+    QCOMPARE(s->budget.wall_s, 12.5);
+    panel.setEditable(false);
+    QVERIFY(!panel.budgetSecondsBox()->isEnabled());
+  }
+
   void theStudyIsNamedAfterItsSettings() {
     SettingsPanel panel(shortStudy(4, 1));
     QVERIFY(selectKey(panel.inflowBox(), "uniform"));

@@ -51,6 +51,21 @@ SettingsPanel::SettingsPanel(const study::StudySpec& study, QWidget* parent)
   generations_ = intBox(0, 100000, ga, QStringLiteral("generations"));
   seed_ = intBox(0, std::numeric_limits<int>::max(), ga, QStringLiteral("seed"));
   threads_ = intBox(1, 256, ga, QStringLiteral("threads"));
+  budget_iterations_ = intBox(1, 1000000, ga, QStringLiteral("budgetIterations"));
+  budget_iterations_->setSuffix(tr(" iterations"));
+  budget_iterations_->setToolTip(
+      tr("A candidate whose response solves take more finite-element-in-time iterations than "
+         "this is a failed candidate (the run goes on)"));
+  budget_seconds_ = new QDoubleSpinBox(ga);
+  budget_seconds_->setObjectName(QStringLiteral("budgetSeconds"));
+  budget_seconds_->setLocale(QLocale::c());
+  budget_seconds_->setRange(0.0, 3600.0);
+  budget_seconds_->setDecimals(1);
+  budget_seconds_->setSuffix(tr(" s"));
+  budget_seconds_->setSpecialValueText(tr("no limit"));
+  budget_seconds_->setKeyboardTracking(false);
+  budget_seconds_->setToolTip(
+      tr("Wall-clock time after which a candidate is a failed candidate (0: no limit)"));
   objective_ = choiceBox(objectiveChoices(), ga, QStringLiteral("objective"));
   objective_->setItemData(static_cast<int>(study::ObjectiveKind::Weighted),
                           tr("sum of the six 4/rev loads relative to the baseline, each with "
@@ -67,6 +82,8 @@ SettingsPanel::SettingsPanel(const study::StudySpec& study, QWidget* parent)
   form->addRow(tr("Generations"), generations_);
   form->addRow(tr("Seed"), seed_);
   form->addRow(tr("Threads"), threads_);
+  form->addRow(tr("Candidate budget"), budget_iterations_);
+  form->addRow(tr("Candidate time limit"), budget_seconds_);
   form->addRow(tr("Objective"), objective_);
   form->addRow(tr("Inflow"), inflow_);
   form->addRow(tr("Aerodynamics"), aerodynamics_);
@@ -123,6 +140,8 @@ void SettingsPanel::setStudy(const study::StudySpec& study) {
   seed_->setValue(static_cast<int>(std::min<std::uint64_t>(
       study.ga.seed, static_cast<std::uint64_t>(std::numeric_limits<int>::max()))));
   threads_->setValue(study.threads);
+  budget_iterations_->setValue(study.budget.response_iterations);
+  budget_seconds_->setValue(study.budget.wall_s);
   for (std::size_t i = 0; i < weights_.size(); ++i) {
     const QSignalBlocker block(weights_[i]);
     weights_[i]->setValue(study.objective.weights[i]);
@@ -153,6 +172,8 @@ std::optional<study::StudySpec> SettingsPanel::study(QString* error) const {
   s.ga.generations = generations_->value();
   s.ga.seed = static_cast<std::uint64_t>(seed_->value());
   s.threads = threads_->value();
+  s.budget.response_iterations = budget_iterations_->value();
+  s.budget.wall_s = budget_seconds_->value();
   s.ga.elitism = std::min(s.ga.elitism, s.ga.population - 1);
   s.ga.tournament_size = std::min(s.ga.tournament_size, s.ga.population);
   s.objective.kind = selectedChoice<study::ObjectiveKind>(objective_);
@@ -190,7 +211,8 @@ QString SettingsPanel::problem() const {
 
 void SettingsPanel::setEditable(bool editable) {
   for (QWidget* w : std::initializer_list<QWidget*>{optimizer_, population_, generations_, seed_,
-                                                    threads_, objective_, inflow_, aerodynamics_})
+                                                    threads_, budget_iterations_, budget_seconds_,
+                                                    objective_, inflow_, aerodynamics_})
     w->setEnabled(editable);
   for (VariableEditor* v : variables_)
     v->setEditable(editable);

@@ -58,6 +58,10 @@ class SettingsPanel : public QWidget {
   QSpinBox* generationsBox() const { return generations_; }
   QSpinBox* seedBox() const { return seed_; }
   QSpinBox* threadsBox() const { return threads_; }
+  // The study's budget per candidate (StudySpec::budget): response iterations, and seconds (0:
+  // no limit).
+  QSpinBox* budgetIterationsBox() const { return budget_iterations_; }
+  QDoubleSpinBox* budgetSecondsBox() const { return budget_seconds_; }
   QComboBox* objectiveBox() const { return objective_; }
   QComboBox* inflowBox() const { return inflow_; }
   QComboBox* aerodynamicsBox() const { return aerodynamics_; }
@@ -85,6 +89,8 @@ class SettingsPanel : public QWidget {
   QSpinBox* generations_ = nullptr;
   QSpinBox* seed_ = nullptr;
   QSpinBox* threads_ = nullptr;
+  QSpinBox* budget_iterations_ = nullptr;
+  QDoubleSpinBox* budget_seconds_ = nullptr;
   QComboBox* objective_ = nullptr;
   QComboBox* inflow_ = nullptr;
   QComboBox* aerodynamics_ = nullptr;
