@@ -79,7 +79,9 @@ void prepareFolder(const std::filesystem::path& dir) {
     return;
   if (fs::exists(dir, ec))
     throw InputError(dir.string(), "(folder)", "exists and is not a folder");
-  const fs::path parent = dir.has_parent_path() ? dir.parent_path() : fs::path(".");
+  // "out/" names the folder out, whose parent is the current folder.
+  const fs::path named = dir.has_filename() ? dir : dir.parent_path();
+  const fs::path parent = named.has_parent_path() ? named.parent_path() : fs::path(".");
   if (!fs::is_directory(parent, ec))
     throw InputError(dir.string(), "(folder)",
                      "cannot create the folder: " + parent.string() +

@@ -51,6 +51,10 @@ TEST(CliReport, CsvFolderIsCreatedAloneOrRefusedWithItsPath) {
   r = runCli("report --db " + db.string() + " --csv " + (dir / "csv").string());
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(fs::exists(dir / "csv" / "runs.csv"));
+  // With a trailing separator the folder is the same one (it was refused as its own parent).
+  r = runCli("report --db " + db.string() + " --csv " + (dir / "slash").string() + "/");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir / "slash" / "runs.csv"));
   fs::remove_all(dir);
 }
 
