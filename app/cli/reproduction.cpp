@@ -271,6 +271,11 @@ Reproduction reproduce(const ReproductionSettings& s, const ReproductionLog& log
   Runners runners;
   caseResponses(runners, two, two_spec, out);
   caseResponses(runners, three, three_spec, out);
+  const aeroelastic::Evaluation& wake = runners.of(three_spec).baselineEvaluation();
+  out.free_wake_ipf = wake.performance.induced_power_factor;
+  out.free_wake_inflow_ratio = wake.wake.momentum_lambda_i > 0.0
+                                   ? wake.wake.disk_mean_lambda_i / wake.wake.momentum_lambda_i
+                                   : 0.0;
   out.cross.push_back(
       crossEvaluate(session, runners, two, two_spec, model::InflowKind::FreeWake, out));
   out.cross.push_back(

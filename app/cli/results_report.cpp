@@ -359,15 +359,7 @@ constexpr const char* kModellingDifferences = R"(## Modelling differences that e
   (section properties along the span, precone, twist, airfoil, fuselage drag). Ours are assumed
   values (resources/rotors/bo105-like.rotor.json, "assumed" block); the baseline's 4/rev loads
   and their sensitivities to the four design variables are therefore not the paper's.
-- **Free wake.** Ours (docs/free_wake.md): every blade's trailed near wake over its first
-  30 deg on its own lifting line, the blade's own included and solved implicitly with the blade
-  elements (no Prandtl factor), then a free tip vortex per blade and a prescribed, lumped inboard
-  sheet. At the baseline (mu = 0.3) its induced power factor is 1.45 and its time-mean inflow
-  between the blades 0.96 of Glauert's (engine 0.4.1; engine 0.3.9 left the blade's own near
-  wake out and gave 0.34). In hover, even with the far wake closed by vortex cylinders, its
-  induced power factor is 0.91, below momentum theory's bound of 1 (docs/validation.md item 12:
-  the prescribed, lumped inboard sheet and a tip vortex carrying the peak bound circulation).
-  Free-wake conclusions rest on this model and on the engine version the report names.
+@FREE_WAKE@
 - **Structure and aerodynamics.** Modal reduction (9 modes), finite elements in time, quasi-
   steady or Leishman-Beddoes aerodynamics as docs/evaluation.md describes; with linear inflow,
   doubling the time elements or the aerodynamic stations, or 12 modes instead of 9, changes no
@@ -380,6 +372,27 @@ constexpr const char* kModellingDifferences = R"(## Modelling differences that e
   runs" for case III); we report several seeds, and a reference optimizer's run per case that
   shows how far from the best design found each seed of the GA stopped.
 )";
+
+// What makes our numbers differ from the paper's, with the free wake's figures of this
+// reproduction's own baseline (computed, so that they cannot go stale).
+std::string modellingDifferences(const Reproduction& r) {
+  std::string text = kModellingDifferences;
+  const std::string wake =
+      "- **Free wake.** Ours (docs/free_wake.md): every blade's trailed near wake over its\n"
+      "  first 30 deg on its own lifting line, the blade's own included and solved implicitly\n"
+      "  with the blade elements (no Prandtl factor), then a free tip vortex per blade, a\n"
+      "  prescribed, lumped inboard sheet and a far wake of vortex cylinders. At this\n"
+      "  reproduction's baseline (mu = 0.3) its induced power factor is " +
+      number(r.free_wake_ipf, 2) +
+      " (Munk's minimum is 1) and its time-mean inflow between the\n"
+      "  blades " +
+      number(r.free_wake_inflow_ratio, 2) +
+      " of Glauert's. In hover its induced power is below momentum theory's\n"
+      "  bound (docs/validation.md item 12, not met). Free-wake conclusions rest on this model\n"
+      "  and on the engine version the report names.\n";
+  text.replace(text.find("@FREE_WAKE@\n"), std::string("@FREE_WAKE@\n").size(), wake);
+  return text;
+}
 
 }  // namespace
 
@@ -437,6 +450,9 @@ void writeResultsJson(const Reproduction& r, const std::filesystem::path& dir) {
   const json doc = {{"engine", kVersion},
                     {"quick", r.quick},
                     {"wall_s", r.wall_s},
+                    {"free_wake_baseline",
+                     {{"induced_power_factor", r.free_wake_ipf},
+                      {"inflow_over_glauert", r.free_wake_inflow_ratio}}},
                     {"runs", runs},
                     {"cross", cross},
                     {"conclusions", verdicts(ConclusionBasis::PaperGa)},
@@ -490,7 +506,7 @@ void writeResultsMarkdown(const Reproduction& r, const std::vector<Figure>& figu
   verdictList(md, testConclusions(r, ConclusionBasis::PaperGa));
   md << "\n### On the best design found\n\n";
   verdictList(md, testConclusions(r, ConclusionBasis::BestFound));
-  md << '\n' << kModellingDifferences;
+  md << '\n' << modellingDifferences(r);
   md << "\n## Figures\n\n";
   for (const Figure& f : figures) {
     md << f.caption << " Data: [" << f.stem << ".csv](" << f.stem << ".csv).\n\n";

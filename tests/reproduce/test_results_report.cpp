@@ -62,6 +62,8 @@ Reproduction made() {
   r.cross = {cross(3, 2, "free_wake", {5, 5, -10, 5, 5, -20}),
              cross(6, 3, "linear", {20, 20, 20, 20, 20, 20}),
              cross(5, 2, "free_wake", {5, 5, 5, 5, 5, 5})};
+  r.free_wake_ipf = 1.4519;
+  r.free_wake_inflow_ratio = 0.9612;
   return r;
 }
 
@@ -115,10 +117,14 @@ TEST(ResultsReport, TheReportGivesTheShareOfTheBestReductionEachRunReached) {
             std::string::npos)
       << md;
   EXPECT_NE(md.find("### On the best design found"), std::string::npos);
+  // The free wake's figures are this reproduction's, not text written at some engine version.
+  EXPECT_NE(md.find("induced power factor is 1.45 (Munk's minimum is 1)"), std::string::npos);
+  EXPECT_NE(md.find("blades 0.96 of Glauert's"), std::string::npos);
   const auto json = nlohmann::json::parse(readFile(dir / "results.json"));
   EXPECT_EQ(json["conclusions"].size(), 6u);
   EXPECT_EQ(json["conclusions_best"].size(), 6u);
   EXPECT_EQ(json["runs"][1]["optimizer"], "cmaes");
+  EXPECT_EQ(json["free_wake_baseline"]["induced_power_factor"].get<double>(), 1.4519);
   std::filesystem::remove_all(dir);
 }
 
