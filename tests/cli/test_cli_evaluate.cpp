@@ -64,6 +64,10 @@ TEST(CliEvaluate, NonConvergenceExitsOneWithTheResidual) {
   for (const auto& v : j["trim"]["residual"])
     largest = std::max(largest, std::abs(v.get<double>()));
   EXPECT_GT(largest, 1e-8);
+  // The reason names the largest residual, its equation and the collective reached.
+  const std::string failure = j["failure"].get<std::string>();
+  EXPECT_NE(failure.find(": largest residual the "), std::string::npos) << failure;
+  EXPECT_NE(failure.find(" of the weight, at theta0 "), std::string::npos) << failure;
   EXPECT_EQ(r.out.find("NaN"), std::string::npos);
   EXPECT_EQ(r.out.find("null"), std::string::npos);  // nlohmann writes NaN as null
   EXPECT_EQ(runCli("evaluate --max-trim-iterations 0").exit_code, 2);

@@ -3,8 +3,10 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <numbers>
 #include <optional>
@@ -192,8 +194,39 @@ class Evaluator {
     }
     if (!out.converged) {
       failure_ = "the trim did not converge in " + std::to_string(options_.max_trim_iterations) +
-                 " iterations";
+                 " iterations" + trimDiagnosis(x, current, jacobian);
     }
+  }
+
+  // Why a trim that ran out of iterations stopped, in the user's terms: its largest residual
+  // (the equation and its size over the weight) at the collective reached, and, when that is the
+  // thrust falling short while the trim Jacobian says the thrust no longer grows with collective,
+  // that the rotor is beyond the thrust it can make (stall), a physical limit, not a numerical
+  // stall.
+  std::string trimDiagnosis(const TrimVector& x, const Solve& current,
+                            const Eigen::MatrixXd& jacobian) const {
+    if (current.residual.size() == 0)
+      return {};
+    static constexpr std::array<const char*, 6> kPropulsive = {
+        "longitudinal force", "lateral force",   "vertical force",
+        "rolling moment",     "pitching moment", "yawing moment"};
+    static constexpr std::array<const char*, 3> kWindTunnel = {
+        "thrust", "first cosine flap harmonic", "first sine flap harmonic"};
+    Eigen::Index largest = 0;
+    current.residual.cwiseAbs().maxCoeff(&largest);
+    const auto k = static_cast<std::size_t>(largest);
+    const Eigen::Index thrust = propulsive() ? 2 : 0;
+    char text[240];
+    std::snprintf(text, sizeof text,
+                  ": largest residual the %s, %.3g of the weight, at theta0 %.1f deg",
+                  propulsive() ? kPropulsive.at(k) : kWindTunnel.at(k), current.residual(largest),
+                  x(0) * 180.0 / std::numbers::pi);
+    std::string out = text;
+    if (largest == thrust && current.residual(thrust) < 0.0 && jacobian(thrust, 0) <= 0.0)
+      out +=
+          " (the thrust no longer grows with collective: stall, beyond the thrust the rotor can "
+          "make)";
+    return out;
   }
 
   // Whether the trim residual of `current` is below `tolerance`. A response converged looser than
