@@ -3,7 +3,7 @@
 // user's: the trim's Newton steps, how tightly each response solve is converged for what it is
 // used for, the sampling of the trim's loads, and the trim-wake coupling. Each comment says what
 // the value does and why it is this value now; the measurements that chose them are in
-// CHANGELOG.md (by engine version) and docs/performance.md. The regression baseline
+// CHANGELOG.md (by engine version). The regression baseline
 // (tests/validation/regression_baseline.json) shows any change of them in the results.
 namespace rotorstudio::aeroelastic {
 

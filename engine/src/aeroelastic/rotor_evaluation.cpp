@@ -257,7 +257,7 @@ class Evaluator {
   // for results at `steps` equal azimuth steps: a multiple of them (so that the results' azimuths
   // are on it) and at least as many as the FET's quadrature points, on which the solution's own
   // memory was marched. Four per output step (engine 0.3.6) moved the baseline's 4/rev loads by
-  // at most 0.04 % against this (docs/performance.md).
+  // at most 0.04 % against this (CHANGELOG.md, 0.3.7).
   int memoryTrajectoryPoints(int steps) const {
     const response::FetOptions& fet = fet_.options();
     const int solver_points = fet.elements * fet.quadraturePoints();
@@ -281,10 +281,10 @@ class Evaluator {
     o.estimated_stop = true;  // saves most solves their last residual assembly
     // and the memory march on the returned iterate: the trim's steady hub loads then see the
     // memory one correction behind (the stop put it below (1 - theta) / theta times the
-    // solve's tolerance); the baseline's loads move by about 1e-9 (docs/performance.md).
+    // solve's tolerance); the baseline's loads move by about 1e-9 (CHANGELOG.md, 0.3.5).
     o.march_returned_solution = false;
     // From rest: the first Jacobian without the memory tangents (the cold baseline solve takes
-    // its 6 corrections either way; docs/performance.md).
+    // its 6 corrections either way; CHANGELOG.md, 0.3.6).
     o.first_jacobian_memory_tangents = warm;
     return o;
   }

@@ -8,8 +8,8 @@
 // kernel once it exceeds its trim threshold (128 kB, raised dynamically up to twice the
 // largest freed mmap'd block), and every page of the next such allocation then costs a page
 // fault, which is expensive on a virtual machine: on the workplace VM the unsteady
-// linear-inflow baseline took 92-95 ms instead of 74-76 ms that way (docs/performance.md,
-// engine 0.3.8). With glibc this fixes the mmap threshold at 32 MiB (its largest allowed value;
+// linear-inflow baseline took 92-95 ms instead of 74-76 ms that way (CHANGELOG.md,
+// 0.3.8). With glibc this fixes the mmap threshold at 32 MiB (its largest allowed value;
 // blocks below it come from the heap) and the trim threshold at 256 MiB: at most that much free
 // memory is held per heap, in practice no more than the largest amount the program had in use
 // (one evaluation needs tens of megabytes). Elsewhere, and under AddressSanitizer (whose

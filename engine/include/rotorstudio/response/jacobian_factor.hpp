@@ -5,7 +5,7 @@
 // elements: a periodic block band (the last element wraps to node 0). Eigen's supernodal SparseLU
 // (COLAMD column ordering, partial pivoting) factorises that band in about a third of the dense
 // time: 1.4-1.6 ms against 4-5 ms at 540 unknowns (12 elements of order 5, 9 modes; 34 020
-// nonzeros; docs/performance.md, engine 0.3.7). Once a system's memory tangents couple distant
+// nonzeros; CHANGELOG.md, 0.3.7). Once a system's memory tangents couple distant
 // quadrature points the Jacobian is dense, and it is factorised with dense partial pivoting.
 // Both give the same corrections to rounding. Not copyable (SparseLU is not).
 #include <Eigen/Core>
