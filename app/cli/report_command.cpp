@@ -131,9 +131,10 @@ void writeCsv(database::Session& session, const std::vector<database::RunRecord>
 // The line under a run that did not finish by itself: why it failed, or that it was interrupted.
 void printWhy(const database::RunRecord& r) {
   if (r.status == "interrupted")
-    std::printf("      interrupted: its process ended before finishing it (optimize --resume --run "
-                "%lld continues it)\n",
-                r.id);
+    std::printf(
+        "      interrupted: its process ended before finishing it (optimize --resume --run "
+        "%lld continues it)\n",
+        r.id);
   if (!r.failure.empty())
     std::printf("      failed: %s\n", r.failure.c_str());
 }

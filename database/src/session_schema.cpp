@@ -132,11 +132,9 @@ void checkSession(Connection& db) {
   }
   if (!problems.empty()) {
     const std::string more =
-        problems.size() > 1 ? " (and " + std::to_string(problems.size() - 1) +
-                                  " more problems)"
+        problems.size() > 1 ? " (and " + std::to_string(problems.size() - 1) + " more problems)"
                             : "";
-    throw DatabaseError(file + ": the database is damaged: " + problems.front() + more,
-                        problems);
+    throw DatabaseError(file + ": the database is damaged: " + problems.front() + more, problems);
   }
 }
 

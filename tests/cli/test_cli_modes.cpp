@@ -119,8 +119,9 @@ TEST(CliModes, BadFlagsExitTwo) {
 TEST(CliModes, AMisspelledKeyExitsTwoNamingTheNearestKey) {
   const auto typo =
       brokenRotor("typo.rotor.json", [](json& j) { j["analysis"]["structural_dampng"] = 0.01; });
-  expectBadInput("modes --rotor " + typo, typo + ": analysis.structural_dampng: unknown key; did "
-                                                 "you mean 'structural_damping'?");
+  expectBadInput("modes --rotor " + typo, typo +
+                                              ": analysis.structural_dampng: unknown key; did "
+                                              "you mean 'structural_damping'?");
 }
 
 TEST(CliModes, AStiffnessBeyondAnyRotorsRangeExitsTwo) {
@@ -144,8 +145,8 @@ TEST(CliModes, ABinaryRotorFileIsRefusedInPrintableText) {
   EXPECT_EQ(lines(r.err), 1) << r.err;
   for (const char c : r.err.substr(0, r.err.size() - 1)) {
     const auto byte = static_cast<unsigned char>(c);
-    EXPECT_TRUE(byte >= 0x20 && byte < 0x7f) << "byte " << static_cast<int>(byte) << " in "
-                                             << r.err;
+    EXPECT_TRUE(byte >= 0x20 && byte < 0x7f)
+        << "byte " << static_cast<int>(byte) << " in " << r.err;
   }
   EXPECT_NE(r.err.find("\\xFF"), std::string::npos) << r.err;
 }

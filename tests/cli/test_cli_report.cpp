@@ -22,9 +22,9 @@ fs::path sessionInFreshFolder(const std::string& name, int population, int gener
   fs::remove_all(dir);
   fs::create_directories(dir);
   const fs::path db = dir / "s.rotorstudy";
-  const auto made = runCli("optimize --case 2 --population " + std::to_string(population) +
-                           " --generations " + std::to_string(generations) + " --db " +
-                           db.string());
+  const auto made =
+      runCli("optimize --case 2 --population " + std::to_string(population) + " --generations " +
+             std::to_string(generations) + " --db " + db.string());
   EXPECT_EQ(made.exit_code, 0) << made.err;
   return db;
 }

@@ -115,9 +115,7 @@ TEST(SessionFileWhole, ASaveAsCopyIsWholeByItself) {
 // another application's WAL-mode database: refused, and no -wal or -shm file is left beside them.
 TEST(SessionFileWhole, ARefusedFileKeepsNoWalOrShmFiles) {
   const auto empty_wal = freshPath("empty-wal.rotorstudy");
-  {
-    database::Connection db(empty_wal, database::Connection::Mode::Create);
-  }
+  { database::Connection db(empty_wal, database::Connection::Mode::Create); }
   const auto foreign = freshPath("foreign-wal.rotorstudy");
   {
     database::Connection db(foreign, database::Connection::Mode::Create);

@@ -95,7 +95,7 @@ TEST_P(BladeResponseTangents, MatchTheResidualsDifferencesAtAMovingState) {
 INSTANTIATE_TEST_SUITE_P(Offsets, BladeResponseTangents, testing::Bool(),
                          [](const testing::TestParamInfo<bool>& param) {
                            return param.param ? std::string("OffAxisMassAndTension")
-                                             : std::string("OnTheElasticAxis");
+                                              : std::string("OnTheElasticAxis");
                          });
 
 }  // namespace

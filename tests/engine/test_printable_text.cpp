@@ -12,13 +12,15 @@ using rotorstudio::printableText;
 
 TEST(PrintableText, EscapesControlAndInvalidBytesOnly) {
   EXPECT_EQ(printableText("rotor.json: blades: missing key"), "rotor.json: blades: missing key");
-  EXPECT_EQ(printableText("\xc3\xa9t\xc3\xa9 \xe2\x80\x94 ok"), "\xc3\xa9t\xc3\xa9 \xe2\x80\x94 ok");
-  EXPECT_EQ(printableText(std::string("last read: '\xff\xfe\x80'")), "last read: '\\xFF\\xFE\\x80'");
+  EXPECT_EQ(printableText("\xc3\xa9t\xc3\xa9 \xe2\x80\x94 ok"),
+            "\xc3\xa9t\xc3\xa9 \xe2\x80\x94 ok");
+  EXPECT_EQ(printableText(std::string("last read: '\xff\xfe\x80'")),
+            "last read: '\\xFF\\xFE\\x80'");
   EXPECT_EQ(printableText(std::string("a\nb\tc\x01", 6)), "a\\x0Ab\\x09c\\x01");
   EXPECT_EQ(printableText(std::string("nul\0end", 7)), "nul\\x00end");
-  EXPECT_EQ(printableText("\xc3"), "\\xC3");              // a sequence cut short
-  EXPECT_EQ(printableText("\xe2\x80"), "\\xE2\\x80");     // cut short too
-  EXPECT_EQ(printableText("\xc0\xaf"), "\\xC0\\xAF");     // overlong
+  EXPECT_EQ(printableText("\xc3"), "\\xC3");                    // a sequence cut short
+  EXPECT_EQ(printableText("\xe2\x80"), "\\xE2\\x80");           // cut short too
+  EXPECT_EQ(printableText("\xc0\xaf"), "\\xC0\\xAF");           // overlong
   EXPECT_EQ(printableText("\xed\xa0\x80"), "\\xED\\xA0\\x80");  // a surrogate
   EXPECT_EQ(printableText("\x7f"), "\\x7F");
 }

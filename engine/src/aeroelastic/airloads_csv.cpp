@@ -19,8 +19,8 @@ void writeAirloadsCsv(std::ostream& out, const Evaluation& evaluation) {
     for (Eigen::Index j = 0; j < stations; ++j) {
       out << evaluation.psi[static_cast<std::size_t>(k)] * deg << ','
           << a.r[static_cast<std::size_t>(j)] << ',' << a.alpha(j, k) * deg << ',' << a.mach(j, k)
-          << ',' << a.cl(j, k) << ',' << a.cd(j, k) << ',' << a.cm(j, k) << ','
-          << a.lambda(j, k) << '\n';
+          << ',' << a.cl(j, k) << ',' << a.cd(j, k) << ',' << a.cm(j, k) << ',' << a.lambda(j, k)
+          << '\n';
     }
   }
   out.precision(old_precision);

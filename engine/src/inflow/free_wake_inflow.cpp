@@ -58,8 +58,8 @@ void FreeWakeInflow::updateFrozenGeometry(const InflowState& state) {
   const auto same = [](const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
     return a.rows() == b.rows() && a.cols() == b.cols() && a == b;
   };
-  const bool unchanged = induced_for_ &&
-                         induced_for_->x == circulation.x && induced_for_->psi == circulation.psi &&
+  const bool unchanged = induced_for_ && induced_for_->x == circulation.x &&
+                         induced_for_->psi == circulation.psi &&
                          same(induced_for_->gamma, circulation.gamma) &&
                          same(induced_for_->induced, circulation.induced) &&
                          same(induced_for_->sensitivity, circulation.sensitivity);

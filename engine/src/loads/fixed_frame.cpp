@@ -9,7 +9,8 @@ namespace rotorstudio::loads {
 std::vector<LoadVector> fixedFrameLoads(const std::vector<LoadVector>& rotating, int blades) {
   const std::size_t n = rotating.size();
   if (blades < 1 || n == 0 || n % static_cast<std::size_t>(blades) != 0) {
-    throw std::invalid_argument("fixedFrameLoads: the azimuth count must be a multiple of the blade count");
+    throw std::invalid_argument(
+        "fixedFrameLoads: the azimuth count must be a multiple of the blade count");
   }
   const std::size_t shift = n / static_cast<std::size_t>(blades);
   std::vector<LoadVector> fixed(n, LoadVector{});

@@ -9,13 +9,15 @@ namespace rotorstudio::optim {
 namespace {
 double distance(const loads::LoadVector& f, const loads::LoadVector& o, std::size_t first) {
   double sum = 0.0;
-  for (std::size_t i = first; i < first + 3; ++i) sum += (f[i] - o[i]) * (f[i] - o[i]);
+  for (std::size_t i = first; i < first + 3; ++i)
+    sum += (f[i] - o[i]) * (f[i] - o[i]);
   return std::sqrt(sum);
 }
 
 void checkBaseline(const loads::LoadVector& baseline) {
   for (double b : baseline) {
-    if (!(b > 0.0)) throw std::invalid_argument("objective: baseline loads must be positive");
+    if (!(b > 0.0))
+      throw std::invalid_argument("objective: baseline loads must be positive");
   }
 }
 }  // namespace
@@ -28,7 +30,8 @@ double euclideanObjective(const loads::LoadVector& normalized, const EuclideanSe
 double minMaxObjective(const loads::LoadVector& normalized, const loads::LoadVector& baseline) {
   checkBaseline(baseline);
   double worst = 0.0;
-  for (std::size_t i = 0; i < 6; ++i) worst = std::max(worst, normalized[i] / baseline[i]);
+  for (std::size_t i = 0; i < 6; ++i)
+    worst = std::max(worst, normalized[i] / baseline[i]);
   return worst;
 }
 
@@ -36,7 +39,8 @@ double weightedObjective(const loads::LoadVector& normalized, const loads::LoadV
                          const std::array<double, 6>& weights) {
   checkBaseline(baseline);
   double sum = 0.0;
-  for (std::size_t i = 0; i < 6; ++i) sum += weights[i] * normalized[i] / baseline[i];
+  for (std::size_t i = 0; i < 6; ++i)
+    sum += weights[i] * normalized[i] / baseline[i];
   return sum;
 }
 

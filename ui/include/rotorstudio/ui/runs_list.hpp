@@ -1,7 +1,8 @@
 #pragma once
 // RunsList: the runs of the open session (database::Session::runs()), newest last, one line each
-// with its id, status, generations and best objective (and why, for an interrupted or failed run). Selecting a run emits runSelected with
-// its id; the list holds copies of the records and reads nothing itself.
+// with its id, status, generations and best objective (and why, for an interrupted or failed run).
+// Selecting a run emits runSelected with its id; the list holds copies of the records and reads
+// nothing itself.
 #include <QListWidget>
 
 #include <vector>
