@@ -28,7 +28,7 @@ namespace {
 
 struct ReproduceOptions {
   std::string db, out = "reproduction";
-  bool quick = false, no_reference = false;
+  bool quick = false, no_reference = false, json = false;
   int seeds = 3;
   int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 };
@@ -93,6 +93,10 @@ int runReproduce(const ReproduceOptions& o) {
   context.png = renderFigures(figures, dir);
   writeResultsMarkdown(r, figures, context, dir);
   writeResultsJson(r, dir);
+  if (o.json) {
+    std::printf("%s\n", resultsJson(r).dump(2).c_str());
+    return 0;
+  }
   std::printf("%s: %zu runs, %zu cross-evaluations, %zu figures, %.0f s\n",
               (dir / "results.md").string().c_str(), r.runs.size(), r.cross.size(), figures.size(),
               r.wall_s);
@@ -116,6 +120,7 @@ void addReproduceCommand(CLI::App& app, CommandRunner& runner) {
                     std::to_string(kQuickGenerations) +
                     " generations, one seed per case: a few minutes");
   cmd->add_option("--seeds", options->seeds, "Seeds per case (default 3)");
+  cmd->add_flag("--json", options->json, "Print results.json's document on stdout");
   cmd->add_flag("--no-reference", options->no_reference,
                 std::string("Without the reference optimizer's run per case (") +
                     optim::kOptimizerNames[static_cast<std::size_t>(kReferenceOptimizer)] + ")");

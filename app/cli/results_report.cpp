@@ -403,7 +403,7 @@ std::vector<Conclusion> testConclusions(const Reproduction& r, ConclusionBasis b
           linearOverPredicts(b),  gaIsEfficient(r)};
 }
 
-void writeResultsJson(const Reproduction& r, const std::filesystem::path& dir) {
+nlohmann::json resultsJson(const Reproduction& r) {
   using nlohmann::json;
   const auto design = [](const model::DesignVector& x) { return json{x.EIy, x.EIz, x.GJ, x.mass}; };
   json runs = json::array(), cross = json::array();
@@ -457,9 +457,13 @@ void writeResultsJson(const Reproduction& r, const std::filesystem::path& dir) {
                     {"cross", cross},
                     {"conclusions", verdicts(ConclusionBasis::PaperGa)},
                     {"conclusions_best", verdicts(ConclusionBasis::BestFound)}};
+  return doc;
+}
+
+void writeResultsJson(const Reproduction& r, const std::filesystem::path& dir) {
   const std::filesystem::path file = dir / "results.json";
   std::ofstream out(file);
-  out << doc.dump(2) << '\n';
+  out << resultsJson(r).dump(2) << '\n';
   if (!out)
     throw std::runtime_error(file.string() + ": cannot be written");
 }

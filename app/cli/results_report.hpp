@@ -3,6 +3,8 @@
 // ours for every case, the spread over seeds, the cross-evaluations, the three conclusions of the
 // paper tested against our numbers, and the figures.
 #include <filesystem>
+
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -29,6 +31,9 @@ struct Conclusion {
 enum class ConclusionBasis { PaperGa, BestFound };
 
 std::vector<Conclusion> testConclusions(const Reproduction& r, ConclusionBasis basis);
+
+// The runs, cross-evaluations and verdicts as numbers (results.json, `reproduce --json`).
+nlohmann::json resultsJson(const Reproduction& r);
 
 // Writes dir/results.json: the runs, cross-evaluations and verdicts as numbers, for scripts and
 // tests (throws std::runtime_error naming the file if it cannot).

@@ -115,9 +115,11 @@ TEST(Reproduce, QuickRunsCrossEvaluatesAndReports) {
   std::filesystem::remove_all(dir);
   // Without the reference optimizer's runs, which would double the free-wake case's minutes; the
   // report's handling of them is ResultsReport's.
-  const auto result = runCli("reproduce --quick --no-reference --threads 2 --out " + dir.string());
+  const auto result =
+      runCli("reproduce --quick --no-reference --threads 2 --json --out " + dir.string());
   ASSERT_EQ(result.exit_code, 0) << result.err;
   const json r = json::parse(readFile(dir / "results.json"));
+  EXPECT_EQ(json::parse(result.out), r) << "--json prints results.json's document";
   {
     SCOPED_TRACE("runs");
     expectRunsImprove(r);
