@@ -51,8 +51,12 @@ if(ROTORSTUDIO_GUI)
     add_executable(ui_${name} ${source})
     target_link_libraries(ui_${name} PRIVATE rotorstudio_ui Qt6::Test rotorstudio_warnings)
     add_test(NAME ui.${name} COMMAND ui_${name})
+    # A home of its own per test program: the app's settings (recent files) live there, and two
+    # programs that run at once (ctest -j) must not edit one settings file.
+    set(home ${CMAKE_CURRENT_BINARY_DIR}/ui_home/${name})
+    file(MAKE_DIRECTORY ${home})
     set_tests_properties(ui.${name} PROPERTIES LABELS ui TIMEOUT 120
-      ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+      ENVIRONMENT "QT_QPA_PLATFORM=offscreen;HOME=${home};XDG_CONFIG_HOME=${home}/.config")
   endforeach()
   # The app's own command line: this test runs the built binary.
   add_dependencies(ui_test_gui_command_line rotorstudio)
