@@ -61,6 +61,9 @@ struct CaseRun {
   double baseline_objective = 0.0, best_objective = 0.0;
   loads::LoadVector baseline_normalized{}, best_normalized{};
   std::array<double, 6> reduction{};  // percent, positive = lower than the baseline
+
+  // "seed 2" for the paper's GA, "cmaes, seed 2" for another optimizer.
+  std::string name() const;
 };
 
 // A design of one case evaluated with another inflow model, against the baseline with that model.

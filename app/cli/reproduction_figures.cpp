@@ -36,8 +36,7 @@ Figure caseReductions(const Reproduction& r, int case_number, const std::string&
   for (const CaseRun& run : r.runs) {
     if (run.case_number != case_number)
       continue;
-    const std::string seed = "seed " + std::to_string(run.seed);
-    chart.series.push_back(run.optimizer == "paper_ga" ? seed : run.optimizer + ", " + seed);
+    chart.series.push_back(run.name());
     chart.values.push_back(toVector(run.reduction));
   }
   return {stem, caption, chart};

@@ -1,11 +1,16 @@
-// Reproduction's lookups (reproduction.hpp), apart from the runs so that the report can be
-// tested on a reproduction built in code.
+// CaseRun's name and Reproduction's lookups (reproduction.hpp), apart from the runs so that the
+// report can be tested on a reproduction built in code.
 #include <stdexcept>
 #include <string>
 
 #include "reproduction.hpp"
 
 namespace rotorstudio::cli {
+
+std::string CaseRun::name() const {
+  const std::string text = "seed " + std::to_string(seed);
+  return optimizer == "paper_ga" ? text : optimizer + ", " + text;
+}
 
 const CaseRun& Reproduction::primary(int case_number) const {
   for (const CaseRun& r : runs) {

@@ -122,12 +122,6 @@ Basis basisOf(const Reproduction& r, ConclusionBasis b) {
   return out;
 }
 
-// "seed 2" for the paper's GA, "cmaes, seed 2" for another optimizer.
-std::string runName(const CaseRun& run) {
-  const std::string seed = "seed " + std::to_string(run.seed);
-  return byPaperGa(run) ? seed : run.optimizer + ", " + seed;
-}
-
 std::string reductionsText(const std::array<double, 6>& reduction) {
   std::ostringstream s;
   for (std::size_t i = 0; i < 6; ++i)
@@ -154,8 +148,8 @@ Conclusion minMaxIsEven(const Basis& b) {
       "norm.";
   c.holds = all_down && s2 < s1;
   c.evidence =
-      "Case II (min-max, " + runName(two) + ") reductions: " + reductionsText(two.reduction) +
-      (all_down ? " (all six down)" : " (not all down)") + "; case I (Euclidean, " + runName(one) +
+      "Case II (min-max, " + two.name() + ") reductions: " + reductionsText(two.reduction) +
+      (all_down ? " (all six down)" : " (not all down)") + "; case I (Euclidean, " + one.name() +
       "): " + reductionsText(one.reduction) + ". Spread (largest minus smallest reduction)" +
       (b.ones.size() > 1 ? ", mean over seeds" : "") + ": case I " + number(s1, 1) +
       " points, case II " + number(s2, 1) + " points.";
@@ -245,7 +239,7 @@ Conclusion gaIsEfficient(const Reproduction& r) {
   c.holds = three.best_objective < three.baseline_objective;
   const std::string against =
       &best == &three ? std::string(" No other run of case III found a better design.")
-                      : " The best case-III design found (" + runName(best) + ") reaches " +
+                      : " The best case-III design found (" + best.name() + ") reaches " +
                             number(best.best_objective, 4) + ": the GA reached " +
                             number(achieved(three, best), 0) + " % of that reduction.";
   c.evidence = "Case III (study seed) improved the min-max objective to " +
@@ -341,8 +335,8 @@ void achievedTable(std::ostream& md, const Reproduction& r) {
     for (const CaseRun& run : r.runs) {
       if (run.case_number != c)
         continue;
-      md << "| " << c << " | " << number(best.best_objective, 5) << " (" << runName(best) << ") | "
-         << runName(run) << " | " << number(run.best_objective, 5) << " | "
+      md << "| " << c << " | " << number(best.best_objective, 5) << " (" << best.name() << ") | "
+         << run.name() << " | " << number(run.best_objective, 5) << " | "
          << number(objectiveReduction(run), 1) << " | " << number(achieved(run, best), 0) << " |\n";
     }
   }
