@@ -1,11 +1,17 @@
 #include "rotorstudio/database/session.hpp"
 
 #include <sqlite3.h>
+#include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 #include <algorithm>
 #include <chrono>
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <ctime>
+#include <functional>
 
 #include "rotorstudio/database/run_owner.hpp"
 #include "rotorstudio/database/session_schema.hpp"
@@ -90,6 +96,66 @@ study::StudySpec parseStored(const std::string& text, const std::string& source)
   });
 }
 
+// Removes what a process killed while creating `path` left beside it: `<path>.<pid>.partial` and
+// its -wal, -shm and -journal files, for each pid that no process of this host has.
+void removeStalePartials(const fs::path& path) {
+  const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
+  const std::string prefix = path.filename().string() + ".";
+  std::error_code error;
+  for (const auto& entry : fs::directory_iterator(dir, error)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind(prefix, 0) != 0)
+      continue;
+    const std::size_t end = name.find(".partial", prefix.size());
+    if (end == std::string::npos || end == prefix.size())
+      continue;
+    const std::string pid = name.substr(prefix.size(), end - prefix.size());
+    if (pid.find_first_not_of("0123456789") != std::string::npos)
+      continue;
+    if (::kill(static_cast<pid_t>(std::stoll(pid)), 0) == 0 || errno != ESRCH)
+      continue;  // its process still runs (or cannot be told): not stale
+    std::error_code ignored;
+    fs::remove(entry.path(), ignored);
+  }
+}
+
+// Renames `from` to `to` unless `to` exists (never written over); false with errno set if not.
+// Falls back to a checked rename on file systems without RENAME_NOREPLACE.
+bool moveIntoPlace(const fs::path& from, const fs::path& to) {
+  if (::renameat2(AT_FDCWD, from.c_str(), AT_FDCWD, to.c_str(), RENAME_NOREPLACE) == 0)
+    return true;
+  if (errno != EINVAL && errno != ENOSYS)
+    return false;
+  if (fs::exists(to)) {
+    errno = EEXIST;
+    return false;
+  }
+  return ::rename(from.c_str(), to.c_str()) == 0;
+}
+
+// Creates the SQLite file `path` whole: `fill` writes it as `<path>.<pid>.partial`, whose
+// connection is closed (its -wal copied in and removed) before the file is renamed to `path`.
+// A process killed on the way leaves no file at `path`; the next creation of `path` removes
+// what it left. Throws DatabaseError if `path` exists or anything fails (nothing is left then).
+void createWhole(const fs::path& path, const std::function<void(Connection&)>& fill) {
+  removeStalePartials(path);
+  const fs::path partial = path.string() + "." + std::to_string(::getpid()) + ".partial";
+  std::error_code ignored;
+  try {
+    Connection db(partial, Connection::Mode::Create);
+    fill(db);
+  } catch (...) {
+    for (const char* suffix : {"", "-wal", "-shm"})
+      fs::remove(partial.string() + suffix, ignored);
+    throw;
+  }
+  if (!moveIntoPlace(partial, path)) {
+    const int error = errno;
+    fs::remove(partial, ignored);
+    throw DatabaseError(path.string() + ": cannot create: " + std::strerror(error));
+  }
+}
+
 const char* statusName(optim::GaStatus s) {
   return optim::toString(s);
 }
@@ -132,17 +198,19 @@ Session Session::create(const fs::path& path, const study::StudySpec& spec) {
     throw DatabaseError(path.string() +
                         ": already exists (a new session is never written over "
                         "a file; open it to add runs)");
-  Connection db(path, Connection::Mode::Create);
-  migrate(db);
+  createWhole(path, [&spec](Connection& db) {
+    migrate(db);
+    Statement(db,
+              "INSERT INTO study(id, name, definition, created_at, engine_version) "
+              "VALUES (1, ?, ?, ?, ?)")
+        .bind(1, spec.name)
+        .bind(2, study::writeStudy(spec))
+        .bind(3, now())
+        .bind(4, std::string(kVersion))
+        .run();
+  });
+  Connection db(path, Connection::Mode::ReadWrite);
   const int schema = schemaVersion(db);
-  Statement(db,
-            "INSERT INTO study(id, name, definition, created_at, engine_version) "
-            "VALUES (1, ?, ?, ?, ?)")
-      .bind(1, spec.name)
-      .bind(2, study::writeStudy(spec))
-      .bind(3, now())
-      .bind(4, std::string(kVersion))
-      .run();
   return Session(std::move(db), schema);
 }
 
@@ -351,8 +419,7 @@ int Session::markInterrupted() {
 void Session::backupTo(const fs::path& target) {
   if (fs::exists(target))
     throw DatabaseError(target.string() + ": already exists (Save As never writes over a file)");
-  try {
-    Connection copy(target, Connection::Mode::Create);
+  createWhole(target, [this, &target](Connection& copy) {
     sqlite3_backup* backup = sqlite3_backup_init(copy.handle(), "main", db_.handle(), "main");
     if (!backup)
       throw DatabaseError(target.string() +
@@ -361,12 +428,7 @@ void Session::backupTo(const fs::path& target) {
     sqlite3_backup_finish(backup);
     if (stepped != SQLITE_DONE)
       throw DatabaseError(target.string() + ": the copy failed: " + sqlite3_errstr(stepped));
-  } catch (const DatabaseError&) {
-    std::error_code ignored;
-    for (const char* suffix : {"", "-wal", "-shm"})
-      fs::remove(target.string() + suffix, ignored);
-    throw;
-  }
+  });
 }
 
 std::vector<RunRecord> Session::runs() {

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "rotorstudio/database/session.hpp"
@@ -45,6 +46,23 @@ void beginRunAndGetKilled(const fs::path& path) {
   ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
 }
 
+// A child process creates the session at `path`, begins a run and is killed with SIGKILL while
+// its connection is open: the committed pages are still in the -wal file, which a later opening
+// must recover (a "hot" WAL).
+void createBeginRunAndGetKilledWhileOpen(const fs::path& path) {
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    auto s = Session::create(path, smallStudy());
+    s.beginRun(smallStudy(), "key");
+    ::raise(SIGKILL);
+    ::_exit(3);  // not reached
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
+}
+
 std::string storedStatus(Session& s, long long run) {
   return s.connection().queryText("SELECT status FROM runs WHERE id = " + std::to_string(run));
 }
@@ -73,4 +91,39 @@ TEST(RunLiveness, ARunOfALiveProcessStaysRunning) {
   auto other = Session::open(path);
   EXPECT_EQ(other.run(run).status, "running");
   EXPECT_EQ(storedStatus(other, run), "running");
+}
+
+// A writer killed with its connection open leaves a hot WAL whose index is gone: a read-only
+// opening rebuilds the index and sees the run.
+TEST(RunLiveness, AReadOnlyOpeningRecoversTheWalAKilledWriterLeft) {
+  const auto path = freshPath("hot-wal.rotorstudy");
+  createBeginRunAndGetKilledWhileOpen(path);
+  ASSERT_TRUE(fs::exists(path.string() + "-wal"));
+  fs::remove(path.string() + "-shm");
+  auto read_only = Session::open(path, true);
+  EXPECT_EQ(read_only.connection().queryText("PRAGMA integrity_check"), "ok");
+  ASSERT_EQ(read_only.runs().size(), 1u);
+  EXPECT_EQ(read_only.runs()[0].status, "interrupted");
+}
+
+// A process killed while it creates a session leaves no file at the session's path (the file
+// is written beside it and renamed into place whole), and the next creation removes what it
+// left there.
+TEST(RunLiveness, AKilledCreationLeavesNoSessionAndItsRemainsAreRemoved) {
+  const auto path = freshPath("killed-creation.rotorstudy");
+  const fs::path partial = path.string() + ".999999999.partial";  // no process has this id
+  for (const char* suffix : {"", "-wal", "-shm", "-journal"})
+    std::ofstream(partial.string() + suffix) << "left by a killed process";
+  const fs::path other = path.string() + ".notes.partial";  // not of the form <pid>.partial
+  std::ofstream(other) << "a user's file";
+  EXPECT_THROW(Session::open(path), database::DatabaseError);  // no session yet
+  { Session::create(path, smallStudy()); }
+  for (const char* suffix : {"", "-wal", "-shm", "-journal"})
+    EXPECT_FALSE(fs::exists(partial.string() + suffix)) << suffix;
+  EXPECT_TRUE(fs::exists(other));
+  int partials = 0;  // the creation's own file is gone too: only the user's is left
+  for (const auto& entry : fs::directory_iterator(path.parent_path()))
+    partials += entry.path().filename().string().find(".partial") != std::string::npos;
+  EXPECT_EQ(partials, 1);
+  EXPECT_EQ(Session::open(path).study().name, "liveness test");
 }

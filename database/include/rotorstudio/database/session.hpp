@@ -67,7 +67,9 @@ struct ResponseRecord {
 // A session is where StudyService records its runs (study::RunRecorder).
 class Session final : public study::RunRecorder {
  public:
-  // A new session file for `study`; refuses a path that exists (nothing is overwritten).
+  // A new session file for `study`; refuses a path that exists (nothing is overwritten). The
+  // file is written whole beside `path` (`<path>.<pid>.partial`) and renamed into place, so a
+  // process killed while creating it leaves either no file at `path` or a whole session.
   // Opening a file that is refused leaves no `-wal` or `-shm` file beside it that was not there.
   static Session create(const std::filesystem::path& path, const study::StudySpec& study);
   // An existing session, read-write (migrated to the current schema if older) or read-only. A
