@@ -36,7 +36,14 @@ target_sources(test_reproduce PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli.cp
 target_include_directories(test_reproduce PRIVATE ${PROJECT_SOURCE_DIR}/report/include)
 target_compile_definitions(test_reproduce PRIVATE
   ROTORSTUDIO_EXPECT_PNG=$<IF:$<BOOL:${ROTORSTUDIO_GUI}>,1,0>)
-foreach(cli_user IN ITEMS test_cli test_slow test_reproduce)
+# `mpirun -n 1-4 rotorstudio-cli` (seconds): where MPI is built in (tests/mpi/mpi_jobs.cpp gives
+# mpirun the environment it needs to run as root and oversubscribed).
+if(ROTORSTUDIO_HAS_MPI)
+  rotorstudio_gtest(mpi mpi 600 rotorstudio_database SQLite::SQLite3 nlohmann_json::nlohmann_json)
+  target_compile_definitions(test_mpi PRIVATE ROTORSTUDIO_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()
+
+foreach(cli_user IN ITEMS test_cli test_slow test_reproduce test_mpi)
   if(TARGET ${cli_user})
     add_dependencies(${cli_user} rotorstudio-cli)
     target_compile_definitions(${cli_user} PRIVATE ROTORSTUDIO_CLI="$<TARGET_FILE:rotorstudio-cli>")

@@ -6,9 +6,11 @@
 
 #include <exception>
 #include <iostream>
+#include <memory>
 #include <string>
 
 #include "commands.hpp"
+#include "distribution.hpp"
 #include "rotorstudio/database/connection.hpp"
 #include "rotorstudio/input_error.hpp"
 #include "rotorstudio/numerics/heap_retention.hpp"
@@ -17,6 +19,16 @@
 
 int main(int argc, char** argv) {
   rotorstudio::numerics::retainFreedHeap();
+  // Under mpirun, the ranks but 0 only evaluate candidates (distribution.hpp).
+  std::unique_ptr<rotorstudio::cli::Distribution> distribution;
+  try {
+    distribution = std::make_unique<rotorstudio::cli::Distribution>(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "rotorstudio-cli: " << e.what() << '\n';
+    return 2;
+  }
+  if (distribution->isWorker())
+    return distribution->serve();
   CLI::App app{"RotorStudio: helicopter rotor aeroelastic analysis and vibration optimization",
                "rotorstudio-cli"};
   app.set_version_flag("--version", std::string("rotorstudio-cli ") + rotorstudio::kVersion);

@@ -12,6 +12,7 @@
 #include <optional>
 
 #include "commands.hpp"
+#include "distribution.hpp"
 #include "rotorstudio/database/session.hpp"
 #include "rotorstudio/input_error.hpp"
 #include "rotorstudio/loads/load_vector.hpp"
@@ -106,6 +107,7 @@ study::RunOutcome execute(const OptimizeOptions& o) {
     if (o.resume || o.run)
       throw InputError("--resume", "", "needs --db FILE (the session to continue)");
     study::StudyRunner runner(loadStudy(o));
+    runner.distributeWith(candidateDistributor());
     announce(runner.study());
     return {0, runner.run(printProgress)};
   }
@@ -118,7 +120,8 @@ study::RunOutcome execute(const OptimizeOptions& o) {
     if (session.readOnly())
       throw InputError(o.db, "(file)", "is read-only: a run cannot be written to it");
     announce(spec);
-    return study::StudyService(session).start(spec, study::RunCallbacks(printProgress));
+    return study::StudyService(session, candidateDistributor())
+        .start(spec, study::RunCallbacks(printProgress));
   }
   if (!o.study.empty() || o.case_number != 0 || o.seed || o.population || !o.optimizer.empty())
     throw InputError("--resume", "",
@@ -133,8 +136,8 @@ study::RunOutcome execute(const OptimizeOptions& o) {
   const long long id = o.run ? *o.run : runs.back().id;
   session.run(id);  // an unknown id is refused here
   std::fprintf(stderr, "resuming run %lld of %s\n", id, o.db.c_str());
-  return study::StudyService(session).resume(id, o.generations, o.threads,
-                                             study::RunCallbacks(printProgress));
+  return study::StudyService(session, candidateDistributor())
+      .resume(id, o.generations, o.threads, study::RunCallbacks(printProgress));
 }
 
 int runOptimize(const OptimizeOptions& o) {

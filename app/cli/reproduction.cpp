@@ -7,6 +7,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "distribution.hpp"
 #include "rotorstudio/aeroelastic/rotor_evaluation.hpp"
 #include "rotorstudio/database/session.hpp"
 #include "rotorstudio/input_error.hpp"
@@ -147,6 +148,7 @@ CaseRun runCase(database::Session& session, ReplayCache& replay, const study::St
     log(std::string(line) + ": run " + std::to_string(existing->id) +
         " of the session (completed), replayed from its evaluations");
     study::StudyRunner runner(spec, replay.get());
+    runner.distributeWith(candidateDistributor());
     study::RunOutcome outcome{existing->id, runner.run(progress)};
     const bool replayed = outcome.result.computed == 0;
     outcome.result.computed = static_cast<std::size_t>(existing->computed);
@@ -156,15 +158,17 @@ CaseRun runCase(database::Session& session, ReplayCache& replay, const study::St
   if (existing) {
     log(std::string(line) + ": run " + std::to_string(existing->id) + " of the session (" +
         existing->status + "), resumed");
-    return summarize(case_number, spec,
-                     study::StudyService(session).resume(existing->id, std::nullopt, s.threads,
-                                                         study::RunCallbacks(progress)),
-                     primary, false);
+    return summarize(
+        case_number, spec,
+        study::StudyService(session, candidateDistributor())
+            .resume(existing->id, std::nullopt, s.threads, study::RunCallbacks(progress)),
+        primary, false);
   }
   log(std::string(line) + ": a new run");
   return summarize(case_number, spec,
-                   study::StudyService(session).start(spec, study::RunCallbacks(progress)), primary,
-                   false);
+                   study::StudyService(session, candidateDistributor())
+                       .start(spec, study::RunCallbacks(progress)),
+                   primary, false);
 }
 
 ResponseCurves curves(const std::string& label, model::InflowKind inflow, bool optimum,

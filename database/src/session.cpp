@@ -1,12 +1,12 @@
 #include "rotorstudio/database/session.hpp"
 
-#include <sqlite3.h>
 #include <fcntl.h>
 #include <signal.h>
+#include <sqlite3.h>
 #include <unistd.h>
 #include <algorithm>
-#include <chrono>
 #include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -58,35 +58,17 @@ model::DesignVector toDesign(const std::vector<double>& v, const fs::path& file)
   return model::DesignVector::fromArray({v[0], v[1], v[2], v[3]});
 }
 
-// Trim summary as [theta0, theta1c, theta1s, alpha_s, phi_s, T_tr, CT, beta0, beta1c, beta1s,
-// residual x 6].
-std::vector<double> trimValues(const aeroelastic::TrimSummary& t) {
-  std::vector<double> v = {t.controls.theta0,
-                           t.controls.theta1c,
-                           t.controls.theta1s,
-                           t.controls.shaft_tilt,
-                           t.controls.shaft_roll,
-                           t.tail_thrust,
-                           t.ct,
-                           t.beta0,
-                           t.beta1c,
-                           t.beta1s};
-  v.insert(v.end(), t.residual.begin(), t.residual.end());
-  return v;
+std::vector<double> trimVector(const aeroelastic::TrimSummary& t) {
+  const auto v = study::trimValues(t);
+  return {v.begin(), v.end()};
 }
 
 aeroelastic::TrimSummary toTrim(const std::vector<double>& v, const fs::path& file) {
-  if (v.size() != 16)
+  if (v.size() != study::kTrimValues)
     throw DatabaseError(file.string() + ": a stored trim does not have sixteen values");
-  aeroelastic::TrimSummary t;
-  t.controls = {v[0], v[1], v[2], v[3], v[4]};
-  t.tail_thrust = v[5];
-  t.ct = v[6];
-  t.beta0 = v[7];
-  t.beta1c = v[8];
-  t.beta1s = v[9];
-  std::copy(v.begin() + 10, v.end(), t.residual.begin());
-  return t;
+  std::array<double, study::kTrimValues> a{};
+  std::copy(v.begin(), v.end(), a.begin());
+  return study::trimFromValues(a);
 }
 
 // A study definition as the session stores it (writeStudy: the rotor inline).
@@ -303,7 +285,7 @@ void Session::storeEvaluation(const std::string& model_key, const study::DesignR
       .bind(4, r.failure)
       .bindBlob(5, loadValues(r.normalized))
       .bindBlob(6, loadValues(r.steady))
-      .bindBlob(7, trimValues(r.trim))
+      .bindBlob(7, trimVector(r.trim))
       .bind(8, static_cast<long long>(r.trim_iterations))
       .bind(9, static_cast<long long>(r.response_solves))
       .bind(10, r.wall_ms)

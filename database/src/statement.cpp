@@ -106,6 +106,10 @@ bool Statement::isNull(int column) const {
   return sqlite3_column_type(stmt_, column) == SQLITE_NULL;
 }
 
+int Statement::columns() const {
+  return sqlite3_column_count(stmt_);
+}
+
 Transaction::Transaction(Connection& db) : db_(db) {
   db_.execute("BEGIN IMMEDIATE");
 }

@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "rotorstudio/database/session.hpp"
+#include "support/coarse_rotor_json.hpp"
 
 namespace fs = std::filesystem;
 using namespace rotorstudio;
@@ -31,12 +32,7 @@ fs::path workDir() {
 
 // A study of the baseline rotor on a coarse model: two variables, population 4, 4 generations.
 fs::path writeStudy(const fs::path& dir) {
-  std::ifstream in(std::string(ROTORSTUDIO_SOURCE_DIR) + "/resources/rotors/bo105-like.rotor.json");
-  nlohmann::json rotor = nlohmann::json::parse(in);
-  rotor["analysis"]["aerodynamics"] = "quasi_steady";
-  rotor["analysis"]["time_elements"] = 8;
-  rotor["analysis"]["aero_stations"] = 10;
-  rotor["analysis"]["modes"] = 6;
+  const nlohmann::json rotor = test::coarseShippedRotorJson();
   const nlohmann::json study = {
       {"format", "rotorstudio.study/1"},
       {"name", "kill and resume"},

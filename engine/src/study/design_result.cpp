@@ -1,10 +1,38 @@
 #include "rotorstudio/study/design_result.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "rotorstudio/optim/objectives.hpp"
 
 namespace rotorstudio::study {
+
+std::array<double, kTrimValues> trimValues(const aeroelastic::TrimSummary& t) {
+  std::array<double, kTrimValues> v = {t.controls.theta0,
+                                       t.controls.theta1c,
+                                       t.controls.theta1s,
+                                       t.controls.shaft_tilt,
+                                       t.controls.shaft_roll,
+                                       t.tail_thrust,
+                                       t.ct,
+                                       t.beta0,
+                                       t.beta1c,
+                                       t.beta1s};
+  std::copy(t.residual.begin(), t.residual.end(), v.begin() + 10);
+  return v;
+}
+
+aeroelastic::TrimSummary trimFromValues(const std::array<double, kTrimValues>& v) {
+  aeroelastic::TrimSummary t;
+  t.controls = {v[0], v[1], v[2], v[3], v[4]};
+  t.tail_thrust = v[5];
+  t.ct = v[6];
+  t.beta0 = v[7];
+  t.beta1c = v[8];
+  t.beta1s = v[9];
+  std::copy(v.begin() + 10, v.end(), t.residual.begin());
+  return t;
+}
 
 DesignResult toDesignResult(const model::DesignVector& x, const aeroelastic::Evaluation& e) {
   DesignResult r;

@@ -38,6 +38,11 @@ std::optional<DesignResult> EvaluationCache::find(const std::string& model_key,
   return it->second;
 }
 
+bool EvaluationCache::contains(const std::string& model_key, const model::DesignVector& x) const {
+  const std::lock_guard lock(mutex_);
+  return entries_.contains(key(model_key, x));
+}
+
 void EvaluationCache::insert(const std::string& model_key, const DesignResult& result) {
   const std::lock_guard lock(mutex_);
   entries_.emplace(key(model_key, result.design), result);

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <exception>
-#include <mutex>
 #include <span>
 #include <stdexcept>
 
@@ -14,6 +13,14 @@
 namespace rotorstudio::study {
 
 namespace {
+
+// What a candidate whose evaluation was cancelled gets: failed, never cached.
+DesignResult cancelledResult(const model::DesignVector& x) {
+  DesignResult r;
+  r.design = x;
+  r.failure = "the evaluation was cancelled";
+  return r;
+}
 
 double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -82,6 +89,22 @@ const aeroelastic::Evaluation& StudyRunner::baselineEvaluation() {
   return *baseline_evaluation_;
 }
 
+std::optional<DesignResult> StudyRunner::compute(const model::DesignVector& x,
+                                                 std::stop_token stop) const {
+  try {
+    return toDesignResult(x, evaluateInDetail(x, std::move(stop)));
+  } catch (const aeroelastic::EvaluationCancelled&) {
+    return std::nullopt;  // no result: not cached, computed again when the run resumes
+  } catch (const std::exception& e) {
+    // A design the model refuses (InputError: a zero stiffness) or one the engine cannot solve
+    // (a static equilibrium that does not converge, a singular matrix, ...): a failed candidate.
+    DesignResult r;
+    r.design = x;
+    r.failure = e.what();
+    return r;
+  }
+}
+
 DesignResult StudyRunner::evaluate(const model::DesignVector& x, bool* computed,
                                    std::stop_token stop) {
   baseline();
@@ -91,23 +114,40 @@ DesignResult StudyRunner::evaluate(const model::DesignVector& x, bool* computed,
     return *cached;
   if (computed)
     *computed = true;
-  DesignResult r;
-  try {
-    r = toDesignResult(x, evaluateInDetail(x, std::move(stop)));
-  } catch (const aeroelastic::EvaluationCancelled& e) {
-    r = DesignResult{};  // no result: not cached, computed again when the run resumes
-    r.design = x;
-    r.failure = e.what();
-    return r;
-  } catch (const std::exception& e) {
-    // A design the model refuses (InputError: a zero stiffness) or one the engine cannot solve
-    // (a static equilibrium that does not converge, a singular matrix, ...): a failed candidate.
-    r = DesignResult{};
-    r.design = x;
-    r.failure = e.what();
+  std::optional<DesignResult> r = compute(x, std::move(stop));
+  if (!r)
+    return cancelledResult(x);
+  cache_->insert(model_key_, *r);
+  return *r;
+}
+
+std::size_t StudyRunner::computeMissing(std::span<const model::DesignVector> designs,
+                                        numerics::ThreadPool& pool, std::stop_token stop) {
+  std::vector<model::DesignVector> missing;
+  for (const model::DesignVector& x : designs) {
+    if (!cache_->contains(model_key_, x) &&
+        std::find(missing.begin(), missing.end(), x) == missing.end())
+      missing.push_back(x);
   }
-  cache_->insert(model_key_, r);
-  return r;
+  std::vector<std::optional<DesignResult>> results(missing.size());
+  if (distributor_) {
+    const CandidateDistributor::LocalEvaluation local =
+        [this, &stop](const model::DesignVector& x) { return compute(x, stop); };
+    results = distributor_->evaluate(study_, model_key_, missing, local, stop);
+  } else {
+    pool.parallelFor(0, missing.size(), [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end && !stop.stop_requested(); ++i)
+        results[i] = compute(missing[i], stop);
+    });
+  }
+  std::size_t computed = 0;
+  for (const std::optional<DesignResult>& r : results) {
+    if (r) {
+      cache_->insert(model_key_, *r);
+      ++computed;
+    }
+  }
+  return computed;
 }
 
 StudyResult StudyRunner::run(const StudyObserver& observe, std::stop_token stop) {
@@ -122,6 +162,8 @@ StudyResult StudyRunner::resume(const optim::GaResult& previous, const StudyObse
 StudyResult StudyRunner::execute(const optim::GaResult* previous, const StudyObserver& observe,
                                  std::stop_token stop) {
   const auto start = std::chrono::steady_clock::now();
+  if (distributor_)  // the helpers evaluate their baselines while this process does
+    distributor_->prepare(study_, model_key_);
   StudyResult out;
   out.baseline = baseline();
   const loads::LoadVector& reference = out.baseline.normalized;
@@ -132,22 +174,18 @@ StudyResult StudyRunner::execute(const optim::GaResult* previous, const StudyObs
   numerics::ThreadPool pool(static_cast<std::size_t>(study_.threads));
   std::vector<DesignResult> results;  // of the current batch, one slot per candidate
   std::size_t computed = 0;
-  std::mutex count_mutex;
   const optim::BatchEvaluator batch = [&](std::span<const optim::Genome> designs,
                                           std::span<double> fitness, std::stop_token token) {
-    results.assign(designs.size(), DesignResult{});
-    pool.parallelFor(0, designs.size(), [&](std::size_t begin, std::size_t end) {
-      for (std::size_t i = begin; i < end && !token.stop_requested(); ++i) {
-        const model::DesignVector x = space_.design(designs[i]);
-        bool fresh = false;
-        results[i] = evaluate(x, &fresh, token);
-        fitness[i] = objectiveOf(results[i], study_.objective, reference);
-        if (fresh) {
-          const std::lock_guard lock(count_mutex);
-          ++computed;
-        }
-      }
-    });
+    std::vector<model::DesignVector> xs;
+    xs.reserve(designs.size());
+    for (const optim::Genome& g : designs)
+      xs.push_back(space_.design(g));
+    computed += computeMissing(xs, pool, token);
+    results.clear();
+    for (std::size_t i = 0; i < xs.size(); ++i) {
+      results.push_back(cache_->find(model_key_, xs[i]).value_or(cancelledResult(xs[i])));
+      fitness[i] = objectiveOf(results[i], study_.objective, reference);
+    }
   };
   const optim::GenerationObserver report = [&](const optim::GenerationReport& g) {
     StudyProgress p;

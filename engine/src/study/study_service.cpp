@@ -50,6 +50,7 @@ RunOutcome recordRun(RunRecorder& recorder, long long id, StudyRunner& runner,
 
 RunOutcome StudyService::record(long long id, StudyRunner& runner, const RunCallbacks& callbacks,
                                 std::stop_token stop, const RecordedRun& earlier) {
+  runner.distributeWith(distributor_);
   try {
     return recordRun(recorder_, id, runner, callbacks, std::move(stop), earlier);
   } catch (const std::exception& e) {

@@ -38,6 +38,7 @@ class Statement {
   std::string text(int column) const;
   std::vector<double> blob(int column) const;
   bool isNull(int column) const;
+  int columns() const;  // of the statement's rows
 
  private:
   [[noreturn]] void fail(const std::string& what) const;

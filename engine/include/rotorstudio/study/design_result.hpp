@@ -3,6 +3,8 @@
 // cache's entry, and a row of the session database's evaluations): convergence, trim, steady and
 // normalised Nb/rev hub loads, cost. The objective is not part of it: it depends on the study's
 // objective and baseline and is computed from the loads (objectiveOf).
+#include <array>
+#include <cstddef>
 #include <limits>
 #include <string>
 
@@ -24,6 +26,12 @@ struct DesignResult {
   int response_solves = 0;
   double wall_ms = 0.0;
 };
+
+// A trim summary as 16 numbers, the order sessions store and workers send it in: theta0,
+// theta1c, theta1s, alpha_s, phi_s, T_tr, CT, beta0, beta1c, beta1s, residual x 6.
+inline constexpr std::size_t kTrimValues = 16;
+std::array<double, kTrimValues> trimValues(const aeroelastic::TrimSummary& t);
+aeroelastic::TrimSummary trimFromValues(const std::array<double, kTrimValues>& v);
 
 // The result of an evaluation (failed unless it converged with finite, positive loads).
 DesignResult toDesignResult(const model::DesignVector& x, const aeroelastic::Evaluation& e);

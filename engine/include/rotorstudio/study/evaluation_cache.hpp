@@ -26,6 +26,8 @@ class EvaluationCache {
  public:
   std::optional<DesignResult> find(const std::string& model_key,
                                    const model::DesignVector& x) const;
+  // Whether a result is stored for the design (not counted as a hit).
+  bool contains(const std::string& model_key, const model::DesignVector& x) const;
   // Keeps the first result stored for a key.
   void insert(const std::string& model_key, const DesignResult& result);
 

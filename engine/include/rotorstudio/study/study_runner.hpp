@@ -9,8 +9,11 @@
 // a warm start that fails is retried from rest), every result goes to the slot of its candidate,
 // and the optimizers' draws do not depend on evaluation order: a run is bit-identical for any
 // thread count.
-// Cache: identical designs (bit for bit, same model) are evaluated once; a cache passed in (for
-// example filled from a session database) serves a resumed run.
+// Cache: identical designs (bit for bit, same model) are evaluated once, within a batch too; a
+// cache passed in (for example filled from a session database) serves a resumed run.
+// Distribution: with a CandidateDistributor (distributeWith), a batch's designs that the cache
+// does not hold are spread over other processes as well as this one's threads; the results are
+// the same (candidate_distributor.hpp).
 // Failures: a design whose evaluation fails (trim or response not converged, bad design, any
 // exception the engine throws for it) gets an infinite objective and its reason is kept in its
 // DesignResult; the run goes on. Only the baseline's failure ends a run (no objective without it).
@@ -29,10 +32,15 @@
 #include <vector>
 
 #include "rotorstudio/optim/genetic_algorithm.hpp"
+#include "rotorstudio/study/candidate_distributor.hpp"
 #include "rotorstudio/study/design_result.hpp"
 #include "rotorstudio/study/design_space.hpp"
 #include "rotorstudio/study/evaluation_cache.hpp"
 #include "rotorstudio/study/study_spec.hpp"
+
+namespace rotorstudio::numerics {
+class ThreadPool;
+}
 
 namespace rotorstudio::study {
 
@@ -73,6 +81,10 @@ class StudyRunner {
   const DesignSpace& space() const { return space_; }
   const std::string& modelKey() const { return model_key_; }
   const std::shared_ptr<EvaluationCache>& cache() const { return cache_; }
+  // The runs' batches are evaluated with `distributor`'s help (none: on this process's threads).
+  void distributeWith(std::shared_ptr<CandidateDistributor> distributor) {
+    distributor_ = std::move(distributor);
+  }
 
   // The baseline design's result (evaluated on first use, from rest). Throws std::runtime_error
   // when the baseline itself does not converge: no objective can be formed then.
@@ -108,11 +120,19 @@ class StudyRunner {
   aeroelastic::Evaluation evaluateFrom(const model::DesignVector& x, bool warm,
                                        aeroelastic::EvaluationBudget budget,
                                        bool keep_airloads = false) const;
+  // The result of evaluating `x` now (the cache neither read nor written); nullopt if cancelled
+  // by `stop`. Needs baseline().
+  std::optional<DesignResult> compute(const model::DesignVector& x, std::stop_token stop) const;
+  // The distinct designs of `designs` not in the cache, computed (distributed if so set) and
+  // cached; returns how many were computed.
+  std::size_t computeMissing(std::span<const model::DesignVector> designs,
+                             numerics::ThreadPool& pool, std::stop_token stop);
 
   StudySpec study_;
   DesignSpace space_;
   std::string model_key_;
   std::shared_ptr<EvaluationCache> cache_;
+  std::shared_ptr<CandidateDistributor> distributor_;
   std::optional<DesignResult> baseline_;
   std::optional<aeroelastic::Evaluation> baseline_evaluation_;
 };

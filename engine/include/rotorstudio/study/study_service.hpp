@@ -12,6 +12,7 @@
 // uninterrupted run with the same seed (docs/validation.md item 21), whether the run was killed,
 // stopped, or finished and is now extended.
 #include <functional>
+#include <memory>
 #include <optional>
 #include <stop_token>
 #include <string>
@@ -43,7 +44,11 @@ struct RunCallbacks {
 
 class StudyService {
  public:
-  explicit StudyService(RunRecorder& recorder) : recorder_(recorder) {}
+  // With a distributor, the runs' candidates are spread over its helpers too (StudyRunner::
+  // distributeWith); the results are the same.
+  explicit StudyService(RunRecorder& recorder,
+                        std::shared_ptr<CandidateDistributor> distributor = nullptr)
+      : recorder_(recorder), distributor_(std::move(distributor)) {}
 
   RunOutcome start(const StudySpec& spec, const RunCallbacks& callbacks = {},
                    std::stop_token stop = {});
@@ -60,6 +65,7 @@ class StudyService {
                     std::stop_token stop, const RecordedRun& earlier);
 
   RunRecorder& recorder_;
+  std::shared_ptr<CandidateDistributor> distributor_;
 };
 
 }  // namespace rotorstudio::study
