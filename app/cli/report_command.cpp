@@ -1,7 +1,9 @@
 // rotorstudio-cli report: the runs of a study session, or one run's generation history, as text,
-// JSON, or CSV files (one per table the GUI plots).
+// JSON, or CSV files (one per table the GUI plots); --follow watches a run another process is
+// writing.
 #include <nlohmann/json.hpp>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -10,6 +12,7 @@
 #include <memory>
 #include <numbers>
 #include <optional>
+#include <thread>
 
 #include "commands.hpp"
 #include "rotorstudio/database/session.hpp"
@@ -26,7 +29,11 @@ struct ReportOptions {
   std::string db, csv;
   std::optional<long long> run;
   bool json = false;
+  bool follow = false;
 };
+
+// How often --follow looks at the session for new generations.
+constexpr std::chrono::milliseconds kFollowInterval{500};
 
 // A JSON number, or null for +infinity (a failed objective).
 nlohmann::json number(double v) {
@@ -139,7 +146,63 @@ void printWhy(const database::RunRecord& r) {
     std::printf("      failed: %s\n", r.failure.c_str());
 }
 
+void printGeneration(const database::GenerationRecord& g) {
+  std::printf("%4d %10.5f %10.5f %10.5f %6d %11lld\n", g.generation, g.best, g.mean, g.worst,
+              g.failed, g.evaluations);
+}
+
+// --follow: the run's generations as they are committed by the process writing it (read-only,
+// through SQLite's WAL), until the run is no longer running; its history first. Text lines as
+// `report --run`, or with --json one JSON document a line: the run as followed, each generation,
+// the run as it ended.
+int followRun(const ReportOptions& o) {
+  if (!o.csv.empty())
+    throw InputError("--follow", "", "prints as the run goes: give --csv without it");
+  auto session = database::Session::open(o.db, true);
+  const auto runs = session.runs();
+  if (runs.empty() && !o.run)
+    throw InputError(o.db, "runs", "the session has no run to follow");
+  const long long id = o.run ? *o.run : runs.back().id;
+  database::RunRecord run = session.run(id);
+  if (o.json) {
+    std::cout << nlohmann::json{{"following", runJson(run)}}.dump() << std::endl;
+  } else {
+    std::printf("%s: run %lld (%s), seed %llu\n", o.db.c_str(), id, run.status.c_str(),
+                static_cast<unsigned long long>(run.seed));
+    std::printf("%4s %10s %10s %10s %6s %11s\n", "gen", "best", "mean", "worst", "failed",
+                "evaluations");
+    std::fflush(stdout);
+  }
+  int printed = -1;  // the last generation printed
+  for (;;) {
+    run = session.run(id);  // the status first: generations up to its end are then all stored
+    for (const auto& g : session.generations(id)) {
+      if (g.generation <= printed)
+        continue;
+      if (o.json)
+        std::cout << nlohmann::json{{"generation", generationJson(g)}}.dump() << std::endl;
+      else
+        printGeneration(g);
+      printed = g.generation;
+    }
+    std::fflush(stdout);
+    if (run.status != "running")
+      break;
+    std::this_thread::sleep_for(kFollowInterval);
+  }
+  if (o.json) {
+    std::cout << nlohmann::json{{"ended", runJson(run)}}.dump() << std::endl;
+  } else {
+    std::printf("run %lld %s: best %.5f after %lld evaluations\n", id, run.status.c_str(),
+                run.best_objective, run.evaluations);
+    printWhy(run);
+  }
+  return 0;
+}
+
 int runReport(const ReportOptions& o) {
+  if (o.follow)
+    return followRun(o);
   auto session = database::Session::open(o.db, true);
   std::vector<database::RunRecord> runs;
   if (o.run)
@@ -181,10 +244,8 @@ int runReport(const ReportOptions& o) {
   printWhy(runs.front());
   std::printf("%4s %10s %10s %10s %6s %11s\n", "gen", "best", "mean", "worst", "failed",
               "evaluations");
-  for (const auto& g : session.generations(*o.run)) {
-    std::printf("%4d %10.5f %10.5f %10.5f %6d %11lld\n", g.generation, g.best, g.mean, g.worst,
-                g.failed, g.evaluations);
-  }
+  for (const auto& g : session.generations(*o.run))
+    printGeneration(g);
   return 0;
 }
 
@@ -196,7 +257,11 @@ void addReportCommand(CLI::App& app, CommandRunner& runner) {
   cmd->add_option("--db", options->db, "Study session database (*.rotorstudy)")->required();
   cmd->add_option("--run", options->run, "One run's generation history");
   cmd->add_option("--csv", options->csv, "Also write the tables as CSV files into this folder");
-  cmd->add_flag("--json", options->json, "Print one JSON document on stdout");
+  cmd->add_flag("--json", options->json,
+                "Print one JSON document on stdout (with --follow: one a line)");
+  cmd->add_flag("--follow", options->follow,
+                "Print the run's generations (the last run, or --run) as another process "
+                "commits them, until the run ends");
   cmd->callback([options, &runner] { runner.set([options] { return runReport(*options); }); });
 }
 
