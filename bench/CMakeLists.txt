@@ -9,3 +9,11 @@ foreach(source IN LISTS bench_sources)
     benchmark::benchmark rotorstudio_warnings)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests ${CMAKE_CURRENT_SOURCE_DIR})
 endforeach()
+
+# bench_mpi: an MPI program that starts itself under mpirun (2 ranks) when started plainly.
+if(ROTORSTUDIO_HAS_MPI)
+  add_executable(bench_mpi ${CMAKE_CURRENT_SOURCE_DIR}/mpi/bench_mpi.cpp)
+  target_link_libraries(bench_mpi PRIVATE rotorstudio_distributed rotorstudio_resources
+    benchmark::benchmark rotorstudio_warnings)
+  target_compile_definitions(bench_mpi PRIVATE ROTORSTUDIO_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()

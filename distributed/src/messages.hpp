@@ -25,9 +25,28 @@ using study::readValue;
 
 enum Tag : int { kStudy = 1, kWork = 2, kResults = 3, kFailure = 4, kStop = 5 };
 
-// How long a rank waiting for a message sleeps between polls: short against a candidate
-// (0.05-2 s), long enough that waiting does not take a core from the evaluations.
+// How a rank waits for a message: polling at once for the first kSpin after it began waiting
+// (an answer usually follows at once: a worker's next chunk, rank 0's next result in a busy
+// batch), then sleeping kPollInterval between polls, short against a candidate (0.05-2 s) and
+// long enough that waiting does not take a core from the evaluations (MPI_Probe would spin).
+inline constexpr std::chrono::microseconds kSpin{200};
 inline constexpr std::chrono::microseconds kPollInterval{200};
+
+class Poller {
+ public:
+  // Waiting begins (again).
+  void restart() { since_ = std::chrono::steady_clock::now(); }
+  // Between two polls.
+  void pause() const {
+    if (std::chrono::steady_clock::now() - since_ < kSpin)
+      std::this_thread::yield();
+    else
+      std::this_thread::sleep_for(kPollInterval);
+  }
+
+ private:
+  std::chrono::steady_clock::time_point since_ = std::chrono::steady_clock::now();
+};
 
 inline void send(const std::string& bytes, int rank, Tag tag) {
   MPI_Send(bytes.data(), static_cast<int>(bytes.size()), MPI_BYTE, rank, tag, MPI_COMM_WORLD);
@@ -45,13 +64,14 @@ inline std::string receive(const MPI_Status& status) {
 
 // Waits for the next message from `source` without spinning (MPI_Probe would take a core).
 inline MPI_Status waitForMessage(int source) {
+  Poller poller;
   for (;;) {
     int flag = 0;
     MPI_Status status;
     MPI_Iprobe(source, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status);
     if (flag)
       return status;
-    std::this_thread::sleep_for(kPollInterval);
+    poller.pause();
   }
 }
 

@@ -98,7 +98,7 @@ std::vector<std::optional<study::DesignResult>> MpiCandidateDistributor::evaluat
 
   std::atomic<std::size_t> evaluated_here = 0;
   std::vector<std::jthread> threads;
-  for (std::size_t t = 0; t < chunk; ++t) {
+  for (std::size_t t = 0; t < (evaluate_here_ ? chunk : 0); ++t) {
     threads.emplace_back([&] {
       for (auto slots = queue.take(1); !slots.empty(); slots = queue.take(1)) {
         results[slots[0]] = local(designs[slots[0]]);
@@ -110,6 +110,7 @@ std::vector<std::optional<study::DesignResult>> MpiCandidateDistributor::evaluat
   std::vector<bool> busy(static_cast<std::size_t>(ranks_), false);
   int outstanding = 0;
   std::string failure;
+  Poller poller;
   for (;;) {
     for (int rank = 1; rank < ranks_ && failure.empty(); ++rank) {
       if (busy[static_cast<std::size_t>(rank)])
@@ -127,6 +128,7 @@ std::vector<std::optional<study::DesignResult>> MpiCandidateDistributor::evaluat
       send(message, rank, kWork);
       busy[static_cast<std::size_t>(rank)] = true;
       ++outstanding;
+      poller.restart();
     }
     if (outstanding == 0 && (queue.exhausted() || !failure.empty()))
       break;
@@ -134,9 +136,10 @@ std::vector<std::optional<study::DesignResult>> MpiCandidateDistributor::evaluat
     MPI_Status status;
     MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status);
     if (!flag) {
-      std::this_thread::sleep_for(kPollInterval);
+      poller.pause();
       continue;
     }
+    poller.restart();
     const std::string bytes = receive(status);
     busy[static_cast<std::size_t>(status.MPI_SOURCE)] = false;
     --outstanding;

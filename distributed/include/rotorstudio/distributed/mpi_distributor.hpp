@@ -30,6 +30,9 @@ class MpiCandidateDistributor final : public study::CandidateDistributor {
       std::stop_token stop) override;
 
   int workers() const { return ranks_ - 1; }
+  // Whether this process evaluates candidates too (the default); without, only the workers do
+  // (what the round-trip benchmark measures). A job of one rank always evaluates here.
+  void setEvaluateHere(bool evaluate_here) { evaluate_here_ = evaluate_here || ranks_ < 2; }
   // How many candidates each rank evaluated so far (rank 0: this process's threads).
   const std::vector<std::size_t>& evaluatedByRank() const { return evaluated_; }
   // Ends the workers' service (once; the destructor does it if not done).
@@ -40,6 +43,7 @@ class MpiCandidateDistributor final : public study::CandidateDistributor {
   std::uint64_t studyId(const study::StudySpec& study, const std::string& model_key);
 
   int ranks_;
+  bool evaluate_here_ = true;
   std::vector<std::size_t> evaluated_;
   std::map<std::string, std::uint64_t> study_ids_;
   bool stopped_ = false;
