@@ -277,6 +277,7 @@ Reproduction reproduce(const ReproductionSettings& s, const ReproductionLog& log
   caseResponses(runners, three, three_spec, out);
   const aeroelastic::Evaluation& wake = runners.of(three_spec).baselineEvaluation();
   out.free_wake_ipf = wake.performance.induced_power_factor;
+  out.modes = three_spec.rotor.analysis.modes;
   out.free_wake_inflow_ratio = wake.wake.momentum_lambda_i > 0.0
                                    ? wake.wake.disk_mean_lambda_i / wake.wake.momentum_lambda_i
                                    : 0.0;

@@ -99,6 +99,7 @@ struct Reproduction {
   // The free-wake baseline's induced power factor and its time-mean inflow between the blades
   // over Glauert's (case III's model).
   double free_wake_ipf = 0.0, free_wake_inflow_ratio = 0.0;
+  int modes = 0;  // the blade modes the cases' evaluations keep
   double wall_s = 0.0;
 
   const CaseRun& primary(int case_number) const;  // std::out_of_range if absent

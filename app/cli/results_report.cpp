@@ -347,45 +347,44 @@ void achievedTable(std::ostream& md, const Reproduction& r) {
 }
 
 // What makes our numbers differ from the paper's: the model, not the optimizer.
-constexpr const char* kModellingDifferences = R"(## Modelling differences that explain the gaps
-
-- **Blade data.** The paper gives the design variables but not the full BO-105-like blade
-  (section properties along the span, precone, twist, airfoil, fuselage drag). Ours are assumed
-  values (resources/rotors/bo105-like.rotor.json, "assumed" block); the baseline's 4/rev loads
-  and their sensitivities to the four design variables are therefore not the paper's.
-@FREE_WAKE@
-- **Structure and aerodynamics.** Modal reduction (9 modes), finite elements in time, quasi-
-  steady or Leishman-Beddoes aerodynamics as docs/evaluation.md describes; with linear inflow,
-  doubling the time elements or the aerodynamic stations, or 12 modes instead of 9, changes no
-  4/rev load by 1 % or more. With unsteady aerodynamics the indicial model's dynamic terms hand
-  over to its static (Kirchhoff) coefficients between 30 and 50 deg of airfoil angle
-  (docs/aerodynamics.md); the 4/rev yawing moment depends on that choice (the root of the
-  retreating blade, near reverse flow, carries much of it).
-- **Optimizer.** The paper's operators and settings (population 20, 30 generations), but the
-  paper does not give its seeds, selection details or how many runs it made ("the GA needed more
-  runs" for case III); we report several seeds, and a reference optimizer's run per case that
-  shows how far from the best design found each seed of the GA stopped.
-)";
-
-// What makes our numbers differ from the paper's, with the free wake's figures of this
-// reproduction's own baseline (computed, so that they cannot go stale).
+// What makes our numbers differ from the paper's, each figure this reproduction's own (its
+// baseline's free wake, its models' modes, its runs' population and generations), so that the
+// text cannot go stale.
 std::string modellingDifferences(const Reproduction& r) {
-  std::string text = kModellingDifferences;
-  const std::string wake =
-      "- **Free wake.** Ours (docs/free_wake.md): every blade's trailed near wake over its\n"
-      "  first 30 deg on its own lifting line, the blade's own included and solved implicitly\n"
-      "  with the blade elements (no Prandtl factor), then a free tip vortex per blade, a\n"
-      "  prescribed, lumped inboard sheet and a far wake of vortex cylinders. At this\n"
-      "  reproduction's baseline (mu = 0.3) its induced power factor is " +
-      number(r.free_wake_ipf, 2) +
-      " (Munk's minimum is 1) and its time-mean inflow between the\n"
-      "  blades " +
-      number(r.free_wake_inflow_ratio, 2) +
-      " of Glauert's. In hover its induced power is below momentum theory's\n"
-      "  bound (docs/validation.md item 12, not met). Free-wake conclusions rest on this model\n"
-      "  and on the engine version the report names.\n";
-  text.replace(text.find("@FREE_WAKE@\n"), std::string("@FREE_WAKE@\n").size(), wake);
-  return text;
+  const CaseRun& ga = r.primary(3);
+  std::ostringstream text;
+  text << "## Modelling differences that explain the gaps\n\n"
+       << "- **Blade data.** The paper gives the design variables but not the full BO-105-like "
+          "blade\n  (section properties along the span, precone, twist, airfoil, fuselage drag). "
+          "Ours are assumed\n  values (resources/rotors/bo105-like.rotor.json, \"assumed\" "
+          "block); the baseline's 4/rev loads\n  and their sensitivities to the four design "
+          "variables are therefore not the paper's.\n"
+       << "- **Free wake.** Ours (docs/free_wake.md): every blade's trailed near wake over its\n"
+          "  first 30 deg on its own lifting line, the blade's own included and solved "
+          "implicitly\n  with the blade elements (no Prandtl factor), then a free tip vortex per "
+          "blade, a\n  prescribed, lumped inboard sheet and a far wake of vortex cylinders. At "
+          "this\n  reproduction's baseline (mu = 0.3) its induced power factor is "
+       << number(r.free_wake_ipf, 2)
+       << " (Munk's minimum is 1) and its time-mean inflow between the\n  blades "
+       << number(r.free_wake_inflow_ratio, 2)
+       << " of Glauert's. Its hover figures against momentum theory are docs/validation.md\n"
+          "  item 12's. Free-wake conclusions rest on this model and on the engine version the "
+          "report\n  names.\n"
+       << "- **Structure and aerodynamics.** Modal reduction (" << r.modes
+       << " modes), finite elements in time, quasi-\n  steady or Leishman-Beddoes aerodynamics "
+          "as docs/evaluation.md describes; how the 4/rev\n  loads move with the time elements, "
+          "the aerodynamic stations and the modes kept is\n  docs/validation.md's. With unsteady "
+          "aerodynamics the indicial model's dynamic terms hand\n  over to its static "
+          "(Kirchhoff) coefficients between 30 and 50 deg of airfoil angle\n  "
+          "(docs/aerodynamics.md); the 4/rev yawing moment depends on that choice (the root of "
+          "the\n  retreating blade, near reverse flow, carries much of it).\n"
+       << "- **Optimizer.** The paper's operators and settings (here population " << ga.population
+       << ", " << ga.generations
+       << " generations), but the\n  paper does not give its seeds, selection details or how "
+          "many runs it made (\"the GA needed more\n  runs\" for case III); we report every "
+          "seed run, and a reference optimizer's run per case\n  that shows how far from the "
+          "best design found each seed of the GA stopped.\n";
+  return text.str();
 }
 
 }  // namespace

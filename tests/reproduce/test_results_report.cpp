@@ -28,6 +28,8 @@ CaseRun run(int case_number, const char* optimizer, std::uint64_t seed, bool pri
   r.status = "completed";
   r.objective = case_number == 1 ? "euclidean" : "minmax";
   r.inflow = case_number == 3 ? "free_wake" : "linear";
+  r.population = 20;
+  r.generations = 30;
   r.baseline_design = {0.0106, 0.0268, 0.0053, 1.0};
   r.best_design = {0.0106 * (1.0 + 0.01 * static_cast<double>(id)), 0.0268, 0.0053, 1.0};
   r.baseline_objective = baseline_objective;
@@ -64,6 +66,7 @@ Reproduction made() {
              cross(5, 2, "free_wake", {5, 5, 5, 5, 5, 5})};
   r.free_wake_ipf = 1.4519;
   r.free_wake_inflow_ratio = 0.9612;
+  r.modes = 9;
   return r;
 }
 
@@ -120,6 +123,8 @@ TEST(ResultsReport, TheReportGivesTheShareOfTheBestReductionEachRunReached) {
   // The free wake's figures are this reproduction's, not text written at some engine version.
   EXPECT_NE(md.find("induced power factor is 1.45 (Munk's minimum is 1)"), std::string::npos);
   EXPECT_NE(md.find("blades 0.96 of Glauert's"), std::string::npos);
+  EXPECT_NE(md.find("Modal reduction (9 modes)"), std::string::npos);
+  EXPECT_NE(md.find("(here population 20, 30 generations)"), std::string::npos);
   const auto json = nlohmann::json::parse(readFile(dir / "results.json"));
   EXPECT_EQ(json["conclusions"].size(), 6u);
   EXPECT_EQ(json["conclusions_best"].size(), 6u);
