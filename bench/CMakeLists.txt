@@ -10,6 +10,10 @@ foreach(source IN LISTS bench_sources)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests ${CMAKE_CURRENT_SOURCE_DIR})
 endforeach()
 
+# figures_table: docs/performance.md's figures from the benchmarks' JSON output (./dev bench).
+add_executable(figures_table ${CMAKE_CURRENT_SOURCE_DIR}/support/figures_table.cpp)
+target_link_libraries(figures_table PRIVATE nlohmann_json::nlohmann_json rotorstudio_warnings)
+
 # bench_mpi: an MPI program that starts itself under mpirun (2 ranks) when started plainly.
 if(ROTORSTUDIO_HAS_MPI)
   add_executable(bench_mpi ${CMAKE_CURRENT_SOURCE_DIR}/mpi/bench_mpi.cpp)
