@@ -1,15 +1,18 @@
 // Issue 35 item 6 (docs/validation.md, "Breaking it"): a coarse sweep of blades and flight
 // conditions, every evaluation from rest. The preset with EIy, EIz and GJ times 0.3, 1, 10 and
 // 100, cantilevered or flap-hinged at 0.04 R, 4 or 12 modes, advance ratio 0 or 0.4, CT/sigma
-// 0.04 or 0.12 (propulsive trim): 64 evaluations, 15 s in Release on the 2-core
+// 0.04 or 0.12 (propulsive trim): 64 evaluations, 13 s in Release on the 2-core
 // development machine. Before the axial modes left the response basis and the FET's natural
 // monotonicity test, 18 of the 64 failed ("did not converge at the start", trims cycling, FET
-// iteration caps), all at stiffness 10 and 100. Every point must converge but the corner the
-// issue's goal is not yet met at (docs/validation.md): stiffness 100, mu 0.4, CT/sigma 0.12,
-// where 3 of the 4 points fail (the cantilevered blade's trim cycles between steps of the 2 deg
-// limit with the thrust 11 % short; the hinged blade's FET solve reaches its iteration cap after
-// 12 trim steps, at theta0 28.8 deg and theta1s -22.2 deg). Their failures are printed, not hidden;
-// the test fails if any other point fails or if more than those 3 do.
+// iteration caps), all at stiffness 10 and 100. Before the continuation in stiffness (docs/
+// model.md section 7) 3 failed, all at stiffness 100, mu 0.4, CT/sigma 0.12: the cantilevered
+// blade's trim, with 4 and 12 modes, cycled at a fold of the trimmed thrust (theta0 18-21 deg,
+// the thrust 7-14 % short); it now trims at theta0 29.8 deg from a tenth of its stiffness
+// (StiffBlades.ATrimThatFoldsConvergesByTheContinuationInStiffness). Every point must converge
+// but the one the issue's goal is not yet met at (docs/validation.md): the hinged blade with 4
+// modes at that corner, whose FET solve reaches its iteration cap in the 12th trim step, at
+// theta0 28.8 deg, theta1s -22.2 deg and a trim residual of 6e-5 of the weight (with 12 modes
+// it trims there). Its failure is printed, not hidden; the test fails if any other point fails.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -22,7 +25,7 @@
 
 using namespace rotorstudio;
 
-TEST(ConvergenceSweep, EveryPointConvergesButTheOpenCorner) {
+TEST(ConvergenceSweep, EveryPointConvergesButTheOpenOne) {
   int converged = 0, open = 0, most_iterations = 0;
   std::ostringstream failures;
   for (const double stiffness : {0.3, 1.0, 10.0, 100.0}) {
@@ -56,7 +59,7 @@ TEST(ConvergenceSweep, EveryPointConvergesButTheOpenCorner) {
                   << modes << " modes, mu " << mu << ", CT/sigma " << ct_over_sigma << ": "
                   << e.failure << "\n";
             std::cout << point.str();
-            if (stiffness == 100.0 && mu == 0.4 && ct_over_sigma == 0.12)
+            if (stiffness == 100.0 && hinged && modes == 4 && mu == 0.4 && ct_over_sigma == 0.12)
               ++open;
             else
               failures << point.str();
@@ -68,8 +71,8 @@ TEST(ConvergenceSweep, EveryPointConvergesButTheOpenCorner) {
   std::cout << converged << " of 64 converged, in at most " << most_iterations
             << " response iterations\n";
   EXPECT_EQ(failures.str(), "");
-  EXPECT_LE(open, 3);
-  EXPECT_GE(converged, 61);
+  EXPECT_LE(open, 1);
+  EXPECT_GE(converged, 63);
   // A study's default budget (issue 35 item 5) cuts none of these evaluations from rest.
   EXPECT_LE(most_iterations, study::EvaluationBudgetSpec{}.response_iterations);
 }

@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
 
 #include "rotorstudio/aeroelastic/rotor_evaluation.hpp"
 #include "rotorstudio/structure/blade_model.hpp"
@@ -104,4 +105,52 @@ TEST(StiffBlades, PreconeHoverTrimDoesNotDependOnTheModesKept) {
     EXPECT_NEAR(trimmedTheta0(stiffHover(30.0, 0.5, modes)), nine, 0.01 * kDeg) << modes;
   EXPECT_NEAR(trimmedTheta0(stiffHover(30.0, 2.5, 9)), nine, 0.05 * kDeg);
   EXPECT_NEAR(trimmedTheta0(stiffHover(50.0, 0.5, 9)), nine, 0.05 * kDeg);
+}
+
+namespace {
+
+// Issue 35 item 6's open corner (docs/validation.md, the sweep): the preset times 100,
+// cantilevered, at mu 0.4 and CT/sigma 0.12.
+model::RotorSpec stiffCorner(int modes) {
+  model::RotorSpec rotor = stiffened(100.0);
+  rotor.analysis.modes = modes;
+  rotor.flight.advance_ratio = 0.4;
+  rotor.flight.ct_over_sigma = 0.12;
+  rotor.analysis.aero_root_segment_end = 0.4;  // the rotor file's advice: it ends at mu
+  return rotor;
+}
+
+}  // namespace
+
+// Its trim from the rigid-blade start cycles at a fold of the trimmed thrust (theta0 18-21 deg,
+// the vertical force 7-14 % of the weight short, the trim Jacobian's smallest singular value
+// 0.06); before the continuation in stiffness it failed there. From a tenth of its stiffness
+// the continuation trims it at theta0 29.8 deg, theta1s -24.0 deg, with 4 modes as with 12.
+TEST(StiffBlades, ATrimThatFoldsConvergesByTheContinuationInStiffness) {
+  const auto four = aeroelastic::evaluateRotor(stiffCorner(4));
+  ASSERT_TRUE(four.converged) << four.failure;
+  // The direct trim's iterations, all of them spent, are counted with the stages'.
+  EXPECT_GT(four.trim_iterations, aeroelastic::EvaluationOptions{}.max_trim_iterations);
+  for (const double r : four.trim.residual)
+    EXPECT_LT(std::abs(r), aeroelastic::EvaluationOptions{}.trim_tolerance);
+  EXPECT_NEAR(four.trim.controls.theta0, 29.78 * kDeg, 0.05 * kDeg);
+  const auto twelve = aeroelastic::evaluateRotor(stiffCorner(12));
+  ASSERT_TRUE(twelve.converged) << twelve.failure;
+  EXPECT_NEAR(twelve.trim.controls.theta0, four.trim.controls.theta0, 0.05 * kDeg);
+  EXPECT_NEAR(twelve.trim.controls.theta1s, four.trim.controls.theta1s, 0.05 * kDeg);
+}
+
+// The continuation spends the evaluation's budget: with 300 response iterations (the direct
+// trim takes 236) it ends over budget, naming the evaluation's cap and the direct trim's failure.
+TEST(StiffBlades, TheContinuationSpendsTheEvaluationsBudget) {
+  aeroelastic::EvaluationOptions options;
+  options.budget.response_iterations = 300;
+  const auto e = aeroelastic::evaluateRotor(stiffCorner(4), options);
+  EXPECT_FALSE(e.converged);
+  EXPECT_TRUE(e.over_budget);
+  EXPECT_NE(e.failure.find("the evaluation's budget of 300 response iterations is spent, in the "
+                           "continuation in stiffness after: the trim did not converge"),
+            std::string::npos)
+      << e.failure;
+  EXPECT_LE(e.response_iterations, 301);
 }

@@ -5,6 +5,8 @@
 // the value does and why it is this value now; the measurements that chose them are in
 // CHANGELOG.md (by engine version). The regression baseline
 // (tests/validation/regression_baseline.json) shows any change of them in the results.
+#include <array>
+
 namespace rotorstudio::aeroelastic {
 
 struct EvaluationTuning {
@@ -20,6 +22,14 @@ struct EvaluationTuning {
   // tolerance from a looser response is re-solved at the full tolerance before it is accepted.
   double trim_forcing = 3e-2;
   double loosest_trim_solve = 1e-4;
+  // When a trim runs out of its iterations: the blade's bending and torsion stiffnesses (EIy,
+  // EIz, GJ of every section) times these factors in turn, each stage trimmed from rest (the
+  // first) or from the stage before, and the blade itself from the last (a continuation in
+  // stiffness, stiffness_continuation.cpp). A decade in four geometric stages: the preset times
+  // 100 at mu 0.4, CT/sigma 0.12 trims directly at a tenth of its stiffness and then through
+  // these stages in 9-12 trim iterations each, where its own trim cycles at a fold of the
+  // trimmed thrust (docs/model.md section 7; docs/validation.md, the sweep).
+  std::array<double, 4> continuation_stiffness = {0.1, 0.17783, 0.31623, 0.56234};
   // An evaluation's first solve, from rest or warm-started: 1e-6 leaves 3e-4 of a Jacobian
   // column's error from rest (below the column's own) and is below the forcing of the trim step
   // that follows a warm start (trim_forcing times a residual of about 1e-4 at a nearby design).

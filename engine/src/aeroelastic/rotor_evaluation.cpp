@@ -12,6 +12,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "direct_evaluation.hpp"
 #include "evaluation_tuning.hpp"
 #include "inflow_coupling.hpp"
 #include "initial_trim.hpp"
@@ -142,6 +143,8 @@ class Evaluator {
   const std::string& failure() const { return failure_; }
   // The response iterations so far.
   int responseIterations() const { return budget_.iterations(); }
+  // Whether a trim ran out of its iterations (EvaluationOptions::max_trim_iterations).
+  bool trimExhausted() const { return trim_exhausted_; }
 
  private:
   // Newton on the trim equations from (x, current) with the Broyden-updated Jacobian to
@@ -193,6 +196,7 @@ class Evaluator {
         return;
     }
     if (!out.converged) {
+      trim_exhausted_ = true;
       failure_ = "the trim did not converge in " + std::to_string(options_.max_trim_iterations) +
                  " iterations" + trimDiagnosis(x, current, jacobian);
     }
@@ -650,12 +654,15 @@ class Evaluator {
   BudgetMeter budget_;  // charged once per FET iteration of solve()
   response::SolverReport report_;
   std::string failure_;
+  bool trim_exhausted_ = false;
   int solves_ = 0;
 };
 
 }  // namespace
 
-Evaluation evaluateRotor(const model::RotorSpec& rotor, const EvaluationOptions& options) {
+namespace detail {
+
+DirectEvaluation evaluateDirect(const model::RotorSpec& rotor, const EvaluationOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   Evaluator evaluator(rotor, options);
   Evaluation out;
@@ -677,7 +684,10 @@ Evaluation evaluateRotor(const model::RotorSpec& rotor, const EvaluationOptions&
   out.response_iterations = evaluator.responseIterations();
   out.wall_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  return out;
+  const bool trim_exhausted = !out.converged && evaluator.trimExhausted();
+  return {std::move(out), trim_exhausted};
 }
+
+}  // namespace detail
 
 }  // namespace rotorstudio::aeroelastic

@@ -11,6 +11,8 @@
 // steady hub loads enter the trim equations; Newton on the trim unknowns with a
 // finite-difference Jacobian built once and Broyden-updated after that. Converged when the trim
 // residual (trim equations over the weight) is below the tolerance with the inflow consistent.
+// A trim that runs out of iterations is retried by a continuation in the blade's stiffness from
+// a tenth of it (docs/model.md section 7, "Continuation in stiffness"), within the same budget.
 #include <Eigen/Core>
 
 #include <memory>
