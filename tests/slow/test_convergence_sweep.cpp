@@ -11,8 +11,9 @@
 // (StiffBlades.ATrimThatFoldsConvergesByTheContinuationInStiffness). Every point must converge
 // but the one the goal is not yet met at (docs/validation.md): the hinged blade with 4
 // modes at that corner, whose FET solve reaches its iteration cap in the 12th trim step, at
-// theta0 28.8 deg, theta1s -22.2 deg and a trim residual of 6e-5 of the weight (with 12 modes
-// it trims there). Its failure is printed, not hidden; the test fails if any other point fails.
+// theta0 28.8 deg, theta1s -22.2 deg and a trim residual of 5e-5 of the weight (with 12 modes
+// it trims there). Its failure is printed, not hidden; the test fails if any other point fails,
+// or this one otherwise than in a response solve.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -59,7 +60,9 @@ TEST(ConvergenceSweep, EveryPointConvergesButTheOpenOne) {
                   << modes << " modes, mu " << mu << ", CT/sigma " << ct_over_sigma << ": "
                   << e.failure << "\n";
             std::cout << point.str();
-            if (stiffness == 100.0 && hinged && modes == 4 && mu == 0.4 && ct_over_sigma == 0.12)
+            // The open point may fail only as it does: a response solve near its trim.
+            if (stiffness == 100.0 && hinged && modes == 4 && mu == 0.4 && ct_over_sigma == 0.12 &&
+                e.failure.starts_with("periodic response: "))
               ++open;
             else
               failures << point.str();

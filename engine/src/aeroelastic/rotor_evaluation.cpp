@@ -181,8 +181,11 @@ class Evaluator {
         if (next.solution)
           break;
       }
-      if (!next.solution)
+      if (!next.solution) {
+        failure_ += " (trim step " + std::to_string(it) + ", before it" +
+                    trimDiagnosis(x, current, jacobian) + ")";
         return;
+      }
       const Eigen::VectorXd step = dx.head(unknowns());
       broydenUpdate(jacobian, next.residual - current.residual, step);
       if (hasSensitivityFor(*current.solution)) {
@@ -202,11 +205,11 @@ class Evaluator {
     }
   }
 
-  // Why a trim that ran out of iterations stopped, in the user's terms: its largest residual
-  // (the equation and its size over the weight) at the collective reached, and, when that is the
-  // thrust falling short while the trim Jacobian says the thrust no longer grows with collective,
-  // that the rotor is beyond the thrust it can make (stall), a physical limit, not a numerical
-  // stall.
+  // Where a trim stopped (out of iterations, or before a step whose response failed), in the
+  // user's terms: its largest residual (the equation and its size over the weight) at the
+  // collective reached, and, when that is the thrust falling short while the trim Jacobian says
+  // the thrust no longer grows with collective, that the rotor is beyond the thrust it can make
+  // (stall), a physical limit, not a numerical stall.
   std::string trimDiagnosis(const TrimVector& x, const Solve& current,
                             const Eigen::MatrixXd& jacobian) const {
     if (current.residual.size() == 0)
