@@ -11,9 +11,9 @@
 // (StiffBlades.ATrimThatFoldsConvergesByTheContinuationInStiffness). Every point must converge
 // but the one the goal is not yet met at (docs/validation.md): the hinged blade with 4
 // modes at that corner, whose FET solve reaches its iteration cap in the 12th trim step, at
-// theta0 28.8 deg, theta1s -22.2 deg and a trim residual of 5e-5 of the weight (with 12 modes
-// it trims there). Its failure is printed, not hidden; the test fails if any other point fails,
-// or this one otherwise than in a response solve.
+// theta0 28.8 deg, theta1s -22.2 deg and a trim residual of 5e-5 of the weight (with 12 modes,
+// or with 0.2 % modal structural damping, it trims there). Its failure is printed, not hidden;
+// the test fails if any other point fails, or this one otherwise than in a response solve.
 #include <gtest/gtest.h>
 
 #include <algorithm>
