@@ -27,8 +27,8 @@ struct EvaluationTuning {
   // first) or from the stage before, and the blade itself from the last (a continuation in
   // stiffness, stiffness_continuation.cpp). A decade in four geometric stages: the preset times
   // 100 at mu 0.4, CT/sigma 0.12 trims directly at a tenth of its stiffness and then through
-  // these stages in 9-12 trim iterations each, where its own trim cycles at a fold of the
-  // trimmed thrust (docs/model.md section 7; docs/validation.md, the sweep).
+  // these stages in 10-12 trim iterations each (4 modes), where its own trim cycles at a fold of
+  // the trimmed thrust (docs/model.md section 7; docs/validation.md, the sweep).
   std::array<double, 4> continuation_stiffness = {0.1, 0.17783, 0.31623, 0.56234};
   // An evaluation's first solve, from rest or warm-started: 1e-6 leaves 3e-4 of a Jacobian
   // column's error from rest (below the column's own) and is below the forcing of the trim step
