@@ -6,6 +6,7 @@
 #include <exception>
 
 #include "rotorstudio/aeroelastic/evaluation_budget.hpp"
+#include "rotorstudio/aeroelastic/warm_started_evaluation.hpp"
 #include "rotorstudio/input_error.hpp"
 #include "rotorstudio/model/number_list.hpp"
 
@@ -32,19 +33,24 @@ void checkValue(SweepParameter parameter, double value, const std::string& sourc
   }
 }
 
-// The evaluation of `rotor`, any engine exception a failed evaluation with its reason (a
-// cancellation is passed on).
-aeroelastic::Evaluation evaluateOrFail(const model::RotorSpec& rotor,
-                                       const aeroelastic::EvaluationOptions& options) {
+// The point's evaluation, warm-started from the previous point's solution if there is one; an
+// engine exception is a failed point with its reason (a cancellation is passed on).
+SweepPoint evaluatePoint(const model::RotorSpec& rotor, double value,
+                         const aeroelastic::EvaluationOptions& options,
+                         std::shared_ptr<const aeroelastic::EvaluationWarmStart> previous) {
+  SweepPoint point;
+  point.value = value;
   try {
-    return aeroelastic::evaluateRotor(rotor, options);
+    aeroelastic::WarmStartedEvaluation e =
+        aeroelastic::evaluateWarmStarted(rotor, options, std::move(previous));
+    point.warm_started = e.warm_started && e.evaluation.converged;
+    point.evaluation = std::move(e.evaluation);
   } catch (const aeroelastic::EvaluationCancelled&) {
     throw;
   } catch (const std::exception& e) {
-    aeroelastic::Evaluation failed;
-    failed.failure = e.what();
-    return failed;
+    point.evaluation.failure = e.what();
   }
+  return point;
 }
 
 }  // namespace
@@ -98,18 +104,8 @@ std::vector<SweepPoint> runFlightSweep(const model::RotorSpec& rotor, const Swee
   std::vector<SweepPoint> points;
   std::shared_ptr<const aeroelastic::EvaluationWarmStart> previous;
   for (std::size_t k = 0; k < range.values.size() && !stop.stop_requested(); ++k) {
-    const model::RotorSpec here = atSweepValue(rotor, range.parameter, range.values[k]);
-    SweepPoint point;
-    point.value = range.values[k];
-    if (previous) {
-      options.warm_start = previous;
-      point.evaluation = evaluateOrFail(here, options);
-      point.warm_started = point.evaluation.converged;
-    }
-    if (!point.warm_started) {
-      options.warm_start = nullptr;
-      point.evaluation = evaluateOrFail(here, options);
-    }
+    SweepPoint point = evaluatePoint(atSweepValue(rotor, range.parameter, range.values[k]),
+                                     range.values[k], options, previous);
     if (point.evaluation.converged)
       previous = point.evaluation.warm_start;
     points.push_back(std::move(point));

@@ -6,6 +6,7 @@
 #include <span>
 #include <stdexcept>
 
+#include "rotorstudio/aeroelastic/warm_started_evaluation.hpp"
 #include "rotorstudio/model/design_vector.hpp"
 #include "rotorstudio/numerics/thread_pool.hpp"
 #include "rotorstudio/optim/pagmo_optimizers.hpp"
@@ -36,35 +37,16 @@ StudyRunner::StudyRunner(StudySpec study, std::shared_ptr<EvaluationCache> cache
   validateStudy(study_, "study");
 }
 
-aeroelastic::Evaluation StudyRunner::evaluateFrom(const model::DesignVector& x, bool warm,
-                                                  aeroelastic::EvaluationBudget budget,
-                                                  bool keep_airloads) const {
-  aeroelastic::EvaluationOptions options;
-  options.keep_airloads = keep_airloads;
-  if (warm && baseline_evaluation_)
-    options.warm_start = baseline_evaluation_->warm_start;
-  options.budget = std::move(budget);
-  return aeroelastic::evaluateRotor(model::applyDesign(study_.rotor, x, "design"), options);
-}
-
 aeroelastic::Evaluation StudyRunner::evaluateInDetail(const model::DesignVector& x,
                                                       std::stop_token stop,
                                                       bool keep_airloads) const {
-  const aeroelastic::EvaluationBudget budget{study_.budget.response_iterations,
-                                             study_.budget.wall_s, std::move(stop)};
-  const bool warm = baseline_evaluation_ && baseline_evaluation_->warm_start;
-  if (!warm)
-    return evaluateFrom(x, false, budget, keep_airloads);
-  try {
-    aeroelastic::Evaluation e = evaluateFrom(x, true, budget, keep_airloads);
-    // A spent budget is the candidate's: not spent again from rest.
-    if (e.converged || e.over_budget)
-      return e;
-  } catch (const aeroelastic::EvaluationCancelled&) {
-    throw;
-  } catch (const std::exception&) {  // retried from rest, which throws what it finds itself
-  }
-  return evaluateFrom(x, false, budget, keep_airloads);
+  aeroelastic::EvaluationOptions options;
+  options.keep_airloads = keep_airloads;
+  options.budget = {study_.budget.response_iterations, study_.budget.wall_s, std::move(stop)};
+  return aeroelastic::evaluateWarmStarted(
+             model::applyDesign(study_.rotor, x, "design"), options,
+             baseline_evaluation_ ? baseline_evaluation_->warm_start : nullptr)
+      .evaluation;
 }
 
 const DesignResult& StudyRunner::baseline() {
@@ -72,8 +54,11 @@ const DesignResult& StudyRunner::baseline() {
     // Always computed (not taken from the cache): its solution is every candidate's warm start;
     // with its sectional airloads, which a user compares designs with.
     const model::DesignVector x = study_.baseline();
-    // The run's reference: no budget.
-    aeroelastic::Evaluation e = evaluateFrom(x, false, {}, true);
+    // The run's reference: from rest, no budget.
+    aeroelastic::EvaluationOptions options;
+    options.keep_airloads = true;
+    aeroelastic::Evaluation e =
+        aeroelastic::evaluateRotor(model::applyDesign(study_.rotor, x, "design"), options);
     DesignResult r = toDesignResult(x, e);
     if (!r.converged)
       throw std::runtime_error("the baseline design does not converge: " + r.failure);

@@ -117,9 +117,6 @@ class StudyRunner {
  private:
   StudyResult execute(const optim::GaResult* previous, const StudyObserver& observe,
                       std::stop_token stop);
-  aeroelastic::Evaluation evaluateFrom(const model::DesignVector& x, bool warm,
-                                       aeroelastic::EvaluationBudget budget,
-                                       bool keep_airloads = false) const;
   // The result of evaluating `x` now (the cache neither read nor written); nullopt if cancelled
   // by `stop`. Needs baseline().
   std::optional<DesignResult> compute(const model::DesignVector& x, std::stop_token stop) const;
