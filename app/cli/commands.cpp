@@ -10,6 +10,7 @@ void register_commands(CLI::App& app, CommandRunner& runner) {
   addCrossEvaluateCommand(app, runner);
   addReproduceCommand(app, runner);
   addSweepCommand(app, runner);
+  addSensitivityCommand(app, runner);
 }
 
 }  // namespace rotorstudio::cli

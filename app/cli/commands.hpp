@@ -28,5 +28,6 @@ void addReportCommand(CLI::App& app, CommandRunner& runner);
 void addCrossEvaluateCommand(CLI::App& app, CommandRunner& runner);
 void addReproduceCommand(CLI::App& app, CommandRunner& runner);
 void addSweepCommand(CLI::App& app, CommandRunner& runner);
+void addSensitivityCommand(CLI::App& app, CommandRunner& runner);
 
 }  // namespace rotorstudio::cli
