@@ -8,10 +8,15 @@
 #include <QApplication>
 #include <QImage>
 #include <QMenu>
+#include <QMenuBar>
 #include <QMessageBox>
+#include <QSet>
+#include <QTabWidget>
 #include <QTemporaryDir>
 #include <QTimer>
 #include <QtTest>
+
+#include <utility>
 
 #include "answer_question.hpp"
 #include "rotorstudio/ui/main_window.hpp"
@@ -33,7 +38,8 @@ class TestMainWindow : public QObject {
     QCOMPARE(plot->title().text(), QStringLiteral("GA convergence"));
   }
 
-  // The File menu's items answer the platform's standard shortcuts.
+  // The File menu's items answer the platform's standard shortcuts, and every one has a
+  // shortcut: Ctrl+Shift+S and Ctrl+Q where the platform has none for Save As and Quit.
   void fileMenuHasTheStandardShortcuts() {
     rotorstudio::ui::MainWindow window;
     auto* file = window.findChild<QMenu*>(QStringLiteral("fileMenu"));
@@ -41,13 +47,41 @@ class TestMainWindow : public QObject {
     QMap<QString, QKeySequence> shortcut;
     for (QAction* action : file->actions())
       shortcut[action->text().remove(QLatin1Char('&'))] = action->shortcut();
-    QCOMPARE(shortcut.value(QStringLiteral("New session...")), QKeySequence(QKeySequence::New));
-    QCOMPARE(shortcut.value(QStringLiteral("Open session...")), QKeySequence(QKeySequence::Open));
-    QCOMPARE(shortcut.value(QStringLiteral("Save session as...")),
-             QKeySequence(QKeySequence::SaveAs));
-    QCOMPARE(shortcut.value(QStringLiteral("Export rotor...")), QKeySequence(QKeySequence::Save));
-    QCOMPARE(shortcut.value(QStringLiteral("Quit")), QKeySequence(QKeySequence::Quit));
-    QVERIFY(!QKeySequence(QKeySequence::Save).isEmpty());  // the platform has them
+    const auto expected = [](QKeySequence::StandardKey key, const char* fallback) {
+      const QKeySequence standard(key);
+      return standard.isEmpty() ? QKeySequence(QString::fromLatin1(fallback)) : standard;
+    };
+    const QList<std::pair<QString, QKeySequence>> items{
+        {QStringLiteral("New session..."), expected(QKeySequence::New, "Ctrl+N")},
+        {QStringLiteral("Open session..."), expected(QKeySequence::Open, "Ctrl+O")},
+        {QStringLiteral("Save session as..."), expected(QKeySequence::SaveAs, "Ctrl+Shift+S")},
+        {QStringLiteral("Export rotor..."), expected(QKeySequence::Save, "Ctrl+S")},
+        {QStringLiteral("Quit"), expected(QKeySequence::Quit, "Ctrl+Q")}};
+    for (const auto& [text, keys] : items) {
+      QVERIFY2(!shortcut.value(text).isEmpty(), qPrintable(text + QStringLiteral(": none")));
+      QCOMPARE(shortcut.value(text), keys);
+    }
+  }
+
+  // Alt+letter reaches one place: the menus' and the tabs' mnemonics are distinct.
+  void mnemonicsAreDistinct() {
+    rotorstudio::ui::MainWindow window;
+    QStringList texts;
+    for (QAction* menu : window.menuBar()->actions())
+      texts << menu->text();
+    auto* tabs = window.findChild<QTabWidget*>(QStringLiteral("mainTabs"));
+    QVERIFY(tabs != nullptr);
+    for (int i = 0; i < tabs->count(); ++i)
+      texts << tabs->tabText(i);
+    QSet<QChar> seen;
+    for (const QString& text : texts) {
+      const qsizetype at = text.indexOf(QLatin1Char('&'));
+      QVERIFY2(at >= 0 && at + 1 < text.size(), qPrintable(text + QStringLiteral(": no mnemonic")));
+      const QChar key = text.at(at + 1).toLower();
+      QVERIFY2(!seen.contains(key),
+               qPrintable(text + QStringLiteral(": Alt+") + key + QStringLiteral(" is taken")));
+      seen.insert(key);
+    }
   }
 
   void closingWithUnsavedRotorEditsAsksFirst() {

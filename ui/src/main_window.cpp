@@ -19,6 +19,7 @@
 #include <QSplitter>
 #include <QStatusBar>
 #include <QTabWidget>
+#include <QTimer>
 #include <QUndoStack>
 #include <QVBoxLayout>
 
@@ -35,6 +36,7 @@
 #include "rotorstudio/ui/design_plot.hpp"
 #include "rotorstudio/ui/explore_panel.hpp"
 #include "rotorstudio/ui/fan_plot.hpp"
+#include "rotorstudio/ui/memory_run.hpp"
 #include "rotorstudio/ui/plot_refresher.hpp"
 #include "rotorstudio/ui/progress_text.hpp"
 #include "rotorstudio/ui/recent_files.hpp"
@@ -42,13 +44,18 @@
 #include "rotorstudio/ui/rotor_document.hpp"
 #include "rotorstudio/ui/rotor_panel.hpp"
 #include "rotorstudio/ui/run_controller.hpp"
+#include "rotorstudio/ui/runs_change.hpp"
 #include "rotorstudio/ui/runs_list.hpp"
 #include "rotorstudio/ui/settings_panel.hpp"
+#include "rotorstudio/ui/standard_shortcut.hpp"
 #include "rotorstudio/version.hpp"
 
 namespace rotorstudio::ui {
 
 namespace {
+
+// How often a session another process writes is read again (a run's generations take seconds).
+constexpr int kLivePollMs = 1000;
 
 // The study a new window starts from: the paper's case II (min-max, linear inflow).
 study::StudySpec defaultStudy() {
@@ -90,6 +97,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   controller_ = new RunController(this);
   refresher_ = new PlotRefresher(this);
   recent_ = new RecentFiles(this);
+  live_timer_ = new QTimer(this);
+  live_timer_->setInterval(kLivePollMs);
+  connect(live_timer_, &QTimer::timeout, this, &MainWindow::pollSession);
   const study::StudySpec study = defaultStudy();
   rotor_ = new RotorDocument(study.rotor, this);
 
@@ -101,7 +111,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   rotor_panel_ = new RotorPanel(rotor_, tabs_);
   tabs_->addTab(rotor_panel_, tr("R&otor"));
   explore_ = new ExplorePanel([this](QString* error) { return currentStudy(error); }, tabs_);
-  tabs_->addTab(explore_, tr("&Explore"));
+  tabs_->addTab(explore_, tr("E&xplore"));  // Alt+E is the Edit menu
   splitter->addWidget(tabs_);
   splitter->setStretchFactor(0, 0);
   splitter->setStretchFactor(1, 1);
@@ -257,14 +267,15 @@ void MainWindow::buildMenus() {
   connect(recent_, &RecentFiles::changed, this, &MainWindow::fillRecentMenu);
   fillRecentMenu();
   file->addAction(tr("Save session &as..."), this, &MainWindow::saveSessionAsDialog)
-      ->setShortcut(QKeySequence::SaveAs);
+      ->setShortcuts(standardShortcut(QKeySequence::SaveAs, QKeySequence(tr("Ctrl+Shift+S"))));
   file->addSeparator();
   file->addAction(tr("&Import rotor..."), rotor_panel_, &RotorPanel::importDialog);
   // The session is written as a run goes: what Save keeps is the rotor's edits (the title's *).
   file->addAction(tr("&Export rotor..."), rotor_panel_, &RotorPanel::exportDialog)
       ->setShortcut(QKeySequence::Save);
   file->addSeparator();
-  file->addAction(tr("&Quit"), this, &QWidget::close)->setShortcut(QKeySequence::Quit);
+  file->addAction(tr("&Quit"), this, &QWidget::close)
+      ->setShortcuts(standardShortcut(QKeySequence::Quit, QKeySequence(tr("Ctrl+Q"))));
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
   QUndoStack* stack = rotor_->undoStack();
   undo_ = edit->addAction(tr("&Undo"), stack, &QUndoStack::undo);
@@ -304,6 +315,10 @@ bool MainWindow::showTab(const QString& title) {
   return false;
 }
 
+bool MainWindow::followsLiveRun() const {
+  return live_timer_->isActive();
+}
+
 QString MainWindow::message() const {
   return message_->text();
 }
@@ -334,7 +349,7 @@ void MainWindow::updateTitle() {
   setWindowTitle(title + QStringLiteral("[*]"));
 }
 
-study::StudySpec MainWindow::attachSession(const QString& path) {
+study::StudySpec MainWindow::attachSession(const QString& path, bool keep_plots) {
   auto session = std::make_unique<database::Session>(
       database::Session::open(std::filesystem::path(path.toStdString()), true));
   const std::vector<database::RunRecord> runs = session->runs();
@@ -342,9 +357,12 @@ study::StudySpec MainWindow::attachSession(const QString& path) {
   session_ = std::move(session);
   session_path_ = path;
   recent_->add(path);
-  reductions_.clear();
-  run_in_memory_ = false;  // its plots are cleared: what closing would lose is gone already
-  clearPlots();
+  run_in_memory_ = false;  // saved into this file, or its plots are cleared: nothing to lose
+  memory_runs_.clear();
+  if (!keep_plots) {
+    reductions_.clear();
+    clearPlots();
+  }
   refreshRuns();
   updateTitle();
   return study;
@@ -376,6 +394,14 @@ bool MainWindow::openSession(const QString& path) {
     if (!interrupted.isEmpty())
       opened += tr("; interrupted (their process ended before finishing them), to resume: run %1")
                     .arg(interrupted.join(QStringLiteral(", ")));
+    QStringList live;
+    for (const database::RunRecord& run : seen_runs_) {
+      if (run.status == "running")
+        live << QString::number(run.id);
+    }
+    if (!live.isEmpty())
+      opened += tr("; being written by another process, shown as its generations come: run %1")
+                    .arg(live.join(QStringLiteral(", ")));
   }
   showMessage(opened);
   runs_list_->selectRun(last);
@@ -387,6 +413,8 @@ bool MainWindow::saveSessionAs(const QString& path) {
     showMessage(tr("Stop the run before saving the session under another name."), true);
     return false;
   }
+  const std::size_t saved_runs = memory_runs_.size();
+  long long shown = 0;  // the run in memory shown, as saved
   try {
     const std::filesystem::path target = path.toStdString();
     if (session_) {
@@ -396,15 +424,50 @@ bool MainWindow::saveSessionAs(const QString& path) {
       const std::optional<study::StudySpec> spec = currentStudy(&error);
       if (!spec)
         throw std::runtime_error(error.toStdString());
-      database::Session::create(target, *spec);
+      saveMemoryRuns(target, *spec, &shown);
     }
-    attachSession(path);
+    attachSession(path, true);
   } catch (const std::exception& e) {
     showMessage(tr("Could not save the session: %1").arg(QString::fromStdString(e.what())), true);
     return false;
   }
-  showMessage(tr("Saved the session as %1: new runs go there.").arg(path));
+  if (shown != 0) {  // the same plots, now read from the file, under the run's id there
+    {
+      const QSignalBlocker quiet(runs_list_);
+      runs_list_->selectRun(shown);
+    }
+    showStoredRun(shown);
+    updateResume();
+  }
+  showMessage(saved_runs == 0
+                  ? tr("Saved the session as %1: new runs go there.").arg(path)
+                  : tr("Saved the session as %1 with the %n run(s) kept in memory: new runs go "
+                       "there.",
+                       nullptr, static_cast<int>(saved_runs))
+                        .arg(path));
   return true;
+}
+
+void MainWindow::saveMemoryRuns(const std::filesystem::path& target, const study::StudySpec& study,
+                                long long* shown) {
+  // Session::create writes the file whole under a temporary name first (and refuses a file that
+  // exists); the runs go in after it, each generation in its own transaction as a run writes it.
+  std::exception_ptr error;
+  {
+    database::Session session = database::Session::create(target, study);
+    try {
+      for (const std::shared_ptr<const MemoryRun>& run : memory_runs_)
+        *shown = run->saveInto(session);
+    } catch (...) {
+      error = std::current_exception();
+    }
+  }             // closed: its WAL folded into the file
+  if (error) {  // a file holding part of what was shown is not left behind
+    std::error_code ignored;
+    for (const char* suffix : {"", "-wal", "-shm"})
+      std::filesystem::remove(target.string() + suffix, ignored);
+    std::rethrow_exception(error);
+  }
 }
 
 void MainWindow::saveSessionAsDialog() {
@@ -445,10 +508,13 @@ bool MainWindow::newSession(const QString& path) {
     return false;
   }
   session_.reset();
+  seen_runs_.clear();
+  live_timer_->stop();
   session_path_ = path;
   recent_->add(path);
   reductions_.clear();
   run_in_memory_ = false;  // as in attachSession
+  memory_runs_.clear();
   runs_list_->clear();
   clearPlots();
   updateTitle();
@@ -561,13 +627,82 @@ void MainWindow::clearPlots() {
 }
 
 void MainWindow::refreshRuns() {
-  if (!session_)
+  if (!session_) {
+    live_timer_->stop();
     return;
+  }
   try {
-    runs_list_->setRuns(session_->runs());
+    seen_runs_ = session_->runs();
+    runs_list_->setRuns(seen_runs_);
   } catch (const std::exception& e) {
     showMessage(tr("Could not read the runs: %1").arg(QString::fromStdString(e.what())), true);
   }
+  followLiveRuns();
+}
+
+void MainWindow::followLiveRuns() {
+  // A run of this window's own goes through its worker's signals; another process's is read.
+  const bool others_running =
+      session_ && !controller_->isRunning() &&
+      std::any_of(seen_runs_.begin(), seen_runs_.end(),
+                  [](const database::RunRecord& r) { return r.status == "running"; });
+  if (!others_running)
+    live_timer_->stop();
+  else if (!live_timer_->isActive())
+    live_timer_->start();
+}
+
+void MainWindow::pollSession() {
+  if (!session_ || controller_->isRunning()) {
+    live_timer_->stop();
+    return;
+  }
+  std::vector<database::RunRecord> runs;
+  try {
+    runs = session_->runs();
+  } catch (const std::exception& e) {
+    live_timer_->stop();
+    showMessage(tr("Could not read the runs: %1").arg(QString::fromStdString(e.what())), true);
+    return;
+  }
+  const RunsChange change = compareRuns(seen_runs_, runs);
+  seen_runs_ = runs;
+  runs_list_->setRuns(runs);
+  const long long shown = runs_list_->selectedRun();
+  const auto lists = [](const std::vector<long long>& ids, long long id) {
+    return std::find(ids.begin(), ids.end(), id) != ids.end();
+  };
+  bool shown_ended = false;
+  for (const database::RunRecord& run : change.ended)
+    shown_ended = shown_ended || run.id == shown;
+  if (lists(change.advanced, shown) || shown_ended)
+    showStoredRun(shown);
+  const auto live = std::find_if(runs.begin(), runs.end(), [shown](const database::RunRecord& r) {
+    return r.id == shown && r.status == "running";
+  });
+  if (live != runs.end())
+    generation_label_->setText(tr("Generation %1/%2 (written by another process)")
+                                   .arg(std::max(live->last_generation, 0))
+                                   .arg(live->generations));
+  else if (shown_ended)
+    generation_label_->clear();
+  for (const database::RunRecord& run : change.ended)
+    showMessage(endedText(run), run.status == "failed" || run.status == "interrupted");
+  if (!change.running)
+    live_timer_->stop();
+}
+
+QString MainWindow::endedText(const database::RunRecord& run) {
+  const QString status = QString::fromStdString(run.status);
+  QString text = tr("Run %1 has ended: %2 after generation %3")
+                     .arg(run.id)
+                     .arg(status)
+                     .arg(run.last_generation);
+  if (run.status == "interrupted")
+    text += tr(" (the process writing it is gone; it can be resumed)");
+  else if (!run.failure.empty())
+    text += tr(" (%1)").arg(QString::fromStdString(run.failure));
+  return text;
 }
 
 void MainWindow::onRunStarted(qint64 run_id) {
@@ -618,7 +753,9 @@ void MainWindow::onRunFinished(const RunSummary& summary) {
   remaining_label_->clear();
   const bool failed = summary.status == QStringLiteral("failed");
   setEmptyText(failed ? tr("The run failed: no generation to show") : tr("No generation to show"));
-  if (!failed && summary.run_id == 0) {  // in memory
+  if (summary.memory_run && summary.memory_run->ended())  // a run that began (a study refused
+    memory_runs_.push_back(summary.memory_run);           // before has nothing to keep)
+  if (!failed && summary.run_id == 0) {                   // in memory
     const auto best = model::DesignVector::fromArray(summary.best_design);
     const QString label = tr("best of the last run");
     fan_plot_->showDesign(summary.study.rotor, best, label);
@@ -733,7 +870,8 @@ bool MainWindow::confirmRunInMemory() {
   const QMessageBox::StandardButton answer = QMessageBox::question(
       this, tr("Run not in a session file"),
       tr("The run shown is kept in memory only (it was started with no session file): closing "
-         "the window loses it. Close anyway? (To keep a run, start it after File > New session.)"),
+         "the window loses it. Close anyway? (To keep it, cancel and use File > Save session "
+         "as.)"),
       QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Cancel);
   return answer == QMessageBox::Discard;
 }

@@ -8,8 +8,8 @@
 #include <utility>
 
 #include "rotorstudio/database/session.hpp"
-#include "rotorstudio/study/study_runner.hpp"
 #include "rotorstudio/study/study_service.hpp"
+#include "rotorstudio/ui/memory_run.hpp"
 
 namespace rotorstudio::ui {
 
@@ -51,20 +51,6 @@ RunSummary summaryOf(const study::StudySpec& spec, const study::StudyResult& r, 
   return s;
 }
 
-// Tracks the best design whose response is shown, so a response is fetched once per new best.
-class BestTracker {
- public:
-  bool changed(const model::DesignVector& x) {
-    if (shown_ && *shown_ == x)
-      return false;
-    shown_ = x;
-    return true;
-  }
-
- private:
-  std::optional<model::DesignVector> shown_;
-};
-
 }  // namespace
 
 RunWorker::RunWorker(study::StudySpec spec, QString session_path, std::stop_token stop)
@@ -82,22 +68,31 @@ void RunWorker::run() {
     summary.message = QString::fromStdString(e.what());
     emit failed(summary.message);
   }
+  summary.memory_run = memory_run_;  // ended: the service finished or failed it
   emit finished(summary);
 }
 
 RunSummary RunWorker::runInMemory() {
-  study::StudyRunner runner(spec_);
-  const AzimuthResponse baseline = azimuthResponse(runner.baselineEvaluation());
-  AzimuthResponse best;
-  BestTracker tracker;
-  CandidateTiming timing;
-  const study::StudyObserver observe = [&](const study::StudyProgress& p) {
-    if (tracker.changed(p.best.design))
-      best = azimuthResponse(runner.evaluateInDetail(p.best.design));
-    timing.add(p.batch, spec_.baseline());
-    emit generationCompleted(snapshotOf(spec_, p, timing, baseline, best));
+  memory_run_ = std::make_shared<MemoryRun>();
+  study::StudyService service(*memory_run_);
+  const study::RunOutcome outcome = service.start(spec_, callbacks(), stop_);
+  return summaryOf(spec_, outcome.result, 0);
+}
+
+study::RunCallbacks RunWorker::callbacks() {
+  // The service hands over every response it records (the baseline's, then each new best's
+  // before the generation that found it); each snapshot carries the latest two.
+  study::RunCallbacks callbacks;
+  if (!session_path_.isEmpty())
+    callbacks.started = [this](long long id) { emit runStarted(id); };
+  callbacks.response = [this](const std::string& label, const aeroelastic::Evaluation& e) {
+    (label == "baseline" ? baseline_ : best_) = azimuthResponse(e);
   };
-  return summaryOf(spec_, runner.run(observe, stop_), 0);
+  callbacks.generation = [this](const study::StudyProgress& p) {
+    timing_.add(p.batch, spec_.baseline());
+    emit generationCompleted(snapshotOf(spec_, p, timing_, baseline_, best_));
+  };
+  return callbacks;
 }
 
 RunSummary RunWorker::runInSession() {
@@ -109,23 +104,10 @@ RunSummary RunWorker::runInSession() {
     throw database::DatabaseError(path.string() + ": is read-only: a run cannot be written to it");
   if (resume_run_ != 0)
     spec_ = session.runStudy(resume_run_);  // the snapshots count its generations
-  // The service says the run's id as it starts and hands over every response it records (the
-  // baseline's, then each new best's before the generation that found it).
-  AzimuthResponse baseline, best;
-  CandidateTiming timing;
-  study::RunCallbacks callbacks;
-  callbacks.started = [this](long long id) { emit runStarted(id); };
-  callbacks.response = [&](const std::string& label, const aeroelastic::Evaluation& e) {
-    (label == "baseline" ? baseline : best) = azimuthResponse(e);
-  };
-  callbacks.generation = [&](const study::StudyProgress& p) {
-    timing.add(p.batch, spec_.baseline());
-    emit generationCompleted(snapshotOf(spec_, p, timing, baseline, best));
-  };
   study::StudyService service(session);
   const study::RunOutcome outcome =
-      resume_run_ != 0 ? service.resume(resume_run_, std::nullopt, std::nullopt, callbacks, stop_)
-                       : service.start(spec_, callbacks, stop_);
+      resume_run_ != 0 ? service.resume(resume_run_, std::nullopt, std::nullopt, callbacks(), stop_)
+                       : service.start(spec_, callbacks(), stop_);
   return summaryOf(spec_, outcome.result, outcome.run_id);
 }
 

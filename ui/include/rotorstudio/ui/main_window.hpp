@@ -8,21 +8,26 @@
 // against the baseline and the shown run's best, and cross-evaluation with another inflow). The
 // status bar shows the generation, the evaluation rate and the estimated time left. Edit > Undo and
 // Redo act on the rotor's edits; the title marks unsaved rotor edits ([*]) until the rotor is
-// exported or loaded. File > Save session as copies the open session (database backup API) and
-// continues in the copy; File > Open recent lists the sessions used lately (RecentFiles). A run of
-// the session that did not finish can be resumed from the runs list.
+// exported or loaded. File > Save session as copies the open session (database backup API), or
+// writes the runs kept in memory into a new one, and continues in it; File > Open recent lists the
+// sessions used lately (RecentFiles). A run of the session that did not finish can be resumed from
+// the runs list.
 //
 // Runs go through a RunController (a worker thread per run); the window reads the open session
 // on its own read-only connection (GUI thread) for the runs list and for stored runs, while a
 // run writes through the worker's connection (WAL). Without a session file a run is kept in
-// memory only (closing the window then asks first). Closing the window stops a run and waits for
-// its thread.
+// memory only (closing the window then asks first; Save session as writes it into a session).
+// A run of the open session that another process writes (the CLI, an MPI job) is followed live:
+// the window reads the session again every second while such a run is running. Closing the
+// window stops a run and waits for its thread.
 #include <QMainWindow>
 #include <QString>
 
 #include <array>
+#include <filesystem>
 #include <map>
 #include <memory>
+#include <vector>
 
 #include "rotorstudio/study/study_spec.hpp"
 #include "rotorstudio/ui/progress_text.hpp"
@@ -33,6 +38,7 @@ class QLabel;
 class QMenu;
 class QPushButton;
 class QTabWidget;
+class QTimer;
 
 namespace rotorstudio::database {
 class Session;
@@ -46,6 +52,7 @@ class DesignPlot;
 class ExplorePanel;
 class FanPlot;
 class LivePlot;
+class MemoryRun;
 class PlotRefresher;
 class RecentFiles;
 class ReductionPlot;
@@ -67,9 +74,11 @@ class MainWindow : public QMainWindow {
   // runs are added to it. Returns false, with the reason shown, for a file that is not a session
   // (or while a run is going).
   bool openSession(const QString& path);
-  // Writes the open session to a new file at `path` and goes on in it (settings and rotor kept
-  // as they are); without a session file yet, creates one holding the settings as shown.
-  // Returns false, with the reason shown, when the file exists or cannot be written.
+  // Writes the open session to a new file at `path` and goes on in it (settings, rotor and plots
+  // kept as they are); without a session file yet, creates one holding the settings as shown and
+  // every run kept in memory since (MemoryRun::saveInto), the run shown then read from it.
+  // Returns false, with the reason shown, when a run is going or the file exists or cannot be
+  // written (nothing is left at `path` then).
   bool saveSessionAs(const QString& path);
   // Continues run `run_id` of the open session (RunController::resume).
   bool resumeRun(long long run_id);
@@ -109,6 +118,8 @@ class MainWindow : public QMainWindow {
   RotorDocument* rotorDocument() const { return rotor_; }
   RotorPanel* rotorPanel() const { return rotor_panel_; }
   ExplorePanel* explorePanel() const { return explore_; }
+  // Whether the window polls its session for a run another process is writing.
+  bool followsLiveRun() const;
 
  protected:
   // With rotor edits not exported (the undo stack is not clean) asks first: Save (the export
@@ -140,7 +151,16 @@ class MainWindow : public QMainWindow {
   // Undo and Redo name the edit they act on, and are off while a run is going (the rotor editor
   // is locked then).
   void updateUndoActions();
+  // Reads the session's runs into the list, and follows those another process writes.
   void refreshRuns();
+  // Polls the session (pollSession, every second) while a run of it that this window does not
+  // run is running, and not otherwise.
+  void followLiveRuns();
+  // Reads the runs again: the list, the plots of the run shown when it gained a generation or
+  // ended, and a message for every run that ended (completed, failed, interrupted: its process
+  // gone). Stops polling once no run is running.
+  void pollSession();
+  static QString endedText(const database::RunRecord& run);
   void clearPlots();
   void openSessionDialog();
   void newSessionDialog();
@@ -151,7 +171,12 @@ class MainWindow : public QMainWindow {
   void fillRecentMenu();
   // Reads the session at `path` on the window's connection and lists its runs; returns the
   // study to show (see openSession). Throws DatabaseError.
-  study::StudySpec attachSession(const QString& path);
+  // With `keep_plots` (Save As) the plots and the reductions seen stay as they are.
+  study::StudySpec attachSession(const QString& path, bool keep_plots = false);
+  // Creates a session at `target` for `study` holding memory_runs_; `shown` gets the id there of
+  // the last one. Throws (and removes the file) when it cannot be written.
+  void saveMemoryRuns(const std::filesystem::path& target, const study::StudySpec& study,
+                      long long* shown);
   void updateResume();
   void onRunStarted(qint64 run_id);
   // Opens the session file a run has just created (no effect with a session open or no file).
@@ -191,13 +216,17 @@ class MainWindow : public QMainWindow {
   QLabel* remaining_label_ = nullptr;
   RunController* controller_ = nullptr;
   PlotRefresher* refresher_ = nullptr;
+  QTimer* live_timer_ = nullptr;  // pollSession, while another process writes a run of it
 
   QString session_path_;
   std::unique_ptr<database::Session> session_;  // read-only, GUI thread
+  std::vector<database::RunRecord> seen_runs_;  // as last read from session_
   long long live_run_ = 0;                      // the session's id of the run going (0: none)
   int runs_before_ = 0;                         // runs listed when the last run started
   QString shown_study_;                         // the name of the study of the run shown
   bool run_in_memory_ = false;  // a run shown was started without a session file (not stored)
+  // The runs kept in memory since the window last had no session file, oldest first (Save As).
+  std::vector<std::shared_ptr<const MemoryRun>> memory_runs_;
   std::map<long long, std::array<double, 6>> reductions_;  // of runs seen live (not stored)
 };
 

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 #include "rotorstudio/aeroelastic/rotor_evaluation.hpp"
@@ -47,7 +48,9 @@ struct RunSnapshot {
 };
 
 // How a run ended. `status` is the GA's ("completed", "stalled", "stopped") or "failed", with
-// `message` saying why; `run_id` is the session's run (0 for a run not kept in a session).
+// `message` saying why; `run_id` is the session's run (0 for a run not kept in a session), and
+// `memory_run` the whole record of a run kept in memory (null for a session's run).
+class MemoryRun;
 struct RunSummary {
   QString status;
   QString message;
@@ -57,6 +60,7 @@ struct RunSummary {
   double wall_s = 0.0;
   std::array<double, 4> best_design{};  // the best design found (the baseline if none)
   study::StudySpec study;               // the study the run ran
+  std::shared_ptr<const MemoryRun> memory_run;
 };
 
 }  // namespace rotorstudio::ui

@@ -1,16 +1,15 @@
 #pragma once
 // RunWorker: one optimization run, executed by run() on the worker thread it was moved to
 // (RunController owns the thread). It reads nothing from widgets: the study, the session path and
-// the stop token are copied in at construction. With a session path the run goes into that
-// session file (study::StudyService on a connection of the worker thread; the file is created if
-// missing), otherwise it runs in memory (study::StudyRunner). A resuming worker continues a run
+// the stop token are copied in at construction. The run goes through study::StudyService: with a
+// session path into that session file (on a connection of the worker thread; the file is created
+// if missing), otherwise into a MemoryRun, handed over with the run's summary so that the window
+// can save it into a session later. A resuming worker continues a run
 // of a session instead (StudyService::resume: the stored generations replay from the evaluation
 // cache, then the run goes on to its requested generations), with the study stored for it.
 //
-// Responses over azimuth: in a session, the service hands over those of the baseline and of
-// every new best design as it records them, before the generation's callback; in memory, the
-// worker computes them once per new best (StudyRunner::evaluateInDetail). Either way each
-// snapshot carries both responses.
+// Responses over azimuth: the service hands over those of the baseline and of every new best
+// design as it records them, before the generation's callback; each snapshot carries both.
 //
 // Signals are emitted from the worker thread; receivers in the GUI thread get them queued. Every
 // exception ends the run with failed(message) followed by finished (status "failed"); finished is
@@ -18,12 +17,16 @@
 #include <QObject>
 #include <QString>
 
+#include <memory>
 #include <stop_token>
 
+#include "rotorstudio/study/study_service.hpp"
 #include "rotorstudio/study/study_spec.hpp"
 #include "rotorstudio/ui/run_snapshot.hpp"
 
 namespace rotorstudio::ui {
+
+class MemoryRun;
 
 class RunWorker : public QObject {
   Q_OBJECT
@@ -46,11 +49,16 @@ class RunWorker : public QObject {
  private:
   RunSummary runInMemory();
   RunSummary runInSession();
+  // What the service reports, turned into this worker's signals.
+  study::RunCallbacks callbacks();
 
   study::StudySpec spec_;
   QString session_path_;
   std::stop_token stop_;
-  long long resume_run_ = 0;  // 0: a new run
+  long long resume_run_ = 0;               // 0: a new run
+  std::shared_ptr<MemoryRun> memory_run_;  // the run without a session path
+  AzimuthResponse baseline_, best_;        // the latest responses recorded
+  CandidateTiming timing_;
 };
 
 }  // namespace rotorstudio::ui
