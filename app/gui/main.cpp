@@ -1,9 +1,11 @@
 // rotorstudio: the desktop application (docs/interfaces.md).
 //   rotorstudio [FILE.rotorstudy]                  open a study session (runs kept in memory
 //                                                  when no file is given)
-//   rotorstudio --screenshot OUT.png [--run-demo] [--tab NAME]
+//   rotorstudio [FILE.rotorstudy] --screenshot OUT.png [--run-demo] [--explore-best] [--tab NAME]
 //                                                  render the main window to a PNG (after a short
-//                                                  demo run, showing tab NAME) and exit
+//                                                  demo run; with the run's best evaluated in the
+//                                                  Explore tab; showing tab NAME) and exit, once
+//                                                  what it shows is computed
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
@@ -15,6 +17,8 @@
 #include <cstdlib>
 
 #include "rotorstudio/numerics/heap_retention.hpp"
+#include "rotorstudio/ui/design_evaluator.hpp"
+#include "rotorstudio/ui/explore_panel.hpp"
 #include "rotorstudio/ui/fan_plot.hpp"
 #include "rotorstudio/ui/main_window.hpp"
 #include "rotorstudio/ui/plot_refresher.hpp"
@@ -43,6 +47,54 @@ void chooseOffscreenWithoutDisplay(int argc, char** argv) {
   }
 }
 
+// Waits for the fan plot's sweep of the design shown (computed in the background), then redraws
+// the plots that changed.
+void waitForFanPlot(rotorstudio::ui::MainWindow& window) {
+  while (window.fanPlot()->isComputing()) {
+    QEventLoop fan;
+    QObject::connect(window.fanPlot(), &rotorstudio::ui::FanPlot::computed, &fan,
+                     &QEventLoop::quit);
+    fan.exec();
+  }
+  window.plotRefresher()->refresh();
+}
+
+// Cross-evaluates the best design of the run shown against its baseline in the Explore tab (with
+// the inflow chosen there, the run's own at first) and waits for it. Returns false, with the
+// reason in `error`, when there is no run's best or the evaluation failed.
+bool exploreBest(rotorstudio::ui::MainWindow& window, QString* error) {
+  rotorstudio::ui::ExplorePanel* explore = window.explorePanel();
+  rotorstudio::ui::DesignEvaluator* evaluator = explore->evaluator();
+  QEventLoop loop;
+  bool failed = false;
+  QObject::connect(evaluator, &rotorstudio::ui::DesignEvaluator::finished, &loop,
+                   &QEventLoop::quit);
+  QObject::connect(evaluator, &rotorstudio::ui::DesignEvaluator::failed, &loop, [&] {
+    failed = true;
+    loop.quit();
+  });
+  QObject::connect(evaluator, &rotorstudio::ui::DesignEvaluator::cancelled, &loop, [&] {
+    failed = true;
+    loop.quit();
+  });
+  QTimer::singleShot(kDemoTimeoutMs, &loop, [&] {
+    failed = true;
+    loop.quit();
+  });
+  if (!explore->crossEvaluate()) {
+    *error = explore->message();
+    return false;
+  }
+  loop.exec();
+  if (failed || evaluator->isBusy()) {
+    evaluator->cancel();
+    *error = explore->message();
+    return false;
+  }
+  window.plotRefresher()->refresh();
+  return true;
+}
+
 // Runs the demo study in `window` and waits for it with an event loop (the plots and the status
 // bar update as in a real session). Returns false when it did not start or did not end in time.
 bool runDemo(rotorstudio::ui::MainWindow& window) {
@@ -58,14 +110,7 @@ bool runDemo(rotorstudio::ui::MainWindow& window) {
     window.runController()->stopAndWait();
     return false;
   }
-  // The fan plot of the best design is computed in the background after the run.
-  while (window.fanPlot()->isComputing()) {
-    QEventLoop fan;
-    QObject::connect(window.fanPlot(), &rotorstudio::ui::FanPlot::computed, &fan,
-                     &QEventLoop::quit);
-    fan.exec();
-  }
-  window.plotRefresher()->refresh();
+  waitForFanPlot(window);  // of the best design, computed after the run
   return true;
 }
 
@@ -88,13 +133,20 @@ int main(int argc, char** argv) {
   const QCommandLineOption run_demo(
       QStringLiteral("run-demo"),
       QStringLiteral("With --screenshot: run a short demo optimization first (case II, "
-                     "quasi-steady aerodynamics, population 4, 2 generations)."));
+                     "quasi-steady aerodynamics, population 4, 2 generations), then evaluate its "
+                     "best design as --explore-best does."));
   const QCommandLineOption tab(
       QStringLiteral("tab"),
       QStringLiteral("With --screenshot: show the tab NAME (plots, rotor, ...) in front."),
       QStringLiteral("NAME"));
+  const QCommandLineOption explore_best(
+      QStringLiteral("explore-best"),
+      QStringLiteral("With --screenshot: evaluate the best design of the run shown (the demo's, "
+                     "or the session's newest run) against its baseline in the Explore tab, "
+                     "and wait for it."));
   parser.addOption(screenshot);
   parser.addOption(run_demo);
+  parser.addOption(explore_best);
   parser.addOption(tab);
   parser.addPositionalArgument(QStringLiteral("session"),
                                QStringLiteral("A study session (*.rotorstudy) to open."),
@@ -112,8 +164,10 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "rotorstudio: give at most one session file\n");
     return 2;
   }
-  if ((parser.isSet(run_demo) || parser.isSet(tab)) && !parser.isSet(screenshot)) {
-    std::fprintf(stderr, "rotorstudio: --run-demo and --tab go with --screenshot FILE\n");
+  if ((parser.isSet(run_demo) || parser.isSet(explore_best) || parser.isSet(tab)) &&
+      !parser.isSet(screenshot)) {
+    std::fprintf(stderr,
+                 "rotorstudio: --run-demo, --explore-best and --tab go with --screenshot FILE\n");
     return 2;
   }
 
@@ -130,9 +184,17 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (parser.isSet(screenshot)) {
+    window.show();
     if (parser.isSet(run_demo) && !runDemo(window)) {
       std::fprintf(stderr, "rotorstudio: the demo run did not finish: %s\n",
                    qPrintable(window.message()));
+      return 1;
+    }
+    waitForFanPlot(window);  // a session's run shown, or the baseline's
+    // The demo's screenshots show every tab's content: the Explore tab's comparison too.
+    const bool explore = parser.isSet(explore_best) || parser.isSet(run_demo);
+    if (QString error; explore && !exploreBest(window, &error)) {
+      std::fprintf(stderr, "rotorstudio: --explore-best: %s\n", qPrintable(error));
       return 1;
     }
     if (parser.isSet(tab) && !window.showTab(parser.value(tab))) {

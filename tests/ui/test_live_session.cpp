@@ -3,10 +3,12 @@
 // generation by generation while the window has the session open. The window's runs list and
 // plots gain every generation, the end is reported (completed; interrupted when the writer's
 // process is gone), and the window stops reading the file once no run is live.
-#include <QSignalSpy>
+#include <QLabel>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <limits>
@@ -133,6 +135,17 @@ class Writer {
   std::thread thread_;
 };
 
+// Whether a label of the status bar shows `text` exactly.
+bool statusShows(MainWindow& window, const QString& text) {
+  const QList<QLabel*> labels = window.statusBar()->findChildren<QLabel*>();
+  return std::any_of(labels.begin(), labels.end(),
+                     [&text](const QLabel* label) { return label->text() == text; });
+}
+
+QString liveGeneration(int g) {
+  return QStringLiteral("Generation %1/%2 (written by another process)").arg(g).arg(kGenerations);
+}
+
 QString runText(const MainWindow& window) {
   return window.runsList()->count() == 1 ? window.runsList()->item(0)->text() : QString();
 }
@@ -157,6 +170,7 @@ class TestLiveSession : public QObject {
     QVERIFY2(runText(window).contains(QStringLiteral("running, gen. 0/2")),
              qPrintable(runText(window)));
     QCOMPARE(window.convergencePlot()->points().size(), std::size_t{1});
+    QVERIFY(statusShows(window, liveGeneration(0)));
     for (int g = 1; g <= kGenerations; ++g) {
       writer.allow(g);
       QTRY_COMPARE_WITH_TIMEOUT(window.convergencePlot()->points().size(),
@@ -167,6 +181,7 @@ class TestLiveSession : public QObject {
           runText(window).contains(QStringLiteral("running, gen. %1/2").arg(g)),
           qPrintable(runText(window)), kSeenWithinMs);
       QVERIFY(window.reductionPlot()->reductions().has_value());
+      QVERIFY(statusShows(window, liveGeneration(g)));
       QVERIFY(window.followsLiveRun());
     }
     writer.allow(kGenerations + 1);
@@ -174,6 +189,7 @@ class TestLiveSession : public QObject {
                               qPrintable(runText(window)), kSeenWithinMs);
     QVERIFY2(window.message().contains(QStringLiteral("Run 1 has ended: completed")),
              qPrintable(window.message()));
+    QVERIFY(!statusShows(window, liveGeneration(kGenerations)));
     QVERIFY(!window.followsLiveRun());  // nothing live: no more reading
   }
 

@@ -405,6 +405,7 @@ bool MainWindow::openSession(const QString& path) {
   }
   showMessage(opened);
   runs_list_->selectRun(last);
+  showLiveGeneration();
   return true;
 }
 
@@ -677,19 +678,24 @@ void MainWindow::pollSession() {
     shown_ended = shown_ended || run.id == shown;
   if (lists(change.advanced, shown) || shown_ended)
     showStoredRun(shown);
-  const auto live = std::find_if(runs.begin(), runs.end(), [shown](const database::RunRecord& r) {
-    return r.id == shown && r.status == "running";
-  });
-  if (live != runs.end())
-    generation_label_->setText(tr("Generation %1/%2 (written by another process)")
-                                   .arg(std::max(live->last_generation, 0))
-                                   .arg(live->generations));
-  else if (shown_ended)
-    generation_label_->clear();
+  showLiveGeneration();
   for (const database::RunRecord& run : change.ended)
     showMessage(endedText(run), run.status == "failed" || run.status == "interrupted");
   if (!change.running)
     live_timer_->stop();
+}
+
+void MainWindow::showLiveGeneration() {
+  const long long shown = runs_list_->selectedRun();
+  const auto live = std::find_if(
+      seen_runs_.begin(), seen_runs_.end(),
+      [shown](const database::RunRecord& r) { return r.id == shown && r.status == "running"; });
+  if (live != seen_runs_.end())
+    generation_label_->setText(tr("Generation %1/%2 (written by another process)")
+                                   .arg(std::max(live->last_generation, 0))
+                                   .arg(live->generations));
+  else if (generation_label_->text().endsWith(tr("(written by another process)")))
+    generation_label_->clear();
 }
 
 QString MainWindow::endedText(const database::RunRecord& run) {

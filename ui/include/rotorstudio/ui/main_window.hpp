@@ -161,6 +161,8 @@ class MainWindow : public QMainWindow {
   // gone). Stops polling once no run is running.
   void pollSession();
   static QString endedText(const database::RunRecord& run);
+  // The status bar's generation of the run shown while another process writes it.
+  void showLiveGeneration();
   void clearPlots();
   void openSessionDialog();
   void newSessionDialog();
