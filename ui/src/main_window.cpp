@@ -668,7 +668,11 @@ void MainWindow::pollSession() {
   }
   const RunsChange change = compareRuns(seen_runs_, runs);
   seen_runs_ = runs;
-  runs_list_->setRuns(runs);
+  {
+    const QSignalBlocker quiet(runs_list_);  // the selection stays: redrawn below if it changed
+    runs_list_->setRuns(runs);
+  }
+  updateResume();
   const long long shown = runs_list_->selectedRun();
   const auto lists = [](const std::vector<long long>& ids, long long id) {
     return std::find(ids.begin(), ids.end(), id) != ids.end();
