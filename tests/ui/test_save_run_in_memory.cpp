@@ -2,7 +2,9 @@
 // the file holds what the window showed (the run's generations, evaluations and responses), the
 // plots stay, and closing no longer asks about a run in memory. A saved run that was stopped
 // resumes from the file like any session's run: its evaluations are there.
+#include <QAction>
 #include <QFile>
+#include <QMenu>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -31,9 +33,11 @@ namespace {
 
 constexpr int kRunTimeoutMs = 60'000;
 
-// Runs the short study with `generations` in `window`, which has no session file, stopping it
-// after its first generation if `stop_at_once`; its summary, or none when it did not end in time.
+// Shows `window` and runs the short study with `generations` in it, with no session file, stopping
+// it after its first generation if `stop_at_once`; its summary, or none when it did not end in
+// time.
 std::optional<RunSummary> runInMemory(MainWindow& window, int generations, bool stop_at_once) {
+  window.show();
   window.settingsPanel()->setStudy(shortStudy(4, generations));
   QSignalSpy finished(window.runController(), &RunController::finished);
   QMetaObject::Connection stop;
@@ -58,7 +62,6 @@ class TestSaveRunInMemory : public QObject {
 
   void saveAsWritesTheRunKeptInMemory() {
     MainWindow window;
-    window.show();
     const std::optional<RunSummary> ran = runInMemory(window, 2, false);
     QVERIFY(ran.has_value());
     const RunSummary& summary = *ran;
@@ -72,8 +75,7 @@ class TestSaveRunInMemory : public QObject {
     QVERIFY(window.reductionPlot()->reductions().has_value());
     const auto reductions = *window.reductionPlot()->reductions();
 
-    QTemporaryDir dir;
-    const QString path = dir.filePath(QStringLiteral("mem.rotorstudy"));
+    const QString path = dir_.filePath(QStringLiteral("mem.rotorstudy"));
     QVERIFY2(window.saveSessionAs(path), qPrintable(window.message()));
     QVERIFY2(window.message().contains(QStringLiteral("1 run(s) kept in memory")),
              qPrintable(window.message()));
@@ -122,13 +124,11 @@ class TestSaveRunInMemory : public QObject {
 
   void aSavedStoppedRunResumesFromTheFile() {
     MainWindow window;
-    window.show();
     const std::optional<RunSummary> ran = runInMemory(window, 2, true);
     QVERIFY(ran.has_value());
     QCOMPARE(ran->status, QStringLiteral("stopped"));
 
-    QTemporaryDir dir;
-    const QString path = dir.filePath(QStringLiteral("stopped.rotorstudy"));
+    const QString path = dir_.filePath(QStringLiteral("stopped.rotorstudy"));
     QVERIFY2(window.saveSessionAs(path), qPrintable(window.message()));
     QCOMPARE(window.runsList()->count(), 1);
     QVERIFY2(window.runsList()->item(0)->text().contains(QStringLiteral("stopped")),
@@ -145,12 +145,46 @@ class TestSaveRunInMemory : public QObject {
              qPrintable(window.runsList()->item(0)->text()));
   }
 
+  void aNewSessionAfterARunInMemoryHoldsIt() {
+    MainWindow window;
+    QVERIFY(runInMemory(window, 1, false).has_value());
+    const QString path = dir_.filePath(QStringLiteral("new.rotorstudy"));
+    QVERIFY2(window.newSession(path), qPrintable(window.message()));
+    QVERIFY(QFile::exists(path));
+    QCOMPARE(window.sessionPath(), path);
+    QCOMPARE(window.runsList()->count(), 1);
+    QVERIFY(!window.convergencePlot()->points().empty());
+  }
+
+  void openingARecentSessionOverARunInMemoryAsksFirst() {
+    const QString other = dir_.filePath(QStringLiteral("other.rotorstudy"));
+    Session::create(other.toStdString(), shortStudy(4, 1));
+    MainWindow window;
+    QVERIFY(runInMemory(window, 1, false).has_value());
+    window.recentFiles()->add(other);
+    QAction* open = nullptr;
+    for (QAction* action : window.recentMenu()->actions()) {
+      if (action->data().toString() == other)
+        open = action;
+    }
+    QVERIFY(open != nullptr);
+    bool asked = false;
+    answerNextQuestion(QMessageBox::Cancel, &asked);
+    open->trigger();
+    QVERIFY(asked);
+    QVERIFY(window.sessionPath().isEmpty());  // the run in memory stays
+    QVERIFY(!window.convergencePlot()->points().empty());
+    asked = false;
+    answerNextQuestion(QMessageBox::Discard, &asked);
+    open->trigger();
+    QVERIFY(asked);
+    QCOMPARE(window.sessionPath(), other);
+  }
+
   void aFileThatExistsIsNotWrittenOverAndTheRunStaysInMemory() {
     MainWindow window;
-    window.show();
     QVERIFY(runInMemory(window, 1, false).has_value());
-    QTemporaryDir dir;
-    const QString path = dir.filePath(QStringLiteral("taken.rotorstudy"));
+    const QString path = dir_.filePath(QStringLiteral("taken.rotorstudy"));
     {
       QFile taken(path);
       QVERIFY(taken.open(QIODevice::WriteOnly));
@@ -167,6 +201,9 @@ class TestSaveRunInMemory : public QObject {
     QVERIFY(window.close());
     QVERIFY(asked);  // still in memory only
   }
+
+ private:
+  QTemporaryDir dir_;  // each test's files have names of their own
 };
 
 QTEST_MAIN(TestSaveRunInMemory)

@@ -489,7 +489,7 @@ void MainWindow::fillRecentMenu() {
   const QStringList files = recent_->files();
   for (const QString& path : files) {
     QAction* open = recent_menu_->addAction(QFileInfo(path).fileName(), this,
-                                            [this, path] { openSession(path); });
+                                            [this, path] { openSessionAsked(path); });
     open->setToolTip(path);
     open->setData(path);
   }
@@ -508,6 +508,8 @@ bool MainWindow::newSession(const QString& path) {
     showMessage(tr("%1 exists already: open it, or choose a new file name.").arg(path), true);
     return false;
   }
+  if (!session_ && !memory_runs_.empty())  // the runs kept in memory go into the new file
+    return saveSessionAs(path);
   session_.reset();
   seen_runs_.clear();
   live_timer_->stop();
@@ -527,6 +529,12 @@ void MainWindow::openSessionDialog() {
   const QString path = QFileDialog::getOpenFileName(this, tr("Open session"), QString(),
                                                     tr("Study sessions (*.rotorstudy)"));
   if (!path.isEmpty())
+    openSessionAsked(path);
+}
+
+void MainWindow::openSessionAsked(const QString& path) {
+  // While a run goes openSession refuses, saying why: nothing to ask.
+  if (controller_->isRunning() || confirmRunInMemory(tr("opening a session")))
     openSession(path);
 }
 
@@ -874,20 +882,20 @@ bool MainWindow::confirmUnsavedRotor() {
   return false;
 }
 
-bool MainWindow::confirmRunInMemory() {
+bool MainWindow::confirmRunInMemory(const QString& action) {
   if (!run_in_memory_)
     return true;
   const QMessageBox::StandardButton answer = QMessageBox::question(
       this, tr("Run not in a session file"),
-      tr("The run shown is kept in memory only (it was started with no session file): closing "
-         "the window loses it. Close anyway? (To keep it, cancel and use File > Save session "
-         "as.)"),
+      tr("The run shown is kept in memory only (it was started with no session file): %1 loses "
+         "it. Go on anyway? (To keep it, cancel and use File > Save session as.)")
+          .arg(action),
       QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Cancel);
   return answer == QMessageBox::Discard;
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
-  if (!confirmUnsavedRotor() || !confirmRunInMemory()) {
+  if (!confirmUnsavedRotor() || !confirmRunInMemory(tr("closing the window"))) {
     event->ignore();
     return;
   }

@@ -82,7 +82,8 @@ class MainWindow : public QMainWindow {
   bool saveSessionAs(const QString& path);
   // Continues run `run_id` of the open session (RunController::resume).
   bool resumeRun(long long run_id);
-  // New runs go to a session created at `path` by the first run (the file must not exist).
+  // New runs go to a session created at `path` by the first run (the file must not exist); with
+  // runs kept in memory, the session is created at once holding them (saveSessionAs).
   bool newSession(const QString& path);
   const QString& sessionPath() const { return session_path_; }
 
@@ -130,8 +131,9 @@ class MainWindow : public QMainWindow {
  private:
   // Whether closing may go on as far as the rotor's unexported edits go (closeEvent).
   bool confirmUnsavedRotor();
-  // Whether closing may go on as far as a run kept in memory only goes (closeEvent).
-  bool confirmRunInMemory();
+  // Whether `action` (closing the window, opening a session) may go on as far as a run kept in
+  // memory only goes: asks, Discard or Cancel, when there is one.
+  bool confirmRunInMemory(const QString& action);
   QWidget* buildControls(const study::StudySpec& study);
   QWidget* buildPlots();
   // The plots of the Plots tab, and the text they show while empty (LivePlot::setEmptyText).
@@ -165,6 +167,8 @@ class MainWindow : public QMainWindow {
   void showLiveGeneration();
   void clearPlots();
   void openSessionDialog();
+  // openSession from the menus: asks first over a run kept in memory (confirmRunInMemory).
+  void openSessionAsked(const QString& path);
   void newSessionDialog();
   void saveSessionAsDialog();
   // A file name from a save dialog, with ".rotorstudy" added when it has no suffix (empty when
