@@ -462,8 +462,10 @@ void MainWindow::saveMemoryRuns(const std::filesystem::path& target, const study
     } catch (...) {
       error = std::current_exception();
     }
-  }             // closed: its WAL folded into the file
-  if (error) {  // a file holding part of what was shown is not left behind
+    // Closed here, its WAL folded into the file; on an error the file, holding part of what was
+    // shown, is not left behind.
+  }
+  if (error) {
     std::error_code ignored;
     for (const char* suffix : {"", "-wal", "-shm"})
       std::filesystem::remove(target.string() + suffix, ignored);
@@ -712,10 +714,13 @@ void MainWindow::showLiveGeneration() {
 
 QString MainWindow::endedText(const database::RunRecord& run) {
   const QString status = QString::fromStdString(run.status);
-  QString text = tr("Run %1 has ended: %2 after generation %3")
-                     .arg(run.id)
-                     .arg(status)
-                     .arg(run.last_generation);
+  QString text =
+      run.last_generation >= 0
+          ? tr("Run %1 has ended: %2 after generation %3")
+                .arg(run.id)
+                .arg(status)
+                .arg(run.last_generation)
+          : tr("Run %1 has ended: %2 before its first generation").arg(run.id).arg(status);
   if (run.status == "interrupted")
     text += tr(" (the process writing it is gone; it can be resumed)");
   else if (!run.failure.empty())
@@ -771,9 +776,10 @@ void MainWindow::onRunFinished(const RunSummary& summary) {
   remaining_label_->clear();
   const bool failed = summary.status == QStringLiteral("failed");
   setEmptyText(failed ? tr("The run failed: no generation to show") : tr("No generation to show"));
-  if (summary.memory_run && summary.memory_run->ended())  // a run that began (a study refused
-    memory_runs_.push_back(summary.memory_run);           // before has nothing to keep)
-  if (!failed && summary.run_id == 0) {                   // in memory
+  // A run kept in memory that began (one whose study was refused has nothing to keep).
+  if (summary.memory_run && summary.memory_run->ended())
+    memory_runs_.push_back(summary.memory_run);
+  if (!failed && summary.run_id == 0) {  // in memory
     const auto best = model::DesignVector::fromArray(summary.best_design);
     const QString label = tr("best of the last run");
     fan_plot_->showDesign(summary.study.rotor, best, label);

@@ -68,7 +68,7 @@ void RunWorker::run() {
     summary.message = QString::fromStdString(e.what());
     emit failed(summary.message);
   }
-  summary.memory_run = memory_run_;  // ended: the service finished or failed it
+  summary.memory_run = memory_run_;  // null in a session; ended unless refused before it began
   emit finished(summary);
 }
 
