@@ -167,7 +167,8 @@ int main(int argc, char** argv) {
     }
     std::vector<fs::path> files;
     for (const auto& entry : fs::directory_iterator(results)) {
-      if (entry.path().extension() == ".json")
+      // A program none of whose benchmarks matched the filter writes an empty file.
+      if (entry.path().extension() == ".json" && entry.file_size() > 0)
         files.push_back(entry.path());
     }
     std::sort(files.begin(), files.end());
