@@ -10,6 +10,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <string>
 
 #include "rotorstudio/database/session.hpp"
@@ -29,15 +30,13 @@ study::StudySpec smallStudy() {
   return test::presetStudy("liveness test");
 }
 
-// A child process begins a run in the session at `path` and is killed with SIGKILL.
-void beginRunAndGetKilled(const fs::path& path) {
+// Runs `work` in a child process, which is then killed with SIGKILL (no chance to close or
+// write anything more).
+void runInAChildThatIsKilled(const std::function<void()>& work) {
   const pid_t child = ::fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
-    {
-      auto s = Session::open(path);
-      s.beginRun(smallStudy(), "key");
-    }
+    work();
     ::raise(SIGKILL);
     ::_exit(3);  // not reached
   }
@@ -46,21 +45,23 @@ void beginRunAndGetKilled(const fs::path& path) {
   ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
 }
 
-// A child process creates the session at `path`, begins a run and is killed with SIGKILL while
-// its connection is open: the committed pages are still in the -wal file, which a later opening
-// must recover (a "hot" WAL).
+// A child process begins a run in the session at `path`, closes it, and is killed.
+void beginRunAndGetKilled(const fs::path& path) {
+  runInAChildThatIsKilled([&path] {
+    auto s = Session::open(path);
+    s.beginRun(smallStudy(), "key");
+  });
+}
+
+// A child process creates the session at `path`, begins a run and is killed while its
+// connection is open (raise inside the scope): the committed pages are still in the -wal file,
+// which a later opening must recover (a "hot" WAL).
 void createBeginRunAndGetKilledWhileOpen(const fs::path& path) {
-  const pid_t child = ::fork();
-  ASSERT_GE(child, 0);
-  if (child == 0) {
+  runInAChildThatIsKilled([&path] {
     auto s = Session::create(path, smallStudy());
     s.beginRun(smallStudy(), "key");
     ::raise(SIGKILL);
-    ::_exit(3);  // not reached
-  }
-  int status = 0;
-  ASSERT_EQ(::waitpid(child, &status, 0), child);
-  ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
+  });
 }
 
 std::string storedStatus(Session& s, long long run) {

@@ -4,9 +4,7 @@
 // seconds.
 #include <gtest/gtest.h>
 
-#include <fcntl.h>
 #include <signal.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -17,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "rotorstudio/database/session.hpp"
+#include "support/cli_process.hpp"
 #include "support/coarse_rotor_json.hpp"
 
 namespace fs = std::filesystem;
@@ -51,29 +50,12 @@ fs::path writeStudy(const fs::path& dir) {
 // Returns the exit status (-SIGKILL when killed) and leaves stdout in `out`.
 int runCli(const std::vector<std::string>& args, const fs::path& out,
            std::optional<std::chrono::milliseconds> kill_after = std::nullopt) {
-  const pid_t child = ::fork();
-  if (child == 0) {
-    const int fd = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    ::dup2(fd, 1);
-    const int null = ::open("/dev/null", O_WRONLY);
-    ::dup2(null, 2);
-    std::vector<char*> argv;
-    argv.push_back(const_cast<char*>(ROTORSTUDIO_CLI));
-    for (const auto& a : args)
-      argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    ::execv(ROTORSTUDIO_CLI, argv.data());
-    ::_exit(127);
-  }
+  const pid_t child = test::startCli(args, out);
   if (kill_after) {
     std::this_thread::sleep_for(*kill_after);
     ::kill(child, SIGKILL);
   }
-  int status = 0;
-  ::waitpid(child, &status, 0);
-  if (WIFSIGNALED(status))
-    return -WTERMSIG(status);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return test::finishCli(child);
 }
 
 nlohmann::json readJson(const fs::path& p) {

@@ -3,8 +3,6 @@
 // ends with the run's final status when the writer finishes.
 #include <gtest/gtest.h>
 
-#include <fcntl.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -18,38 +16,11 @@
 #include <nlohmann/json.hpp>
 
 #include "rotorstudio/database/connection.hpp"
+#include "support/cli_process.hpp"
 #include "support/coarse_rotor_json.hpp"
 
 namespace fs = std::filesystem;
 using namespace rotorstudio;
-
-namespace {
-
-// rotorstudio-cli with `args`, stdout to `out`, started in the background.
-pid_t startCli(const std::vector<std::string>& args, const fs::path& out) {
-  const pid_t child = ::fork();
-  if (child == 0) {
-    const int fd = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    ::dup2(fd, 1);
-    const int null = ::open("/dev/null", O_WRONLY);
-    ::dup2(null, 2);
-    std::vector<char*> argv = {const_cast<char*>(ROTORSTUDIO_CLI)};
-    for (const auto& a : args)
-      argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    ::execv(ROTORSTUDIO_CLI, argv.data());
-    ::_exit(127);
-  }
-  return child;
-}
-
-int finish(pid_t child) {
-  int status = 0;
-  ::waitpid(child, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-}  // namespace
 
 TEST(ReportFollow, SeesEveryGenerationOfARunAnotherProcessWrites) {
   const fs::path dir =
@@ -67,8 +38,8 @@ TEST(ReportFollow, SeesEveryGenerationOfARunAnotherProcessWrites) {
       {"ga", {{"population", 4}, {"generations", 12}, {"seed", 3}, {"threads", 1}}}};
   const fs::path study_file = dir / "follow.study.json", db = dir / "followed.rotorstudy";
   std::ofstream(study_file) << study.dump();
-  const pid_t writer = startCli({"optimize", "--study", study_file.string(), "--db", db.string()},
-                                dir / "writer.txt");
+  const pid_t writer = test::startCli(
+      {"optimize", "--study", study_file.string(), "--db", db.string()}, dir / "writer.txt");
   // Followed once the run's row is there (the session is created whole, then the run begins).
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   for (;;) {
@@ -81,9 +52,9 @@ TEST(ReportFollow, SeesEveryGenerationOfARunAnotherProcessWrites) {
       break;
   }
   const pid_t follower =
-      startCli({"report", "--db", db.string(), "--follow", "--json"}, dir / "follow.jsonl");
-  ASSERT_EQ(finish(writer), 0);
-  ASSERT_EQ(finish(follower), 0);
+      test::startCli({"report", "--db", db.string(), "--follow", "--json"}, dir / "follow.jsonl");
+  ASSERT_EQ(test::finishCli(writer), 0);
+  ASSERT_EQ(test::finishCli(follower), 0);
 
   std::ifstream in(dir / "follow.jsonl");
   std::vector<nlohmann::json> lines;
