@@ -27,7 +27,7 @@ study::StudySpec smallStudy() {
   s.rotor.analysis.modes = 6;
   s.variables = study::paperBounds(s.baseline());
   s.ga.population = 4;
-  s.ga.generations = 2;
+  s.ga.generations = 1;  // the initial batch and one more: the cache serves the second
   s.ga.seed = 5;
   return s;
 }
