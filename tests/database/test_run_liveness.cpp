@@ -122,9 +122,14 @@ TEST(RunLiveness, AKilledCreationLeavesNoSessionAndItsRemainsAreRemoved) {
   for (const char* suffix : {"", "-wal", "-shm", "-journal"})
     EXPECT_FALSE(fs::exists(partial.string() + suffix)) << suffix;
   EXPECT_TRUE(fs::exists(other));
-  int partials = 0;  // the creation's own file is gone too: only the user's is left
-  for (const auto& entry : fs::directory_iterator(path.parent_path()))
-    partials += entry.path().filename().string().find(".partial") != std::string::npos;
+  // The creation's own file is gone too: only the user's is left beside this session (the
+  // folder is shared with the other tests, which may be creating sessions at the same time).
+  int partials = 0;
+  const std::string name = path.filename().string();
+  for (const auto& entry : fs::directory_iterator(path.parent_path())) {
+    const std::string file = entry.path().filename().string();
+    partials += file.rfind(name, 0) == 0 && file.find(".partial") != std::string::npos;
+  }
   EXPECT_EQ(partials, 1);
   EXPECT_EQ(Session::open(path).study().name, "liveness test");
 }
