@@ -2,6 +2,7 @@
 // rotor and design, as docs/interfaces.md describes.
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -33,7 +34,28 @@ struct EvaluateOptions {
   int max_trim_iterations = aeroelastic::EvaluationOptions{}.max_trim_iterations;
   int threads = 1;
   bool json = false;
+  bool stability = false;
 };
+
+// The Floquet modes as a table, least stable first (docs/interfaces.md, "evaluate").
+void printStability(const aeroelastic::BladeStability& s) {
+  if (!s.failure.empty()) {
+    std::printf("stability: not analysed (%s)\n", s.failure.c_str());
+    return;
+  }
+  static constexpr std::array<const char*, 3> kVerdicts = {
+      "stable", "neutral (a mode with no damping to speak of)", "UNSTABLE"};
+  std::printf("stability (Floquet): %s, largest multiplier %.6f\n",
+              kVerdicts.at(static_cast<std::size_t>(s.floquet.verdict())),
+              s.floquet.largest_multiplier);
+  std::printf("  %-8s %16s %18s %14s\n", "mode", "frequency (/rev)", "decay rate (Omega)",
+              "damping ratio");
+  for (const auto& m : s.floquet.modes) {
+    std::printf("  %-8s %16.4f %18.5f %14.5f\n",
+                structure::toString(s.kinds.at(static_cast<std::size_t>(m.dominant_mode))),
+                m.frequency, m.decay_rate, m.damping_ratio);
+  }
+}
 
 int runEvaluate(const EvaluateOptions& o) {
   model::RotorSpec rotor = o.rotor.load();
@@ -59,6 +81,7 @@ int runEvaluate(const EvaluateOptions& o) {
   settings.max_trim_iterations = o.max_trim_iterations;
   settings.pool = o.threads > 1 ? &pool : nullptr;  // one thread: the library default, exactly
   settings.keep_airloads = !o.airloads.empty();
+  settings.stability = o.stability;
   const aeroelastic::Evaluation e = aeroelastic::evaluateRotor(rotor, settings);
   // min-max is measured against the rotor's own baseline design with the same model (1 for the
   // baseline itself); a failed evaluation has no objective.
@@ -112,6 +135,8 @@ int runEvaluate(const EvaluateOptions& o) {
       std::printf("objectives: euclidean %.4f, minmax %.4f\n",
                   out["objectives"]["euclidean"].get<double>(), *minmax);
     }
+    if (e.stability)
+      printStability(*e.stability);
   }
   return e.converged ? 0 : 1;
 }
@@ -138,6 +163,8 @@ void addEvaluateCommand(CLI::App& app, CommandRunner& runner) {
   cmd->add_option("--airloads", options->airloads,
                   "Write the sectional airloads (psi_deg,r,alpha_deg,mach,cl,cd,cm,lambda) as CSV "
                   "when the evaluation converges");
+  cmd->add_flag("--stability", options->stability,
+                "Analyse the stability of the trimmed periodic response (Floquet)");
   cmd->add_flag("--json", options->json, "Print one JSON document on stdout");
   cmd->callback([options, &runner] { runner.set([options] { return runEvaluate(*options); }); });
 }

@@ -1,5 +1,6 @@
 #include "evaluation_json.hpp"
 
+#include <complex>
 #include <numbers>
 
 #include "rotorstudio/optim/objectives.hpp"
@@ -15,6 +16,25 @@ nlohmann::json loadsJson(const loads::LoadVector& v) {
   for (std::size_t i = 0; i < 6; ++i)
     j[loads::kLoadNames[i]] = v[i];
   return j;
+}
+
+nlohmann::json stabilityJson(const aeroelastic::BladeStability& s) {
+  if (!s.failure.empty())
+    return {{"failure", s.failure}};
+  nlohmann::json modes = nlohmann::json::array();
+  for (const auto& m : s.floquet.modes) {
+    modes.push_back(
+        {{"kind", structure::toString(s.kinds.at(static_cast<std::size_t>(m.dominant_mode)))},
+         {"basis_mode", m.dominant_mode + 1},
+         {"frequency_per_rev", m.frequency},
+         {"decay_rate", m.decay_rate},
+         {"damping_ratio", m.damping_ratio},
+         {"multiplier_abs", std::abs(m.multiplier)}});
+  }
+  return {{"verdict", response::toString(s.floquet.verdict())},
+          {"neutral_decay_rate", response::kNeutralDecayRate},
+          {"largest_multiplier", s.floquet.largest_multiplier},
+          {"modes", modes}};
 }
 
 nlohmann::json toJson(const aeroelastic::Evaluation& e, std::optional<double> minmax) {
@@ -84,6 +104,8 @@ nlohmann::json toJson(const aeroelastic::Evaluation& e, std::optional<double> mi
                           {"flap", e.tip_flap},
                           {"lag", e.tip_lag},
                           {"torsion_deg", torsion_deg}}}};
+  if (e.stability)
+    out["stability"] = stabilityJson(*e.stability);
   if (minmax) {
     out["objectives"] = {{"euclidean", optim::euclideanObjective(e.vibratory.normalized)},
                          {"minmax", *minmax}};

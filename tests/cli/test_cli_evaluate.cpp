@@ -153,3 +153,37 @@ TEST(CliEvaluate, InteriorDesignsConvergeFromRest) {
     EXPECT_TRUE(json::parse(r.out)["converged"].get<bool>()) << design;
   }
 }
+
+// --stability (docs/interfaces.md): the Floquet modes of the trimmed baseline, each named by its
+// kind, least stable first, and the verdict. The shipped rotor has no structural damping and
+// its airloads no pitch-rate moment, so its torsion modes (3.66 and 10.6 /rev) are undamped
+// and the verdict is neutral; its flap and lag modes are damped.
+TEST(CliEvaluate, StabilityListsTheBladesFloquetModes) {
+  const auto r = runCli("evaluate --stability --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json s = json::parse(r.out)["stability"];
+  EXPECT_EQ(s["verdict"], "neutral");
+  ASSERT_EQ(s["modes"].size(), 9u);  // one complex pair per mode of the 9-mode basis
+  double last = 1.0;
+  int flap = 0, lag = 0, torsion = 0;
+  for (const json& m : s["modes"]) {
+    const double decay = m["decay_rate"].get<double>();
+    EXPECT_LE(decay, last);
+    last = decay;
+    const std::string kind = m["kind"];
+    (kind == "flap" ? flap : kind == "lag" ? lag : torsion) += 1;
+    if (kind == "torsion")
+      EXPECT_LT(std::abs(decay), s["neutral_decay_rate"].get<double>() * 10.0);
+    else
+      EXPECT_LT(decay, -s["neutral_decay_rate"].get<double>()) << m.dump();
+  }
+  EXPECT_EQ(flap, 4);
+  EXPECT_EQ(lag, 3);
+  EXPECT_EQ(torsion, 2);
+  // The first flap mode, as the modes command finds it (1.125 /rev) less its aerodynamic
+  // damping's frequency shift: damped at 1.02 /rev with a damping ratio near gamma / 16.
+  const json& first_flap = s["modes"].back();
+  EXPECT_EQ(first_flap["kind"], "flap");
+  EXPECT_NEAR(first_flap["frequency_per_rev"].get<double>(), 1.02, 0.01);
+  EXPECT_NEAR(first_flap["damping_ratio"].get<double>(), 5.2 / 16.0, 0.05);
+}

@@ -1,19 +1,16 @@
 // Issue 35 item 6 (docs/validation.md, "Breaking it"): a coarse sweep of blades and flight
 // conditions, every evaluation from rest. The preset with EIy, EIz and GJ times 0.3, 1, 10 and
 // 100, cantilevered or flap-hinged at 0.04 R, 4 or 12 modes, advance ratio 0 or 0.4, CT/sigma
-// 0.04 or 0.12 (propulsive trim): 64 evaluations, 13 s in Release on the 2-core
-// development machine. Before the axial modes left the response basis and the FET's natural
-// monotonicity test, 18 of the 64 failed ("did not converge at the start", trims cycling, FET
-// iteration caps), all at stiffness 10 and 100. Before the continuation in stiffness (docs/
-// model.md section 7) 3 failed, all at stiffness 100, mu 0.4, CT/sigma 0.12: the cantilevered
-// blade's trim, with 4 and 12 modes, cycled at a fold of the trimmed thrust (theta0 18-21 deg,
-// the thrust 7-14 % short); it now trims at theta0 29.8 deg from a tenth of its stiffness
-// (StiffBlades.ATrimThatFoldsConvergesByTheContinuationInStiffness). Every point must converge
-// but the one the issue's goal is not yet met at (docs/validation.md): the hinged blade with 4
-// modes at that corner, whose FET solve reaches its iteration cap in the 12th trim step, at
-// theta0 28.8 deg, theta1s -22.2 deg and a trim residual of 5e-5 of the weight (with 12 modes,
-// or with 0.2 % modal structural damping, it trims there). Its failure is printed, not hidden;
-// the test fails if any other point fails, or this one otherwise than in a response solve.
+// 0.04 or 0.12 (propulsive trim): 64 evaluations, 16 s in Release on the 2-core development
+// machine. Before the axial modes left the response basis and the FET's natural monotonicity
+// test, 18 of the 64 failed ("did not converge at the start", trims cycling, FET iteration caps),
+// all at stiffness 10 and 100. Then 3 failed, all at stiffness 100, mu 0.4, CT/sigma 0.12: the
+// cantilevered blade's trim (4 and 12 modes) cycled at a fold of the trimmed thrust, which the
+// continuation in stiffness crosses (StiffBlades.ATrimThatFoldsConvergesByTheContinuation-
+// InStiffness), and the flap-hinged blade with 4 modes failed in a response solve of its 12th
+// trim step, a torsion mode at 36.7 /rev with no damping from the air there, which the
+// continuation in structural damping crosses (StiffBlades.AResponseThatFailsConvergesByThe-
+// ContinuationInDamping). Every point must converge now.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -26,8 +23,8 @@
 
 using namespace rotorstudio;
 
-TEST(ConvergenceSweep, EveryPointConvergesButTheOpenOne) {
-  int converged = 0, open = 0, most_iterations = 0;
+TEST(ConvergenceSweep, EveryPointConverges) {
+  int converged = 0, most_iterations = 0;
   std::ostringstream failures;
   for (const double stiffness : {0.3, 1.0, 10.0, 100.0}) {
     for (const bool hinged : {false, true}) {
@@ -60,12 +57,7 @@ TEST(ConvergenceSweep, EveryPointConvergesButTheOpenOne) {
                   << modes << " modes, mu " << mu << ", CT/sigma " << ct_over_sigma << ": "
                   << e.failure << "\n";
             std::cout << point.str();
-            // The open point may fail only as it does: a response solve near its trim.
-            if (stiffness == 100.0 && hinged && modes == 4 && mu == 0.4 && ct_over_sigma == 0.12 &&
-                e.failure.starts_with("periodic response: "))
-              ++open;
-            else
-              failures << point.str();
+            failures << point.str();
           }
         }
       }
@@ -74,8 +66,7 @@ TEST(ConvergenceSweep, EveryPointConvergesButTheOpenOne) {
   std::cout << converged << " of 64 converged, in at most " << most_iterations
             << " response iterations\n";
   EXPECT_EQ(failures.str(), "");
-  EXPECT_LE(open, 1);
-  EXPECT_GE(converged, 63);
+  EXPECT_EQ(converged, 64);
   // A study's default budget (issue 35 item 5) cuts none of these evaluations from rest.
   EXPECT_LE(most_iterations, study::EvaluationBudgetSpec{}.response_iterations);
 }

@@ -1,7 +1,7 @@
 #pragma once
 // One evaluation of the rotor as given (rotor_evaluation.cpp): evaluateRotor's contract without
-// the continuation in blade stiffness that follows a trim run out of its iterations
-// (stiffness_continuation.cpp; docs/model.md section 7, "Solution").
+// the continuations that follow some of its failures (continuation.cpp; docs/model.md section 7,
+// "Continuations").
 #include "rotorstudio/aeroelastic/rotor_evaluation.hpp"
 
 namespace rotorstudio::aeroelastic::detail {
@@ -11,6 +11,9 @@ struct DirectEvaluation {
   // Not converged because a trim ran out of EvaluationOptions::max_trim_iterations (not a
   // response solve's failure, nor a spent budget).
   bool trim_exhausted = false;
+  // Not converged because its last periodic response solve failed (did not converge, or ran
+  // into a non-finite state), and not for the budget.
+  bool response_failed = false;
 };
 
 DirectEvaluation evaluateDirect(const model::RotorSpec& rotor, const EvaluationOptions& options);

@@ -25,11 +25,17 @@ struct EvaluationTuning {
   // When a trim runs out of its iterations: the blade's bending and torsion stiffnesses (EIy,
   // EIz, GJ of every section) times these factors in turn, each stage trimmed from rest (the
   // first) or from the stage before, and the blade itself from the last (a continuation in
-  // stiffness, stiffness_continuation.cpp). A decade in four geometric stages: the preset times
+  // stiffness, continuation.cpp). A decade in four geometric stages: the preset times
   // 100 at mu 0.4, CT/sigma 0.12 trims directly at a tenth of its stiffness and then through
   // these stages in 10-12 trim iterations each (4 modes), where its own trim cycles at a fold of
   // the trimmed thrust (docs/model.md section 7; docs/validation.md, the sweep).
   std::array<double, 4> continuation_stiffness = {0.1, 0.17783, 0.31623, 0.56234};
+  // A periodic response that does not converge: the rotor with these modal structural damping
+  // ratios in turn (those above its own), then as given (continuation.cpp). The preset times 100,
+  // flap-hinged, 4 modes, at mu 0.4, CT/sigma 0.12 fails in the 12th trim step with no damping
+  // (its torsion mode at 36.7 /rev has none from the air there: Floquet decay rate 0.0000) and
+  // trims at each of these stages in 19, 9, 8 and 8 trim iterations, then as given in 7.
+  std::array<double, 4> continuation_damping = {0.005, 0.002, 0.001, 0.0005};
   // An evaluation's first solve, from rest or warm-started: 1e-6 leaves 3e-4 of a Jacobian
   // column's error from rest (below the column's own) and is below the forcing of the trim step
   // that follows a warm start (trim_forcing times a residual of about 1e-4 at a nearby design).

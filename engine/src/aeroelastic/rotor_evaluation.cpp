@@ -145,6 +145,8 @@ class Evaluator {
   int responseIterations() const { return budget_.iterations(); }
   // Whether a trim ran out of its iterations (EvaluationOptions::max_trim_iterations).
   bool trimExhausted() const { return trim_exhausted_; }
+  // Whether the last periodic response solve failed (when the evaluation failed: because of it).
+  bool responseFailed() const { return response_failed_; }
 
  private:
   // Newton on the trim equations from (x, current) with the Broyden-updated Jacobian to
@@ -418,6 +420,7 @@ class Evaluator {
         warm ? fet_warm_.solve(system, warm, &jacobian_cache_, looseness)
              : fet_.solve(system, nullptr, &jacobian_cache_, looseness);
     report_ = solution.report();
+    response_failed_ = !report_.converged;
     if (!report_.converged) {
       failure_ = "periodic response: " + report_.reason;
       return s;
@@ -516,6 +519,19 @@ class Evaluator {
     return out;
   }
 
+  BladeStability stability(const BladeResponseSystem& system,
+                           const response::PeriodicSolution& solution) const {
+    BladeStability result;
+    for (const auto& mode : basis_.modes)
+      result.kinds.push_back(mode.kind);
+    try {
+      result.floquet = response::floquetStability(system, solution);
+    } catch (const std::runtime_error& e) {
+      result.failure = e.what();
+    }
+    return result;
+  }
+
   void finish(Evaluation& out, const TrimVector& x, const Solve& s) {
     updateInflow(x);
     out.failure = out.converged ? "" : failure_;
@@ -529,6 +545,8 @@ class Evaluator {
     // (memoryTrajectoryPoints).
     system.beginIteration(solution.sample(memoryTrajectoryPoints(rotor_.analysis.azimuth_steps)));
     const int n = rotor_.analysis.azimuth_steps;
+    if (options_.stability && out.converged)
+      out.stability = stability(system, solution);
     out.hub_loads = hubLoads(system, solution, n, kTuning.acceleration_passes);
     try {
       out.vibratory = loads::vibratoryLoads(out.hub_loads, rotor_.blades);
@@ -658,6 +676,7 @@ class Evaluator {
   response::SolverReport report_;
   std::string failure_;
   bool trim_exhausted_ = false;
+  bool response_failed_ = false;
   int solves_ = 0;
 };
 
@@ -688,7 +707,9 @@ DirectEvaluation evaluateDirect(const model::RotorSpec& rotor, const EvaluationO
   out.wall_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   const bool trim_exhausted = !out.converged && evaluator.trimExhausted();
-  return {std::move(out), trim_exhausted};
+  const bool response_failed =
+      !out.converged && !out.over_budget && !trim_exhausted && evaluator.responseFailed();
+  return {std::move(out), trim_exhausted, response_failed};
 }
 
 }  // namespace detail

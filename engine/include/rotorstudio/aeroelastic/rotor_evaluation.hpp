@@ -26,8 +26,10 @@
 #include "rotorstudio/loads/vibratory_loads.hpp"
 #include "rotorstudio/model/rotor_spec.hpp"
 #include "rotorstudio/response/fet_options.hpp"
+#include "rotorstudio/response/floquet_stability.hpp"
 #include "rotorstudio/response/periodic_solution.hpp"
 #include "rotorstudio/response/solver_report.hpp"
+#include "rotorstudio/structure/modes.hpp"
 
 namespace rotorstudio::aeroelastic {
 
@@ -68,6 +70,10 @@ struct EvaluationOptions {
   // Keep the sectional airloads of the converged solution (Evaluation::airloads); off by default,
   // since an optimizer's cache holds thousands of evaluations.
   bool keep_airloads = false;
+  // Analyse the stability of the converged periodic response (Evaluation::stability; Floquet,
+  // response/floquet_stability.hpp); off by default: about 0.5 s at the shipped rotor, ten times
+  // its evaluation.
+  bool stability = false;
   // Caps on the evaluation's response iterations and wall-clock time, and a stop that cancels it
   // (evaluation_budget.hpp; none by default). A spent budget is a failed evaluation
   // (Evaluation::over_budget); a requested stop throws EvaluationCancelled.
@@ -120,6 +126,16 @@ struct WakeSummary {
   inflow::TipVortexGeometry geometry;  // the converged tip vortex of the reference blade
 };
 
+// The Floquet analysis of the trimmed blade's periodic response (response/floquet_stability.hpp),
+// its modes named by the kind of the blade mode that dominates each (FloquetMode::dominant_mode
+// indexes `kinds`, the response's modal basis), or why it could not be made (failure; the
+// evaluation itself still converged).
+struct BladeStability {
+  response::FloquetResult floquet;
+  std::vector<structure::ModeKind> kinds;
+  std::string failure;
+};
+
 struct Evaluation {
   bool converged = false;
   std::string failure;  // why not, when not converged
@@ -137,8 +153,11 @@ struct Evaluation {
   std::vector<double> psi;                             // rad, azimuth_steps equally spaced
   std::vector<loads::LoadVector> hub_loads;            // fixed frame, model units
   std::vector<double> tip_flap, tip_lag, tip_torsion;  // w/R, v/R, phi (rad) at the tip
-  SectionalAirloads airloads;       // with EvaluationOptions::keep_airloads, else empty
-  response::SolverReport response;  // the last periodic solve
+  SectionalAirloads airloads;  // with EvaluationOptions::keep_airloads, else empty
+  // With EvaluationOptions::stability and a converged evaluation: the Floquet analysis of the
+  // blade's periodic response at the trim.
+  std::optional<BladeStability> stability;
+  response::SolverReport response;                        // the last periodic solve
   std::shared_ptr<const EvaluationWarmStart> warm_start;  // set when converged
 };
 
