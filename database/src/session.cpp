@@ -601,4 +601,99 @@ std::vector<ResponseRecord> Session::responses(std::optional<long long> run) {
   return out;
 }
 
+SweepPointRecord sweepPointRecord(const study::SweepPoint& point) {
+  SweepPointRecord r;
+  r.value = point.value;
+  r.converged = point.evaluation.converged;
+  r.warm_started = point.warm_started;
+  r.failure = point.evaluation.failure;
+  if (r.converged) {
+    r.amplitude = point.evaluation.vibratory.amplitude;
+    r.normalized = point.evaluation.vibratory.normalized;
+  }
+  r.wall_ms = point.evaluation.wall_ms;
+  return r;
+}
+
+long long Session::storeSweep(const SweepRecord& sweep) {
+  if (readOnly())
+    throw DatabaseError(path().string() + ": is read-only: a sweep cannot be stored in it");
+  Transaction t(db_);
+  const long long id = db_.queryInteger("SELECT coalesce(max(sweep), 0) + 1 FROM sweep_points");
+  const std::string created = now();
+  Statement q(db_,
+              "INSERT INTO sweep_points(sweep, curve, idx, parameter, model, created_at, label, "
+              "design, value, converged, warm_started, failure, amplitude, normalized, wall_ms) "
+              "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+  for (std::size_t c = 0; c < sweep.curves.size(); ++c) {
+    const SweepCurveRecord& curve = sweep.curves[c];
+    for (std::size_t k = 0; k < curve.points.size(); ++k) {
+      const SweepPointRecord& p = curve.points[k];
+      q.bind(1, id)
+          .bind(2, static_cast<long long>(c))
+          .bind(3, static_cast<long long>(k))
+          .bind(4, std::string(study::kSweepParameterNames[static_cast<int>(sweep.parameter)]))
+          .bind(5, sweep.model)
+          .bind(6, created)
+          .bind(7, curve.label)
+          .bindBlob(8, designValues(curve.design))
+          .bind(9, p.value)
+          .bind(10, static_cast<long long>(p.converged))
+          .bind(11, static_cast<long long>(p.warm_started))
+          .bind(12, p.failure)
+          .bindBlob(13, loadValues(p.amplitude))
+          .bindBlob(14, loadValues(p.normalized))
+          .bind(15, p.wall_ms)
+          .run();
+    }
+  }
+  t.commit();
+  return id;
+}
+
+std::vector<SweepRecord> Session::sweeps() {
+  std::vector<SweepRecord> out;
+  if (db_.queryInteger("SELECT count(*) FROM sqlite_schema WHERE type = 'table' AND "
+                       "name = 'sweep_points'") == 0)
+    return out;
+  Statement q(db_,
+              "SELECT sweep, curve, parameter, model, created_at, label, design, value, "
+              "converged, warm_started, failure, amplitude, normalized, wall_ms "
+              "FROM sweep_points ORDER BY sweep, curve, idx");
+  long long curve = -1;
+  while (q.step()) {
+    if (out.empty() || out.back().id != q.integer(0)) {
+      SweepRecord s;
+      s.id = q.integer(0);
+      const std::string parameter = q.text(2);
+      const auto* found = std::find(std::begin(study::kSweepParameterNames),
+                                    std::end(study::kSweepParameterNames), parameter);
+      if (found == std::end(study::kSweepParameterNames))
+        throw DatabaseError(path().string() + ": sweep " + std::to_string(s.id) +
+                            ": unknown swept parameter \"" + parameter + "\"");
+      s.parameter =
+          static_cast<study::SweepParameter>(found - std::begin(study::kSweepParameterNames));
+      s.model = q.text(3);
+      s.created_at = q.text(4);
+      out.push_back(std::move(s));
+      curve = -1;
+    }
+    SweepRecord& s = out.back();
+    if (q.integer(1) != curve) {
+      curve = q.integer(1);
+      s.curves.push_back({q.text(5), toDesign(q.blob(6), path()), {}});
+    }
+    SweepPointRecord p;
+    p.value = q.real(7);
+    p.converged = q.integer(8) != 0;
+    p.warm_started = q.integer(9) != 0;
+    p.failure = q.text(10);
+    p.amplitude = toLoads(q.blob(11), path());
+    p.normalized = toLoads(q.blob(12), path());
+    p.wall_ms = q.real(13);
+    s.curves.back().points.push_back(std::move(p));
+  }
+  return out;
+}
+
 }  // namespace rotorstudio::database

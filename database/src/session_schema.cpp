@@ -85,6 +85,27 @@ CREATE TABLE responses(
     R"sql(
 ALTER TABLE runs ADD COLUMN failure TEXT;
 ALTER TABLE runs ADD COLUMN owner TEXT;
+)sql",
+    // Flight-condition sweeps (study/flight_sweep.hpp): one row per point of one design's curve
+    // of one sweep; the sweep's and the curve's columns repeat on each of their points.
+    R"sql(
+CREATE TABLE sweep_points(
+  sweep INTEGER NOT NULL,
+  curve INTEGER NOT NULL,
+  idx INTEGER NOT NULL,
+  parameter TEXT NOT NULL,
+  model TEXT NOT NULL,
+  created_at TEXT NOT NULL,
+  label TEXT NOT NULL,
+  design BLOB NOT NULL,
+  value REAL NOT NULL,
+  converged INTEGER NOT NULL,
+  warm_started INTEGER NOT NULL,
+  failure TEXT NOT NULL,
+  amplitude BLOB NOT NULL,
+  normalized BLOB NOT NULL,
+  wall_ms REAL NOT NULL,
+  PRIMARY KEY (sweep, curve, idx));
 )sql"};
 
 }  // namespace

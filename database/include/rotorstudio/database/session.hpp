@@ -22,6 +22,7 @@
 
 #include "rotorstudio/aeroelastic/rotor_evaluation.hpp"
 #include "rotorstudio/database/connection.hpp"
+#include "rotorstudio/database/sweep_record.hpp"
 #include "rotorstudio/study/evaluation_cache.hpp"
 #include "rotorstudio/study/run_recorder.hpp"
 #include "rotorstudio/study/study_runner.hpp"
@@ -126,6 +127,14 @@ class Session final : public study::RunRecorder {
                      const std::string& model_key, const model::DesignVector& design,
                      const aeroelastic::Evaluation& evaluation) override;
   std::vector<ResponseRecord> responses(std::optional<long long> run);
+
+  // Stores a flight-condition sweep (every curve and point) in one transaction under a new id,
+  // returned; its created_at is now. Upgrades nothing: a read-only session refuses
+  // (DatabaseError), and a read-write one is at the current schema.
+  long long storeSweep(const SweepRecord& sweep);
+  // The stored sweeps, oldest first, each with its curves in their order; none for a file
+  // written before sweeps were stored (opened read-only, not upgraded).
+  std::vector<SweepRecord> sweeps();
 
  private:
   Session(Connection db, int schema) : db_(std::move(db)), schema_(schema) {}

@@ -12,12 +12,14 @@
 // Version 3: runs.failure (why a failed run could not go on) and runs.owner (the process writing
 // a running run, run_owner.hpp). A version-2 file opens read-only as it is: readers take the two
 // columns as empty.
+// Version 4: sweep_points (the points of flight-condition sweeps, sweep_record.hpp). Readers of an
+// older file find no sweep: they look for the table, not at the version.
 #include "rotorstudio/database/connection.hpp"
 
 namespace rotorstudio::database {
 
 inline constexpr long long kApplicationId = 0x524F5453;  // "ROTS"
-inline constexpr int kSchemaVersion = 3;
+inline constexpr int kSchemaVersion = 4;
 // The oldest version a read-only connection reads without upgrading the file.
 inline constexpr int kOldestReadOnlyVersion = 2;
 
