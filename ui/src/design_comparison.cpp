@@ -11,14 +11,10 @@
 
 namespace rotorstudio::ui {
 
-namespace {
-
 QString modelName(const model::AnalysisSettings& a) {
   return QObject::tr("%1 inflow, %2 aerodynamics")
       .arg(labelOf(a.inflow), labelOf(a.aerodynamics).toLower());
 }
-
-}  // namespace
 
 bool worseThanBaseline(const Comparison& comparison, std::size_t k) {
   if (k == 0 || k >= comparison.columns.size())
@@ -42,6 +38,13 @@ std::optional<Comparison> compareDesigns(const study::StudySpec& study,
   study::StudyRunner runner(study);
   Comparison out;
   out.model = modelName(study.rotor.analysis);
+  out.wake.inflow = labelOf(study.rotor.analysis.inflow);
+  out.wake.blades = study.rotor.blades;
+  const auto keepWake = [&out](const QString& label, const aeroelastic::Evaluation& e) {
+    out.wake.label = label;
+    if (e.wake.used)
+      out.wake.geometry = e.wake.geometry;
+  };
   const study::DesignResult baseline = runner.baseline();
   const auto column = [&](const QString& label, const study::DesignResult& r) {
     return ComparisonColumn{label, r, study::reductionPercent(r.normalized, baseline.normalized),
@@ -59,6 +62,7 @@ std::optional<Comparison> compareDesigns(const study::StudySpec& study,
     if (d.design == baseline.design) {  // the baseline's own result and airloads
       const aeroelastic::Evaluation& e = runner.baselineEvaluation();
       out.airloads = {d.label, e.airloads, e.psi};
+      keepWake(d.label, e);
       out.columns.push_back(column(d.label, baseline));
       continue;
     }
@@ -66,8 +70,10 @@ std::optional<Comparison> compareDesigns(const study::StudySpec& study,
     try {
       aeroelastic::Evaluation e = runner.evaluateInDetail(d.design, {}, true);
       r = study::toDesignResult(d.design, e);
-      if (r.converged)
+      if (r.converged) {
+        keepWake(d.label, e);
         out.airloads = {d.label, std::move(e.airloads), std::move(e.psi)};
+      }
     } catch (const std::exception& e) {  // a failed design, as StudyRunner::evaluate makes it
       r.design = d.design;
       r.failure = e.what();

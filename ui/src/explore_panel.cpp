@@ -20,6 +20,7 @@
 #include "rotorstudio/ui/comparison_table_model.hpp"
 #include "rotorstudio/ui/design_evaluator.hpp"
 #include "rotorstudio/ui/design_spin_box.hpp"
+#include "rotorstudio/ui/tip_vortex_plot.hpp"
 
 namespace rotorstudio::ui {
 
@@ -107,6 +108,14 @@ ExplorePanel::ExplorePanel(StudySource current_study, QWidget* parent)
   views_->setObjectName(QStringLiteral("exploreViews"));
   views_->addTab(plot_, tr("4/rev hub loads"));
   views_->addTab(airloads, tr("Airloads of the last design"));
+  auto* wake = new QWidget(this);
+  wake_top_ = new TipVortexPlot(TipVortexPlot::View::Top, wake);
+  wake_side_ = new TipVortexPlot(TipVortexPlot::View::Side, wake);
+  auto* wake_layout = new QHBoxLayout(wake);
+  wake_layout->setContentsMargins(0, 0, 0, 0);
+  wake_layout->addWidget(wake_top_, 1);
+  wake_layout->addWidget(wake_side_, 1);
+  views_->addTab(wake, tr("Free-wake tip vortices"));
 
   auto* layout = new QVBoxLayout(this);
   layout->addWidget(design);
@@ -123,7 +132,8 @@ ExplorePanel::ExplorePanel(StudySource current_study, QWidget* parent)
     if (run_best_)
       setHandDesign(run_best_->design);
   });
-  for (LivePlot* p : std::initializer_list<LivePlot*>{plot_, spanwise_, disk_}) {
+  for (LivePlot* p :
+       std::initializer_list<LivePlot*>{plot_, spanwise_, disk_, wake_top_, wake_side_}) {
     connect(p, &LivePlot::exported, this,
             [this](const QString& text) { showMessage(text, false); });
   }
@@ -134,19 +144,7 @@ ExplorePanel::ExplorePanel(StudySource current_study, QWidget* parent)
   connect(evaluate_, &QPushButton::clicked, this, &ExplorePanel::evaluate);
   connect(cross_, &QPushButton::clicked, this, &ExplorePanel::crossEvaluate);
   connect(cancel_, &QPushButton::clicked, this, &ExplorePanel::cancel);
-  connect(evaluator_, &DesignEvaluator::finished, this, [this](const Comparison& c) {
-    model_->setComparison(c);
-    plot_->setComparison(c);
-    spanwise_->setAirloads(c.airloads);
-    spanwise_->setAzimuth(azimuth_->value());
-    disk_->setAirloads(c.airloads);
-    for (LivePlot* p : std::initializer_list<LivePlot*>{plot_, spanwise_, disk_}) {
-      p->setSubject(c.model);
-      p->replotIfDirty();  // one result: no refresher needed
-    }
-    showMessage(tr("Evaluated with %1").arg(c.model), false);
-    updateButtons();
-  });
+  connect(evaluator_, &DesignEvaluator::finished, this, &ExplorePanel::showComparison);
   connect(evaluator_, &DesignEvaluator::failed, this, [this](const QString& text) {
     showMessage(tr("The evaluation failed: %1").arg(text), true);
     updateButtons();
@@ -155,6 +153,23 @@ ExplorePanel::ExplorePanel(StudySource current_study, QWidget* parent)
     showMessage(tr("Cancelled."), false);
     updateButtons();
   });
+  updateButtons();
+}
+
+void ExplorePanel::showComparison(const Comparison& c) {
+  model_->setComparison(c);
+  plot_->setComparison(c);
+  spanwise_->setAirloads(c.airloads);
+  spanwise_->setAzimuth(azimuth_->value());
+  disk_->setAirloads(c.airloads);
+  wake_top_->setWake(c.wake);
+  wake_side_->setWake(c.wake);
+  for (LivePlot* p :
+       std::initializer_list<LivePlot*>{plot_, spanwise_, disk_, wake_top_, wake_side_}) {
+    p->setSubject(c.model);
+    p->replotIfDirty();  // one result: no refresher needed
+  }
+  showMessage(tr("Evaluated with %1").arg(c.model), false);
   updateButtons();
 }
 

@@ -49,6 +49,10 @@ void LivePlot::setEmptyText(const QString& text) {
   markDirty();
 }
 
+QString LivePlot::emptyText() const {
+  return empty_label_->text().text();
+}
+
 void LivePlot::setHasData(bool has_data) {
   if (has_data == has_data_)
     return;

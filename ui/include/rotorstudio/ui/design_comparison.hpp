@@ -13,6 +13,7 @@
 #include "rotorstudio/study/design_result.hpp"
 #include "rotorstudio/study/study_spec.hpp"
 #include "rotorstudio/ui/airloads_plots.hpp"
+#include "rotorstudio/ui/tip_vortex_plot.hpp"
 
 namespace rotorstudio::ui {
 
@@ -32,7 +33,14 @@ struct Comparison {
   QString model;  // "Linear (Drees) inflow, quasi-steady aerodynamics" (what was evaluated)
   std::vector<ComparisonColumn> columns;  // the baseline first, then the designs in order
   DesignAirloads airloads;                // of the last design, when it converged (else empty)
+  // The last design's free wake (its inflow named; a geometry when it converged with the free
+  // wake).
+  DesignWake wake;
 };
+
+// What a model evaluates, for titles and tables: "Linear (Drees) inflow, quasi-steady
+// aerodynamics".
+QString modelName(const model::AnalysisSettings& analysis);
 
 // Evaluates the study's baseline, then each design (warm-started from the baseline), the last
 // one in detail, keeping its sectional airloads (not from the cache, so that it has them). Returns

@@ -7,7 +7,9 @@
 // check of a result with another inflow model in one action: the run's best design and the baseline
 // of the run's own study, both with the inflow chosen here. Below, in tabs: the 4/rev loads
 // (ComparisonPlot) and the airloads of the last design evaluated (the hand design, or the run's
-// best when cross-evaluated): spanwise at a chosen azimuth and the inflow over the disk. Errors
+// best when cross-evaluated): spanwise at a chosen azimuth and the inflow over the disk; and its
+// free wake's tip vortices from above and from the side (TipVortexPlot; after a free-wake
+// evaluation only, otherwise they say why they are empty). Errors
 // (settings refused, a baseline that does not trim) are shown in the panel; Cancel skips the
 // evaluations not yet started.
 #include <QString>
@@ -32,6 +34,7 @@ class ComparisonPlot;
 class ComparisonTableModel;
 class InflowDiskMap;
 class SpanwiseAirloadsPlot;
+class TipVortexPlot;
 class DesignEvaluator;
 
 class ExplorePanel : public QWidget {
@@ -54,6 +57,8 @@ class ExplorePanel : public QWidget {
   bool evaluate();
   bool crossEvaluate();
   void cancel();
+  // Shows a comparison's results (what a finished evaluation does).
+  void showComparison(const Comparison& comparison);
 
   QString message() const;
   QComboBox* inflowBox() const { return inflow_; }
@@ -68,6 +73,8 @@ class ExplorePanel : public QWidget {
   InflowDiskMap* diskMap() const { return disk_; }
   QDoubleSpinBox* airloadsAzimuth() const { return azimuth_; }
   QTabWidget* views() const { return views_; }
+  TipVortexPlot* tipVortexTopView() const { return wake_top_; }
+  TipVortexPlot* tipVortexSideView() const { return wake_side_; }
 
  signals:
   // An error the panel shows (an evaluation that failed, settings refused), for the window to
@@ -103,6 +110,8 @@ class ExplorePanel : public QWidget {
   QDoubleSpinBox* azimuth_ = nullptr;
   SpanwiseAirloadsPlot* spanwise_ = nullptr;
   InflowDiskMap* disk_ = nullptr;
+  TipVortexPlot* wake_top_ = nullptr;
+  TipVortexPlot* wake_side_ = nullptr;
 };
 
 }  // namespace rotorstudio::ui

@@ -33,6 +33,7 @@ class LivePlot : public QwtPlot {
   // Run"). The axes scaled to the data are hidden then, and the grid too: Qwt's scale of no data,
   // 0 to 1000, means nothing. Axes with a fixed range (azimuth 0-360 deg) stay.
   void setEmptyText(const QString& text);
+  QString emptyText() const;
   // Whether the empty state (the text, no data axes) is shown.
   bool isEmptyShown() const { return !has_data_; }
 
