@@ -69,6 +69,10 @@ if(ROTORSTUDIO_GUI)
   add_dependencies(ui_test_gui_command_line rotorstudio)
   target_compile_definitions(ui_test_gui_command_line PRIVATE
     ROTORSTUDIO_GUI_BINARY="$<TARGET_FILE:rotorstudio>")
+  # The Sweep tab's points against `rotorstudio-cli sweep`'s: this test runs the built CLI.
+  add_dependencies(ui_test_sweep_panel rotorstudio-cli)
+  target_compile_definitions(ui_test_sweep_panel PRIVATE
+    ROTORSTUDIO_CLI="$<TARGET_FILE:rotorstudio-cli>")
 endif()
 
 # Report figures (rotorstudio_report): PNG charts rendered offscreen.

@@ -82,12 +82,15 @@ class TestMainWindow : public QObject {
                qPrintable(text + QStringLiteral(": Alt+") + key + QStringLiteral(" is taken")));
       seen.insert(key);
     }
-    // Alt+X brings the Explore tab to the front at the first press, Alt+P the Plots tab.
+    // Alt+X brings the Explore tab to the front at the first press, Alt+S the Sweep tab, Alt+P
+    // the Plots tab.
     window.show();
     QVERIFY(QTest::qWaitForWindowActive(&window));
     QTest::keyClick(&window, Qt::Key_X, Qt::AltModifier);
     QCOMPARE(tabs->tabText(tabs->currentIndex()).remove(QLatin1Char('&')),
              QStringLiteral("Explore"));
+    QTest::keyClick(&window, Qt::Key_S, Qt::AltModifier);
+    QCOMPARE(tabs->tabText(tabs->currentIndex()).remove(QLatin1Char('&')), QStringLiteral("Sweep"));
     QTest::keyClick(&window, Qt::Key_P, Qt::AltModifier);
     QCOMPARE(tabs->tabText(tabs->currentIndex()).remove(QLatin1Char('&')), QStringLiteral("Plots"));
   }

@@ -48,6 +48,7 @@
 #include "rotorstudio/ui/runs_list.hpp"
 #include "rotorstudio/ui/settings_panel.hpp"
 #include "rotorstudio/ui/standard_shortcut.hpp"
+#include "rotorstudio/ui/sweep_panel.hpp"
 #include "rotorstudio/version.hpp"
 
 namespace rotorstudio::ui {
@@ -112,6 +113,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   tabs_->addTab(rotor_panel_, tr("R&otor"));
   explore_ = new ExplorePanel([this](QString* error) { return currentStudy(error); }, tabs_);
   tabs_->addTab(explore_, tr("E&xplore"));  // Alt+E is the Edit menu
+  sweep_ = new SweepPanel([this](QString* error) { return currentStudy(error); },
+                          [this] { return explore_->handDesign(); }, tabs_);
+  tabs_->addTab(sweep_, tr("&Sweep"));
   splitter->addWidget(tabs_);
   splitter->setStretchFactor(0, 0);
   splitter->setStretchFactor(1, 1);
@@ -154,6 +158,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(rotor_panel_, &RotorPanel::fileFailed, this, &MainWindow::reportError);
   connect(explore_, &ExplorePanel::errorShown, this,
           [this](const QString& text) { showMessage(text, true); });
+  connect(sweep_, &SweepPanel::errorShown, this,
+          [this](const QString& text) { showMessage(text, true); });
+  connect(sweep_, &SweepPanel::computed, this, &MainWindow::storeSweep);
   connect(rotor_->undoStack(), &QUndoStack::cleanChanged, this,
           [this](bool clean) { setWindowModified(!clean); });
 
@@ -362,6 +369,8 @@ study::StudySpec MainWindow::attachSession(const QString& path, bool keep_plots)
   if (!keep_plots) {
     reductions_.clear();
     clearPlots();
+    pending_sweep_.reset();  // computed for another file
+    showStoredSweep();
   }
   refreshRuns();
   updateTitle();
@@ -432,6 +441,7 @@ bool MainWindow::saveSessionAs(const QString& path) {
     showMessage(tr("Could not save the session: %1").arg(QString::fromStdString(e.what())), true);
     return false;
   }
+  storePendingSweep();
   if (shown != 0) {  // the same plots, now read from the file, under the run's id there
     {
       const QSignalBlocker quiet(runs_list_);
@@ -743,6 +753,57 @@ void MainWindow::openCreatedSession() {
         database::Session::open(std::filesystem::path(session_path_.toStdString()), true));
   } catch (const std::exception& e) {
     showMessage(QString::fromStdString(e.what()), true);
+    return;
+  }
+  storePendingSweep();
+}
+
+void MainWindow::storeSweep(const database::SweepRecord& sweep) {
+  const QString done = sweep_->message();
+  if (session_path_.isEmpty() || !QFileInfo::exists(session_path_)) {
+    pending_sweep_ = sweep;
+    sweep_->showMessage(done + tr(". Kept in memory: it goes into the session file once there is "
+                                  "one (File > Save session as..., or a run)."),
+                        false);
+    return;
+  }
+  try {
+    database::Session writer =
+        database::Session::open(std::filesystem::path(session_path_.toStdString()));
+    const long long id = writer.storeSweep(sweep);
+    pending_sweep_.reset();
+    sweep_->showMessage(
+        done + tr(". Stored in %1 as sweep %2.").arg(QFileInfo(session_path_).fileName()).arg(id),
+        false);
+  } catch (const std::exception& e) {
+    sweep_->showMessage(done + tr(". Not stored: %1").arg(QString::fromStdString(e.what())), true);
+  }
+}
+
+void MainWindow::storePendingSweep() {
+  if (!pending_sweep_)
+    return;
+  sweep_->showMessage(tr("The sweep computed before the session file existed"), false);
+  storeSweep(*pending_sweep_);
+}
+
+void MainWindow::showStoredSweep() {
+  try {
+    const std::vector<database::SweepRecord> sweeps = session_->sweeps();
+    if (sweeps.empty()) {
+      sweep_->clearSweep();
+      return;
+    }
+    const database::SweepRecord& last = sweeps.back();
+    sweep_->showSweep(
+        last, tr("Sweep %1 of %2 (stored %3): %4")
+                  .arg(last.id)
+                  .arg(QFileInfo(session_path_).fileName(), QString::fromStdString(last.created_at),
+                       QString::fromStdString(last.model)));
+  } catch (const std::exception& e) {
+    sweep_->clearSweep();
+    sweep_->showMessage(tr("Could not read the sweeps: %1").arg(QString::fromStdString(e.what())),
+                        true);
   }
 }
 
@@ -784,6 +845,7 @@ void MainWindow::onRunFinished(const RunSummary& summary) {
     const QString label = tr("best of the last run");
     fan_plot_->showDesign(summary.study.rotor, best, label);
     explore_->setRunBest(0, best, summary.study);
+    sweep_->setRunBest(label, best);
     rotor_panel_->setDesign(best, label);
   }
   if (!failed) {
@@ -829,9 +891,11 @@ void MainWindow::showStoredRun(qint64 run_id) {
       const QString label = tr("best of run %1").arg(run_id);
       fan_plot_->showDesign(study.rotor, best, label);
       explore_->setRunBest(run_id, best, study);
+      sweep_->setRunBest(label, best);
       rotor_panel_->setDesign(best, label);
     } else {
       explore_->clearRunBest();
+      sweep_->clearRunBest();
       rotor_panel_->setDesign(std::nullopt, QString());
     }
     AzimuthResponse baseline, best;

@@ -25,6 +25,15 @@ QString durationText(double seconds) {
   return tr("%1 h %2 min").arg(s / 3600).arg((s % 3600) / 60, 2, 10, QLatin1Char('0'));
 }
 
+QString sweepProgressText(int done, int total, double mean_point_s) {
+  const QString points = tr("%1 of %2 points").arg(done).arg(total);
+  if (done == 0)
+    return points + QStringLiteral(", ") + startingText().remaining;
+  const int left = std::max(total - done, 0);
+  return points + QStringLiteral(", ") +
+         (left > 0 ? tr("about %1 left").arg(durationText(left * mean_point_s)) : tr("done"));
+}
+
 ProgressText startingText() {
   return {tr("starting"), QString(), tr("time left: estimating\u2026")};
 }

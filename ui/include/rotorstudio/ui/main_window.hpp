@@ -5,7 +5,9 @@
 // plot of the design shown, blade tip response and fixed-frame hub loads over azimuth, baseline
 // against best), redrawn by a PlotRefresher, the rotor editor (RotorPanel over the window's
 // RotorDocument: the rotor a Run uses) and the Explore tab (ExplorePanel: a design set by hand
-// against the baseline and the shown run's best, and cross-evaluation with another inflow). The
+// against the baseline and the shown run's best, and cross-evaluation with another inflow) and the
+// Sweep tab (SweepPanel: 4/rev loads of chosen designs over advance ratio or CT/sigma, stored in
+// the session, the session's last one shown when it is opened). The
 // status bar shows the generation, the evaluation rate and the estimated time left. Edit > Undo and
 // Redo act on the rotor's edits; the title marks unsaved rotor edits ([*]) until the rotor is
 // exported or loaded. File > Save session as copies the open session (database backup API), or
@@ -27,7 +29,10 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <vector>
+
+#include "rotorstudio/database/sweep_record.hpp"
 
 #include "rotorstudio/study/study_spec.hpp"
 #include "rotorstudio/ui/progress_text.hpp"
@@ -61,6 +66,7 @@ class RotorPanel;
 class RunController;
 class RunsList;
 class SettingsPanel;
+class SweepPanel;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -119,6 +125,7 @@ class MainWindow : public QMainWindow {
   RotorDocument* rotorDocument() const { return rotor_; }
   RotorPanel* rotorPanel() const { return rotor_panel_; }
   ExplorePanel* explorePanel() const { return explore_; }
+  SweepPanel* sweepPanel() const { return sweep_; }
   // Whether the window polls its session for a run another process is writing.
   bool followsLiveRun() const;
 
@@ -184,6 +191,14 @@ class MainWindow : public QMainWindow {
   void saveMemoryRuns(const std::filesystem::path& target, const study::StudySpec& study,
                       long long* shown);
   void updateResume();
+  // Stores a finished sweep in the session file (a read-write connection of its own, for the
+  // moment of the write); with no session file yet, keeps it (pending_sweep_) for the file a
+  // Save As or the first run creates. The Sweep tab's message says which.
+  void storeSweep(const database::SweepRecord& sweep);
+  // Stores pending_sweep_ in the session file just made (Save As, a run's first write).
+  void storePendingSweep();
+  // The Sweep tab shows the open session's last stored sweep, or none.
+  void showStoredSweep();
   void onRunStarted(qint64 run_id);
   // Opens the session file a run has just created (no effect with a session open or no file).
   void openCreatedSession();
@@ -200,6 +215,7 @@ class MainWindow : public QMainWindow {
   RotorDocument* rotor_ = nullptr;
   RotorPanel* rotor_panel_ = nullptr;
   ExplorePanel* explore_ = nullptr;
+  SweepPanel* sweep_ = nullptr;
   QTabWidget* tabs_ = nullptr;
   SettingsPanel* settings_ = nullptr;
   QPushButton* run_button_ = nullptr;
@@ -234,6 +250,7 @@ class MainWindow : public QMainWindow {
   // The runs kept in memory since the window last had no session file, oldest first (Save As).
   std::vector<std::shared_ptr<const MemoryRun>> memory_runs_;
   std::map<long long, std::array<double, 6>> reductions_;  // of runs seen live (not stored)
+  std::optional<database::SweepRecord> pending_sweep_;     // computed with no session file yet
 };
 
 }  // namespace rotorstudio::ui

@@ -19,6 +19,9 @@ struct ProgressText {
 ProgressText progressText(const RunSnapshot& snapshot);
 // Before the first generation: "starting", no rate, the time left being estimated.
 ProgressText startingText();
+// A sweep's progress: "3 of 12 points, about 8 s left", the points left times the mean measured
+// time of the points done (`mean_point_s`); "time left: estimating…" before the first point.
+QString sweepProgressText(int done, int total, double mean_point_s);
 // A duration for people: "45 s", "3 min 05 s", "2 h 10 min".
 QString durationText(double seconds);
 
