@@ -1,15 +1,19 @@
 // rotorstudio: the desktop application (docs/interfaces.md).
 //   rotorstudio [FILE.rotorstudy]                  open a study session (runs kept in memory
 //                                                  when no file is given)
-//   rotorstudio [FILE.rotorstudy] --screenshot OUT.png [--run-demo] [--explore-best] [--tab NAME]
+//   rotorstudio [FILE.rotorstudy] --screenshot OUT.png [--run-demo] [--explore-best]
+//               [--explore-inflow KEY] [--explore-view NAME] [--sweep] [--tab NAME]
 //                                                  render the main window to a PNG (after a short
 //                                                  demo run; with the run's best evaluated in the
-//                                                  Explore tab; showing tab NAME) and exit, once
-//                                                  what it shows is computed
+//                                                  Explore tab, with inflow KEY, its view NAME in
+//                                                  front; with the Sweep tab's sweep run; showing
+//                                                  tab NAME) and exit, once what it shows is
+//                                                  computed
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
 #include <QEventLoop>
+#include <QTabWidget>
 #include <QTemporaryDir>
 #include <QTimer>
 
@@ -17,6 +21,7 @@
 #include <cstdlib>
 
 #include "rotorstudio/numerics/heap_retention.hpp"
+#include "rotorstudio/ui/choice_box.hpp"
 #include "rotorstudio/ui/design_evaluator.hpp"
 #include "rotorstudio/ui/explore_panel.hpp"
 #include "rotorstudio/ui/fan_plot.hpp"
@@ -25,6 +30,8 @@
 #include "rotorstudio/ui/recent_files.hpp"
 #include "rotorstudio/ui/run_controller.hpp"
 #include "rotorstudio/ui/screenshot.hpp"
+#include "rotorstudio/ui/sweep_panel.hpp"
+#include "rotorstudio/ui/sweep_runner.hpp"
 #include "rotorstudio/version.hpp"
 
 namespace {
@@ -95,6 +102,33 @@ bool exploreBest(rotorstudio::ui::MainWindow& window, QString* error) {
   return true;
 }
 
+// Runs the Sweep tab's sweep as it is set (its default range; the baseline and the run's best) and
+// waits for it. Returns false, with the reason in `error`, when it did not start or end.
+bool runSweep(rotorstudio::ui::MainWindow& window, QString* error) {
+  rotorstudio::ui::SweepPanel* sweep = window.sweepPanel();
+  rotorstudio::ui::SweepRunner* runner = sweep->runner();
+  QEventLoop loop;
+  bool ended = false;
+  QObject::connect(runner, &rotorstudio::ui::SweepRunner::finished, &loop, [&] {
+    ended = true;
+    loop.quit();
+  });
+  QObject::connect(runner, &rotorstudio::ui::SweepRunner::failed, &loop, &QEventLoop::quit);
+  QObject::connect(runner, &rotorstudio::ui::SweepRunner::cancelled, &loop, &QEventLoop::quit);
+  QTimer::singleShot(kDemoTimeoutMs, &loop, &QEventLoop::quit);
+  if (!sweep->start()) {
+    *error = sweep->message();
+    return false;
+  }
+  loop.exec();
+  if (!ended) {
+    sweep->cancel();
+    *error = sweep->message();
+    return false;
+  }
+  return true;
+}
+
 // Runs the demo study in `window` and waits for it with an event loop (the plots and the status
 // bar update as in a real session). Returns false when it did not start or did not end in time.
 bool runDemo(rotorstudio::ui::MainWindow& window) {
@@ -144,9 +178,27 @@ int main(int argc, char** argv) {
       QStringLiteral("With --screenshot: evaluate the best design of the run shown (the demo's, "
                      "or the session's newest run) against its baseline in the Explore tab, "
                      "and wait for it."));
+  const QCommandLineOption sweep(
+      QStringLiteral("sweep"),
+      QStringLiteral("With --screenshot: run the Sweep tab's sweep (its default range of the "
+                     "advance ratio, the baseline and the best design of the run shown) and wait "
+                     "for it."));
+  const QCommandLineOption explore_inflow(
+      QStringLiteral("explore-inflow"),
+      QStringLiteral("With --screenshot: the inflow of the Explore tab's evaluation, KEY uniform, "
+                     "linear or free_wake (default: the run's own)."),
+      QStringLiteral("KEY"));
+  const QCommandLineOption explore_view(
+      QStringLiteral("explore-view"),
+      QStringLiteral("With --screenshot: bring the Explore tab's view whose name contains NAME "
+                     "(loads, airloads, vortices) to the front."),
+      QStringLiteral("NAME"));
   parser.addOption(screenshot);
+  parser.addOption(explore_inflow);
+  parser.addOption(explore_view);
   parser.addOption(run_demo);
   parser.addOption(explore_best);
+  parser.addOption(sweep);
   parser.addOption(tab);
   parser.addPositionalArgument(QStringLiteral("session"),
                                QStringLiteral("A study session (*.rotorstudy) to open."),
@@ -164,10 +216,12 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "rotorstudio: give at most one session file\n");
     return 2;
   }
-  if ((parser.isSet(run_demo) || parser.isSet(explore_best) || parser.isSet(tab)) &&
+  if ((parser.isSet(run_demo) || parser.isSet(explore_best) || parser.isSet(explore_inflow) ||
+       parser.isSet(explore_view) || parser.isSet(sweep) || parser.isSet(tab)) &&
       !parser.isSet(screenshot)) {
     std::fprintf(stderr,
-                 "rotorstudio: --run-demo, --explore-best and --tab go with --screenshot FILE\n");
+                 "rotorstudio: --run-demo, --explore-best, --explore-inflow, --explore-view, "
+                 "--sweep and --tab go with --screenshot FILE\n");
     return 2;
   }
 
@@ -193,8 +247,37 @@ int main(int argc, char** argv) {
     waitForFanPlot(window);  // a session's run shown, or the baseline's
     // The demo's screenshots show every tab's content: the Explore tab's comparison too.
     const bool explore = parser.isSet(explore_best) || parser.isSet(run_demo);
+    if (parser.isSet(explore_inflow)) {
+      QComboBox* inflow = window.explorePanel()->inflowBox();
+      const int index =
+          inflow->findData(parser.value(explore_inflow), rotorstudio::ui::kChoiceKeyRole);
+      if (index < 0) {
+        std::fprintf(stderr, "rotorstudio: --explore-inflow: no inflow \"%s\"\n",
+                     qPrintable(parser.value(explore_inflow)));
+        return 2;
+      }
+      inflow->setCurrentIndex(index);
+    }
     if (QString error; explore && !exploreBest(window, &error)) {
       std::fprintf(stderr, "rotorstudio: --explore-best: %s\n", qPrintable(error));
+      return 1;
+    }
+    if (parser.isSet(explore_view)) {
+      QTabWidget* views = window.explorePanel()->views();
+      int found = -1;
+      for (int i = 0; i < views->count() && found < 0; ++i) {
+        if (views->tabText(i).contains(parser.value(explore_view), Qt::CaseInsensitive))
+          found = i;
+      }
+      if (found < 0) {
+        std::fprintf(stderr, "rotorstudio: --explore-view: no view named \"%s\"\n",
+                     qPrintable(parser.value(explore_view)));
+        return 2;
+      }
+      views->setCurrentIndex(found);
+    }
+    if (QString error; parser.isSet(sweep) && !runSweep(window, &error)) {
+      std::fprintf(stderr, "rotorstudio: --sweep: %s\n", qPrintable(error));
       return 1;
     }
     if (parser.isSet(tab) && !window.showTab(parser.value(tab))) {
