@@ -1,7 +1,7 @@
 // Sweeps in the study session: a sweep the Sweep tab computes is stored in the open session file
 // and shown again when the session is reopened (the last one stored); one computed with no
 // session file is kept until Save session as writes it into the new file; a session without
-// sweeps shows none.
+// sweeps shows none, and one that started with another session open is not stored.
 #include <qwt_plot_curve.h>
 
 #include <QComboBox>
@@ -87,6 +87,7 @@ class TestSweepSession : public QObject {
       MainWindow window;
       QVERIFY(window.openSession(path));
       QVERIFY(window.sweepPanel()->plot()->isEmptyShown());  // no sweep stored yet
+      emit window.sweepPanel()->started();
       window.sweepPanel()->showMessage(QStringLiteral("Swept 2 designs"), false);
       emit window.sweepPanel()->computed(sweep);
       QVERIFY2(window.sweepPanel()->message().contains(
@@ -111,11 +112,21 @@ class TestSweepSession : public QObject {
     database::Session::create(other.toStdString(), ui::testing::shortStudy(4, 1));
     QVERIFY(reopened.openSession(other));
     QVERIFY(reopened.sweepPanel()->plot()->isEmptyShown());
+    // A sweep that started with another session open is not stored in this one.
+    QVERIFY(reopened.openSession(path));
+    emit reopened.sweepPanel()->started();
+    QVERIFY(reopened.openSession(other));
+    emit reopened.sweepPanel()->computed(sweep);
+    QVERIFY2(
+        reopened.sweepPanel()->message().contains(QStringLiteral("Not stored: another session")),
+        qPrintable(reopened.sweepPanel()->message()));
+    QVERIFY(database::Session::open(other.toStdString(), true).sweeps().empty());
   }
 
   void aSweepWithoutASessionFileGoesIntoSaveAs() {
     MainWindow window;
     const database::SweepRecord sweep = computedSweep();
+    emit window.sweepPanel()->started();
     emit window.sweepPanel()->computed(sweep);
     QVERIFY2(window.sweepPanel()->message().contains(QStringLiteral("Kept in memory")),
              qPrintable(window.sweepPanel()->message()));

@@ -160,7 +160,15 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
           [this](const QString& text) { showMessage(text, true); });
   connect(sweep_, &SweepPanel::errorShown, this,
           [this](const QString& text) { showMessage(text, true); });
-  connect(sweep_, &SweepPanel::computed, this, &MainWindow::storeSweep);
+  connect(sweep_, &SweepPanel::started, this, [this] { sweep_session_ = session_path_; });
+  connect(sweep_, &SweepPanel::computed, this, [this](const database::SweepRecord& sweep) {
+    if (sweep_session_ != session_path_) {
+      sweep_->showMessage(
+          sweep_->message() + tr(". Not stored: another session was opened while it ran."), false);
+      return;
+    }
+    storeSweep(sweep);
+  });
   connect(rotor_->undoStack(), &QUndoStack::cleanChanged, this,
           [this](bool clean) { setWindowModified(!clean); });
 

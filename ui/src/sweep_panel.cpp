@@ -296,6 +296,7 @@ bool SweepPanel::start() {
                  static_cast<int>(request.designs.size())),
               false);
   updateButtons();
+  emit started();
   return true;
 }
 

@@ -193,7 +193,8 @@ class MainWindow : public QMainWindow {
   void updateResume();
   // Stores a finished sweep in the session file (a read-write connection of its own, for the
   // moment of the write); with no session file yet, keeps it (pending_sweep_) for the file a
-  // Save As or the first run creates. The Sweep tab's message says which.
+  // Save As or the first run creates; not when another session was opened while it ran
+  // (sweep_session_). The Sweep tab's message says which.
   void storeSweep(const database::SweepRecord& sweep);
   // Stores pending_sweep_ in the session file just made (Save As, a run's first write).
   void storePendingSweep();
@@ -251,6 +252,7 @@ class MainWindow : public QMainWindow {
   std::vector<std::shared_ptr<const MemoryRun>> memory_runs_;
   std::map<long long, std::array<double, 6>> reductions_;  // of runs seen live (not stored)
   std::optional<database::SweepRecord> pending_sweep_;     // computed with no session file yet
+  QString sweep_session_;  // session_path_ when the sweep going started
 };
 
 }  // namespace rotorstudio::ui

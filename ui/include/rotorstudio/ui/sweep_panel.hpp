@@ -72,6 +72,8 @@ class SweepPanel : public QWidget {
   QPushButton* cancelButton() const { return cancel_; }
 
  signals:
+  // A sweep started (start() returned true).
+  void started();
   // A sweep ran to its end (every point, converged or not).
   void computed(const rotorstudio::database::SweepRecord& sweep);
   // An error the panel shows, for the window to show too.
