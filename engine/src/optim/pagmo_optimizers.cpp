@@ -5,12 +5,13 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
 
 #include "optim/generation_steps.hpp"
-#include "pagmo_stepper.hpp"
+#include "optim/pagmo_generation.hpp"
 
 namespace rotorstudio::optim {
 
@@ -22,26 +23,6 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
   throw std::invalid_argument(std::string("optimizer settings: ") + field + ": " + problem +
                               " (got " + value + ")");
 }
-
-// The linear map between the unit box and the bounds.
-struct UnitMap {
-  const Bounds& bounds;
-
-  Genome genome(const UnitPoint& u) const {
-    Genome g(u.size());
-    for (std::size_t i = 0; i < u.size(); ++i)
-      g[i] = bounds.lower[i] + u[i] * (bounds.upper[i] - bounds.lower[i]);
-    return clipToBounds(std::move(g), bounds);
-  }
-  UnitPoint unit(const Genome& g) const {
-    UnitPoint u(g.size(), 0.0);
-    for (std::size_t i = 0; i < g.size(); ++i) {
-      const double span = bounds.upper[i] - bounds.lower[i];
-      u[i] = span > 0.0 ? std::clamp((g[i] - bounds.lower[i]) / span, 0.0, 1.0) : 0.0;
-    }
-    return u;
-  }
-};
 
 struct DriverSettings {
   PagmoStepperSettings stepper;
@@ -79,14 +60,7 @@ class Driver {
   bool initialize() {
     if (stop_.stop_requested())
       return false;
-    const auto n = static_cast<std::size_t>(common_.population);
-    std::vector<Genome> genomes(n);
-    for (std::size_t j = 0; j < n; ++j) {
-      Rng rng = Rng::stream(common_.seed, 0, j);
-      genomes[j] = j < common_.initial_genomes.size() ? common_.initial_genomes[j]
-                                                      : randomGenome(map_.bounds, rng);
-    }
-    return start(0, std::move(genomes), settings_.stepper.seed);
+    return start(0, initialGenomes(map_.bounds, common_), settings_.stepper.seed);
   }
 
   // Generation `generation` as a new start: `genomes` evaluated as one batch, a new pagmo state
@@ -95,12 +69,9 @@ class Driver {
     std::vector<double> fitness = evaluateBatch(genomes);
     if (stop_.stop_requested())
       return false;
-    std::vector<UnitPoint> points;
-    for (const Genome& g : genomes)
-      points.push_back(map_.unit(g));
     PagmoStepperSettings stepper = settings_.stepper;
     stepper.seed = seed;
-    stepper_ = makePagmoStepper(stepper, points, fitness);
+    stepper_ = startStepper(stepper, map_, genomes, vectors(fitness));
     considerBest(genomes, fitness);
     const int failed = countFailures(fitness);
     record(generation, std::move(genomes), std::move(fitness), failed);
@@ -135,34 +106,40 @@ class Driver {
   bool advance() {
     if (collapsed(result_.history.back()))
       return restart(result_.history.back().generation + 1);
-    const std::vector<UnitPoint> asked = stepper_->ask();
-    std::vector<Genome> candidates;
-    candidates.reserve(asked.size());
-    for (const auto& u : asked)
-      candidates.push_back(map_.genome(u));
-    const std::vector<double> fitness = evaluateBatch(candidates);
-    if (stop_.stop_requested())
-      return false;
-    const std::function<double(const UnitPoint&)> alone = [this](const UnitPoint& u) {
-      return evaluateBatch({map_.genome(u)}).front();
+    const ObjectiveBatch batch = [this](const std::vector<Genome>& designs) {
+      return vectors(evaluateBatch(designs));
     };
-    stepper_->tell(asked, fitness, alone);
-    if (stop_.stop_requested())
-      return false;  // a point evaluated alone may have been abandoned
-    considerBest(candidates, fitness);
-    std::vector<Genome> members;
-    for (const auto& u : stepper_->members())
-      members.push_back(map_.genome(u));
-    std::vector<double> member_fitness = stepper_->memberFitness();
+    std::optional<SteppedGeneration> step = stepThroughBatch(*stepper_, map_, batch, stop_);
+    if (!step)
+      return false;
+    const std::vector<double> fitness = scalars(step->fitness);
+    considerBest(step->candidates, fitness);
+    std::vector<double> member_fitness = scalars(step->member_fitness);
     for (double& f : member_fitness)
       f = fitnessOrInfinity(f);
-    record(result_.history.back().generation + 1, std::move(members), std::move(member_fitness),
-           countFailures(fitness));
+    record(result_.history.back().generation + 1, std::move(step->members),
+           std::move(member_fitness), countFailures(fitness));
     return true;
   }
 
   std::vector<double> evaluateBatch(const std::vector<Genome>& designs) {
     return evaluateCounted(evaluate_, designs, stop_, result_.evaluations);
+  }
+
+  // Single-objective fitness as the stepper's vectors of one value, and back.
+  static std::vector<ObjectiveVector> vectors(const std::vector<double>& fitness) {
+    std::vector<ObjectiveVector> out;
+    out.reserve(fitness.size());
+    for (const double f : fitness)
+      out.push_back({f});
+    return out;
+  }
+  static std::vector<double> scalars(const std::vector<ObjectiveVector>& fitness) {
+    std::vector<double> out;
+    out.reserve(fitness.size());
+    for (const ObjectiveVector& f : fitness)
+      out.push_back(f.front());
+    return out;
   }
 
   // The best candidate ever evaluated: the first strictly fitter one replaces it.
@@ -220,9 +197,12 @@ void validatePagmoSettings(OptimizerKind kind, const GaSettings& common,
                            const PagmoSettings& settings) {
   if (kind == OptimizerKind::PaperGa)
     badSetting("kind", "is not a pagmo optimizer", kOptimizerNames[0]);
-  const int minimum = kind == OptimizerKind::Cmaes ? 5 : 7;
+  const int minimum = kind == OptimizerKind::Cmaes ? 5 : kind == OptimizerKind::De ? 7 : 8;
   if (common.population < minimum)
     badSetting("population", "must be at least " + std::to_string(minimum),
+               std::to_string(common.population));
+  if (kind == OptimizerKind::Nsga2 && common.population % 4 != 0)
+    badSetting("population", "must be a multiple of 4 for nsga2",
                std::to_string(common.population));
   if (common.generations < 0)
     badSetting("generations", "must be at least 0", std::to_string(common.generations));
@@ -239,6 +219,15 @@ void validatePagmoSettings(OptimizerKind kind, const GaSettings& common,
                std::to_string(settings.restart_tolerance));
   if (settings.de_variant < 1 || settings.de_variant > 18)
     badSetting("variant", "must be in [1, 18]", std::to_string(settings.de_variant));
+  const Nsga2Settings& n = settings.nsga2;
+  if (!(n.cr >= 0.0 && n.cr < 1.0))
+    badSetting("cr", "must be in [0, 1)", std::to_string(n.cr));
+  if (!(n.m >= 0.0 && n.m <= 1.0))
+    badSetting("m", "must be in [0, 1]", std::to_string(n.m));
+  if (!(n.eta_c >= 1.0 && n.eta_c <= 100.0))
+    badSetting("eta_c", "must be in [1, 100]", std::to_string(n.eta_c));
+  if (!(n.eta_m >= 1.0 && n.eta_m <= 100.0))
+    badSetting("eta_m", "must be in [1, 100]", std::to_string(n.eta_m));
 }
 
 GaResult runPagmoOptimizer(OptimizerKind kind, const Bounds& bounds, const GaSettings& common,
@@ -246,6 +235,8 @@ GaResult runPagmoOptimizer(OptimizerKind kind, const Bounds& bounds, const GaSet
                            const GenerationObserver& observe, std::stop_token stop) {
   bounds.validate();
   validatePagmoSettings(kind, common, settings);
+  if (kind == OptimizerKind::Nsga2)
+    badSetting("kind", "is multi-objective (runNsga2)", kOptimizerNames[3]);
   for (const Genome& g : common.initial_genomes) {
     if (!bounds.contains(g))
       throw std::invalid_argument(
@@ -257,7 +248,7 @@ GaResult runPagmoOptimizer(OptimizerKind kind, const Bounds& bounds, const GaSet
   stepper.algorithm = kind == OptimizerKind::Cmaes ? PagmoAlgorithm::Cmaes : PagmoAlgorithm::Sade;
   stepper.sigma0 = settings.sigma0;
   stepper.variant = static_cast<unsigned>(settings.de_variant);
-  stepper.seed = static_cast<unsigned>(common.seed ^ (common.seed >> 32));
+  stepper.seed = pagmoSeed(common.seed);
   driver_settings.restart_tolerance = settings.restart_tolerance;
   Driver driver(driver_settings, bounds, common, evaluate, observe, std::move(stop));
   return driver.run();

@@ -88,6 +88,11 @@ struct GenerationReport {
   int generations_without_improvement = 0;  // the stall counter after this generation
   std::vector<Genome> population;           // the generation itself, elites first
   std::vector<double> fitness;              // NaN already replaced by +infinity
+  // A multi-objective run's (nsga2.hpp; empty otherwise): each member's objective vector
+  // (+infinity on every objective for a failure), of which `fitness` holds the first objective,
+  // and the indices of the members on the non-dominated front (pareto_front.hpp).
+  std::vector<std::vector<double>> objectives;
+  std::vector<std::size_t> front;
 };
 
 enum class GaStatus { Completed, Stalled, Stopped };

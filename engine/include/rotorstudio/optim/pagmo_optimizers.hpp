@@ -1,8 +1,8 @@
 #pragma once
-// The optimizers of pagmo2 (CMA-ES and self-adaptive differential evolution) beside the paper's
-// GA, on the same interface: a box of real variables, one batch call per generation (the
-// project's batch evaluator: cache, threads, warm starts), a GenerationReport per generation and
-// a GaResult at the end (genetic_algorithm.hpp).
+// The single-objective optimizers of pagmo2 (CMA-ES and self-adaptive differential evolution)
+// beside the paper's GA, on the same interface: a box of real variables, one batch call per
+// generation (the project's batch evaluator: cache, threads, warm starts), a GenerationReport per
+// generation and a GaResult at the end (genetic_algorithm.hpp).
 //
 // Generation 0 is `population` genomes: `initial_genomes` first, then genomes uniform within the
 // bounds from Rng::stream(seed, 0, j), as the GA draws them, evaluated in one batch. Each later
@@ -13,7 +13,8 @@
 // algorithm's state (its candidates are drawn before any of them is evaluated, so the copy asks
 // for exactly the same points), the asked points are evaluated in one batch, and the generation
 // is then run on the real state with the batch's fitness served back. A point the real run asks
-// for that the dry run did not (none for these two algorithms) is evaluated alone.
+// for that the dry run did not (none for these two algorithms) is evaluated alone. pagmo's
+// multi-objective NSGA-II runs through the same machinery (nsga2.hpp).
 //
 // Determinism: a run depends only on the bounds, the settings and the fitness values, never on
 // the evaluation order or the threads. pagmo draws from std::mt19937 through the standard
@@ -37,8 +38,19 @@
 
 namespace rotorstudio::optim {
 
-enum class OptimizerKind { PaperGa, Cmaes, De };
-inline constexpr std::array<const char*, 3> kOptimizerNames = {"paper_ga", "cmaes", "de"};
+enum class OptimizerKind { PaperGa, Cmaes, De, Nsga2 };
+inline constexpr std::array<const char*, 4> kOptimizerNames = {"paper_ga", "cmaes", "de", "nsga2"};
+
+// NSGA-II's variation operators (Deb et al. 2002; pagmo::nsga2's defaults): simulated binary
+// crossover with probability cr in [0, 1) and distribution index eta_c in [1, 100], polynomial
+// mutation with probability m in [0, 1] per variable and distribution index eta_m in [1, 100].
+struct Nsga2Settings {
+  double cr = 0.95;
+  double eta_c = 10.0;
+  double m = 0.01;
+  double eta_m = 50.0;
+  bool operator==(const Nsga2Settings&) const = default;
+};
 
 // The settings the pagmo optimizers add to GaSettings' population, generations,
 // stall_generations, seed and initial_genomes (the GA's operator settings are not used).
@@ -48,17 +60,20 @@ struct PagmoSettings {
   // A restart once the population has collapsed: all its members finite and their fitness spread
   // (worst - best) at most this times |best|. 0: never.
   double restart_tolerance = 1e-4;
+  Nsga2Settings nsga2{};  // NSGA-II only
   bool operator==(const PagmoSettings&) const = default;
 };
 
 // Throws std::invalid_argument ("optimizer settings: FIELD: PROBLEM (got VALUE)") unless `kind`
-// is a pagmo optimizer, population >= 5 (CMA-ES) or >= 7 (SaDE), generations >= 0,
-// stall_generations >= 0, fewer initial_genomes than population, sigma0 in (0, 1],
-// restart_tolerance finite and >= 0, de_variant in [1, 18].
+// is a pagmo optimizer, population >= 5 (CMA-ES), >= 7 (SaDE) or >= 8 and a multiple of 4
+// (NSGA-II), generations >= 0, stall_generations >= 0, fewer initial_genomes than population,
+// sigma0 in (0, 1], restart_tolerance finite and >= 0, de_variant in [1, 18], and the NSGA-II
+// settings in their ranges.
 void validatePagmoSettings(OptimizerKind kind, const GaSettings& common,
                            const PagmoSettings& settings);
 
-// One run of a pagmo optimizer (validates bounds and settings: std::invalid_argument).
+// One run of CMA-ES or SaDE (validates bounds and settings: std::invalid_argument; NSGA-II is
+// refused: it runs through runNsga2).
 GaResult runPagmoOptimizer(OptimizerKind kind, const Bounds& bounds, const GaSettings& common,
                            const PagmoSettings& settings, const BatchEvaluator& evaluate,
                            const GenerationObserver& observe = {}, std::stop_token stop = {});
