@@ -371,3 +371,70 @@ TEST(StudyFile, BrokenOptimizerSettingsNameTheKey) {
   const std::string near = failure(withOptimizer({{"kind", "cmaes"}, {"sigma", 0.2}}));
   EXPECT_NE(near.find("did you mean 'sigma0'?"), std::string::npos) << near;
 }
+
+namespace {
+
+json paretoStudy(const json& optimizer, const json& names) {
+  json d = withOptimizer(optimizer);
+  d["objective"] = {{"kind", "pareto"}, {"objectives", names}};
+  return d;
+}
+
+}  // namespace
+
+TEST(StudyFile, ParetoObjectivesRunByNsga2AreReadAndWritten) {
+  const study::StudySpec s = parse(paretoStudy(
+      {{"kind", "nsga2"}, {"population", 12}, {"generations", 3}, {"cr", 0.9}, {"eta_m", 20}},
+      {"Fz", "My", "mass"}));
+  EXPECT_EQ(s.optimizer, optim::OptimizerKind::Nsga2);
+  EXPECT_EQ(s.objective.kind, study::ObjectiveKind::Pareto);
+  EXPECT_EQ(s.objective.pareto, (std::vector<std::size_t>{2, 4, 8}));
+  EXPECT_EQ(s.pagmo.nsga2.cr, 0.9);
+  EXPECT_EQ(s.pagmo.nsga2.eta_c, 10.0);  // pagmo's defaults for what is not given
+  EXPECT_EQ(s.pagmo.nsga2.m, 0.01);
+  EXPECT_EQ(s.pagmo.nsga2.eta_m, 20.0);
+  EXPECT_EQ(study::evaluationBudget(s), 48u);
+  const std::string written = study::writeStudy(s);
+  const study::StudySpec again =
+      study::parseStudy(written, "written", [](const std::string&) -> study::RotorText {
+        throw InputError("written", "rotor", "the rotor is inline");
+      });
+  EXPECT_EQ(study::writeStudy(again), written);
+  EXPECT_EQ(again.objective.pareto, s.objective.pareto);
+  EXPECT_EQ(again.pagmo, s.pagmo);
+  EXPECT_EQ(study::settingsName(s),
+            "pareto objective, linear (Drees) inflow, unsteady "
+            "aerodynamics, NSGA-II");
+}
+
+TEST(StudyFile, BrokenParetoStudiesNameTheKey) {
+  const auto expectMessage = [](const json& d, const std::string& text) {
+    const std::string message = failure(d);
+    EXPECT_NE(message.find(text), std::string::npos) << message;
+  };
+  const json nsga2 = {{"kind", "nsga2"}, {"population", 8}};
+  expectMessage(paretoStudy({{"kind", "cmaes"}}, {"Fz", "My"}),
+                "optimizer.kind: a pareto objective needs the multi-objective optimizer \"nsga2\"");
+  expectMessage(withOptimizer(nsga2), "objective.kind: nsga2 is multi-objective");
+  expectMessage(paretoStudy(nsga2, {"Fz", "Myy"}),
+                "objective.objectives: unknown objective \"Myy\"; did you mean \"My\"?");
+  expectMessage(paretoStudy(nsga2, {"Fz", "minmx"}), "did you mean \"minmax\"?");
+  EXPECT_EQ(failure(paretoStudy(nsga2, {"Fz", "Myy"})).rfind("test.study.json: ", 0), 0u);
+  expectMessage(paretoStudy(nsga2, {"Fz"}),
+                "objective.objectives: expected two or three objectives, got 1");
+  expectMessage(paretoStudy(nsga2, {"Fx", "Fy", "Fz", "Mx"}), "got 4");
+  expectMessage(paretoStudy(nsga2, {"Fz", "Fz"}), "\"Fz\" is listed twice");
+  expectMessage(paretoStudy({{"kind", "nsga2"}, {"population", 10}}, {"Fz", "My"}),
+                "optimizer: optimizer settings: population: must be a multiple of 4 for nsga2");
+  expectMessage(paretoStudy({{"kind", "nsga2"}, {"population", 4}}, {"Fz", "My"}),
+                "population: must be at least 8");
+  expectMessage(paretoStudy({{"kind", "nsga2"}, {"cr", 1.0}}, {"Fz", "My"}), "optimizer.cr");
+  expectMessage(paretoStudy({{"kind", "nsga2"}, {"stall_generations", 3}}, {"Fz", "My"}),
+                "optimizer.stall_generations: unknown key");
+  json objectives_on_minmax = caseTwo();
+  objectives_on_minmax["objective"] = {{"kind", "minmax"}, {"objectives", {"Fz", "My"}}};
+  expectMessage(objectives_on_minmax, "objective.objectives: only a pareto objective");
+  json missing = withOptimizer(nsga2);
+  missing["objective"] = {{"kind", "pareto"}};
+  expectMessage(missing, "objective.objectives: missing key");
+}

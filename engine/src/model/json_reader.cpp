@@ -38,6 +38,19 @@ std::size_t editDistance(const std::string& a, const std::string& b) {
 }
 }  // namespace
 
+const char* nearestName(const std::string& value, std::initializer_list<const char*> names) {
+  const char* nearest = nullptr;
+  std::size_t best = 0;
+  for (const char* name : names) {
+    const std::size_t d = editDistance(value, name);
+    if (!nearest || d < best) {
+      nearest = name;
+      best = d;
+    }
+  }
+  return nearest;
+}
+
 JsonReader::JsonReader(const nlohmann::json& object, std::string source, std::string path)
     : object_(object), source_(std::move(source)), path_(std::move(path)) {
   if (!object_.is_object()) {
@@ -162,20 +175,9 @@ void JsonReader::refuseUnknownKeys(std::initializer_list<const char*> known) con
         fail(key, "expected an object (of notes), got " + typeName(value));
       continue;
     }
-    const char* nearest = nullptr;
-    std::size_t best = 0;
-    for (const char* name : known) {
-      if (key == name) {
-        nearest = nullptr;
-        best = 0;
-        break;
-      }
-      const std::size_t d = editDistance(key, name);
-      if (!nearest || d < best) {
-        nearest = name;
-        best = d;
-      }
-    }
+    const bool listed =
+        std::any_of(known.begin(), known.end(), [&key](const char* name) { return key == name; });
+    const char* nearest = listed ? nullptr : nearestName(key, known);
     if (nearest)
       fail(key, std::string("unknown key; did you mean '") + nearest +
                     "'? (notes go in keys starting with \"x-\" or in an \"extensions\" object)");

@@ -11,6 +11,10 @@ namespace rotorstudio::model {
 
 enum class Bound { Any, Positive, NonNegative };
 
+// The name of `names` nearest to `value` (fewest single-character edits; the first on a tie),
+// null when `names` is empty.
+const char* nearestName(const std::string& value, std::initializer_list<const char*> names);
+
 class JsonReader {
  public:
   JsonReader(const nlohmann::json& object, std::string source, std::string path);

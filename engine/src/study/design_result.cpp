@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "rotorstudio/optim/objectives.hpp"
+#include "rotorstudio/study/pareto_objectives.hpp"
 
 namespace rotorstudio::study {
 
@@ -67,8 +69,17 @@ double objectiveOf(const DesignResult& r, const ObjectiveSpec& objective,
       return optim::minMaxObjective(r.normalized, baseline);
     case ObjectiveKind::Weighted:
       return optim::weightedObjective(r.normalized, baseline, objective.weights);
+    case ObjectiveKind::Pareto:
+      throw std::invalid_argument("objective: a pareto objective needs the baseline's design");
   }
   return kFailedObjective;
+}
+
+double objectiveOf(const DesignResult& r, const ObjectiveSpec& objective,
+                   const DesignResult& baseline) {
+  if (objective.kind != ObjectiveKind::Pareto)
+    return objectiveOf(r, objective, baseline.normalized);
+  return paretoObjectives(r, objective, baseline).front();
 }
 
 std::array<double, 6> reductionPercent(const loads::LoadVector& normalized,

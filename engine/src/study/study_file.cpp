@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <climits>
 #include <cmath>
 #include <fstream>
@@ -22,9 +23,12 @@ using model::JsonReader;
 using nlohmann::json;
 
 constexpr std::initializer_list<const char*> kVariables = {"EIy", "EIz", "GJ", "mass"};
-constexpr std::initializer_list<const char*> kObjectives = {"euclidean", "minmax", "weighted"};
+constexpr std::initializer_list<const char*> kObjectives = {"euclidean", "minmax", "weighted",
+                                                            "pareto"};
+constexpr std::initializer_list<const char*> kParetoNames = {
+    "Fx", "Fy", "Fz", "Mx", "My", "Mz", "euclidean", "minmax", "mass"};
 constexpr std::array<const char*, 3> kOperators = {"averaging", "heuristic", "mutation"};
-constexpr std::initializer_list<const char*> kOptimizers = {"paper_ga", "cmaes", "de"};
+constexpr std::initializer_list<const char*> kOptimizers = {"paper_ga", "cmaes", "de", "nsga2"};
 constexpr int kPagmoGenerations = 90;
 
 std::string readText(const std::filesystem::path& path) {
@@ -91,6 +95,24 @@ void readVariables(const JsonReader& top, StudySpec& s) {
   }
 }
 
+// A pareto objective's "objectives": two or three names of kParetoNames (an unknown one refused
+// naming the nearest name; the count and repeats are validateStudy's).
+void readParetoNames(const JsonReader& r, ObjectiveSpec& o) {
+  if (!r.has("objectives"))
+    r.fail("objectives", "missing key (a pareto objective lists two or three objectives)");
+  for (const auto& v : r.array("objectives")) {
+    if (!v.is_string())
+      r.fail("objectives", "expected names only, got " + v.dump());
+    const std::string name = v.get<std::string>();
+    const auto found = std::find_if(kParetoNames.begin(), kParetoNames.end(),
+                                    [&name](const char* known) { return name == known; });
+    if (found == kParetoNames.end())
+      r.fail("objectives", "unknown objective \"" + name + "\"; did you mean \"" +
+                               model::nearestName(name, kParetoNames) + "\"?");
+    o.pareto.push_back(static_cast<std::size_t>(found - kParetoNames.begin()));
+  }
+}
+
 ObjectiveSpec readObjective(const JsonReader& r) {
   r.refuseUnknownKeys(keys::kObjective);
   ObjectiveSpec o;
@@ -108,7 +130,11 @@ ObjectiveSpec readObjective(const JsonReader& r) {
   } else if (o.kind == ObjectiveKind::Weighted && r.has("weights")) {
     const auto w = numbers(r, "weights", 6);
     std::copy(w.begin(), w.end(), o.weights.begin());
+  } else if (o.kind == ObjectiveKind::Pareto) {
+    readParetoNames(r, o);
   }
+  if (o.kind != ObjectiveKind::Pareto && r.has("objectives"))
+    r.fail("objectives", "only a pareto objective lists objectives");
   return o;
 }
 
@@ -171,6 +197,16 @@ void readOptimizer(const JsonReader& r, StudySpec& s) {
       s.ga = readGa(r, s.threads, keys::kOptimizerDe);
       s.pagmo.de_variant = r.integer("variant", 1, 18, s.pagmo.de_variant);
       break;
+    case optim::OptimizerKind::Nsga2: {
+      s.ga = readGa(r, s.threads, keys::kOptimizerNsga2);
+      optim::Nsga2Settings& n = s.pagmo.nsga2;
+      n.cr = r.numberIn("cr", 0.0, 1.0, false, n.cr);
+      n.eta_c = r.numberIn("eta_c", 1.0, 100.0, true, n.eta_c);
+      n.m = r.numberIn("m", 0.0, 1.0, true, n.m);
+      n.eta_m = r.numberIn("eta_m", 1.0, 100.0, true, n.eta_m);
+      s.ga.generations = r.integer("generations", 0, 100000, kPagmoGenerations);
+      return;
+    }
   }
   s.ga.generations = r.integer("generations", 0, 100000, kPagmoGenerations);
   s.pagmo.restart_tolerance =
@@ -182,6 +218,29 @@ json numberArray(const auto& values) {
   for (const double v : values)
     a.push_back(v);
   return a;
+}
+
+// "optimizer" of a pagmo optimizer's study.
+json writeOptimizer(const StudySpec& s) {
+  json optimizer = {{"kind", optim::kOptimizerNames[static_cast<std::size_t>(s.optimizer)]},
+                    {"population", s.ga.population},
+                    {"generations", s.ga.generations},
+                    {"seed", s.ga.seed},
+                    {"threads", s.threads}};
+  if (s.optimizer == optim::OptimizerKind::Nsga2) {
+    optimizer["cr"] = s.pagmo.nsga2.cr;
+    optimizer["eta_c"] = s.pagmo.nsga2.eta_c;
+    optimizer["m"] = s.pagmo.nsga2.m;
+    optimizer["eta_m"] = s.pagmo.nsga2.eta_m;
+    return optimizer;
+  }
+  optimizer["stall_generations"] = s.ga.stall_generations;
+  optimizer["restart_tolerance"] = s.pagmo.restart_tolerance;
+  if (s.optimizer == optim::OptimizerKind::Cmaes)
+    optimizer["sigma0"] = s.pagmo.sigma0;
+  else
+    optimizer["variant"] = s.pagmo.de_variant;
+  return optimizer;
 }
 
 }  // namespace
@@ -265,6 +324,10 @@ std::string writeStudy(const StudySpec& s) {
     objective["utopia"] = numberArray(s.objective.euclidean.utopia);
   } else if (s.objective.kind == ObjectiveKind::Weighted) {
     objective["weights"] = numberArray(s.objective.weights);
+  } else if (s.objective.kind == ObjectiveKind::Pareto) {
+    objective["objectives"] = json::array();
+    for (const std::size_t name : s.objective.pareto)
+      objective["objectives"].push_back(kParetoObjectiveNames.at(name));
   }
   json operators = json::array();
   if (s.ga.operators.averaging_crossover)
@@ -291,18 +354,7 @@ std::string writeStudy(const StudySpec& s) {
   if (s.optimizer == optim::OptimizerKind::PaperGa) {
     document["ga"] = ga;  // as studies were written before "optimizer" existed
   } else {
-    json optimizer = {{"kind", optim::kOptimizerNames[static_cast<std::size_t>(s.optimizer)]},
-                      {"population", s.ga.population},
-                      {"generations", s.ga.generations},
-                      {"stall_generations", s.ga.stall_generations},
-                      {"seed", s.ga.seed},
-                      {"threads", s.threads},
-                      {"restart_tolerance", s.pagmo.restart_tolerance}};
-    if (s.optimizer == optim::OptimizerKind::Cmaes)
-      optimizer["sigma0"] = s.pagmo.sigma0;
-    else
-      optimizer["variant"] = s.pagmo.de_variant;
-    document["optimizer"] = optimizer;
+    document["optimizer"] = writeOptimizer(s);
   }
   document["budget"] = {{"response_iterations", s.budget.response_iterations},
                         {"wall_s", s.budget.wall_s}};

@@ -17,14 +17,15 @@ inline constexpr std::initializer_list<const char*> kModel = {"inflow", "aerodyn
 inline constexpr std::initializer_list<const char*> kVariable = {"name", "active", "lower",
                                                                  "upper"};
 
-inline constexpr std::initializer_list<const char*> kObjective = {"kind", "weights", "utopia"};
+inline constexpr std::initializer_list<const char*> kObjective = {"kind", "weights", "utopia",
+                                                                  "objectives"};
 
 inline constexpr std::initializer_list<const char*> kGa = {
     "population", "generations", "crossover_rate",    "mutation_rate", "operators",
     "tournament", "elitism",     "stall_generations", "seed",          "threads"};
 
-// "optimizer": its "kind", then per kind: paper_ga the keys of "ga"; cmaes and de the settings
-// they share with the GA and their own.
+// "optimizer": its "kind", then per kind: paper_ga the keys of "ga"; cmaes, de and nsga2 the
+// settings they share with the GA and their own.
 inline constexpr std::initializer_list<const char*> kOptimizerPaperGa = {
     "kind",       "population", "generations",       "crossover_rate", "mutation_rate", "operators",
     "tournament", "elitism",    "stall_generations", "seed",           "threads"};
@@ -34,5 +35,8 @@ inline constexpr std::initializer_list<const char*> kOptimizerCmaes = {
 inline constexpr std::initializer_list<const char*> kOptimizerDe = {
     "kind", "population", "generations", "stall_generations",
     "seed", "threads",    "variant",     "restart_tolerance"};
+
+inline constexpr std::initializer_list<const char*> kOptimizerNsga2 = {
+    "kind", "population", "generations", "seed", "threads", "cr", "eta_c", "m", "eta_m"};
 
 }  // namespace rotorstudio::study::keys

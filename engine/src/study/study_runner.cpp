@@ -9,7 +9,9 @@
 #include "rotorstudio/aeroelastic/warm_started_evaluation.hpp"
 #include "rotorstudio/model/design_vector.hpp"
 #include "rotorstudio/numerics/thread_pool.hpp"
+#include "rotorstudio/optim/nsga2.hpp"
 #include "rotorstudio/optim/pagmo_optimizers.hpp"
+#include "rotorstudio/study/pareto_objectives.hpp"
 
 namespace rotorstudio::study {
 
@@ -152,7 +154,7 @@ StudyResult StudyRunner::execute(const optim::GaResult* previous, const StudyObs
   StudyResult out;
   out.baseline = baseline();
   const loads::LoadVector& reference = out.baseline.normalized;
-  out.baseline_objective = objectiveOf(out.baseline, study_.objective, reference);
+  out.baseline_objective = objectiveOf(out.baseline, study_.objective, out.baseline);
   out.best = out.baseline;
   out.best_objective = out.baseline_objective;
 
@@ -169,9 +171,18 @@ StudyResult StudyRunner::execute(const optim::GaResult* previous, const StudyObs
     results.clear();
     for (std::size_t i = 0; i < xs.size(); ++i) {
       results.push_back(cache_->find(model_key_, xs[i]).value_or(cancelledResult(xs[i])));
-      fitness[i] = objectiveOf(results[i], study_.objective, reference);
+      fitness[i] = objectiveOf(results[i], study_.objective, out.baseline);
     }
   };
+  // A pareto objective's vectors (pareto_objectives.hpp) through the same batch.
+  const optim::ObjectiveBatchEvaluator objective_batch =
+      [&](std::span<const optim::Genome> designs, std::span<std::vector<double>> objectives,
+          std::stop_token token) {
+        std::vector<double> first(designs.size());
+        batch(designs, first, std::move(token));
+        for (std::size_t i = 0; i < results.size(); ++i)
+          objectives[i] = paretoObjectives(results[i], study_.objective, out.baseline);
+      };
   const optim::GenerationObserver report = [&](const optim::GenerationReport& g) {
     StudyProgress p;
     p.generation = g.generation;
@@ -184,6 +195,8 @@ StudyResult StudyRunner::execute(const optim::GaResult* previous, const StudyObs
     p.evaluations = g.evaluations;
     p.computed = computed;
     p.wall_s = secondsSince(start);
+    for (const std::size_t i : g.front)
+      p.front.push_back({space_.design(g.population[i]), g.objectives[i]});
     p.report = g;
     p.batch = results;
     out.history.push_back(p);
@@ -201,6 +214,10 @@ StudyResult StudyRunner::execute(const optim::GaResult* previous, const StudyObs
   if (study_.optimizer == optim::OptimizerKind::PaperGa) {
     const optim::GeneticAlgorithm ga(bounds, settings);
     out.ga = previous ? ga.resume(*previous, batch, report, stop) : ga.run(batch, report, stop);
+  } else if (study_.optimizer == optim::OptimizerKind::Nsga2) {
+    // Replayed like the other pagmo optimizers (nsga2.hpp).
+    out.ga = optim::runNsga2(bounds, settings, study_.pagmo.nsga2, study_.objective.pareto.size(),
+                             objective_batch, report, stop);
   } else {
     // No state to restore from `previous`: a resume replays the run, the cache serving what the
     // previous part evaluated (pagmo_optimizers.hpp).
@@ -209,8 +226,10 @@ StudyResult StudyRunner::execute(const optim::GaResult* previous, const StudyObs
   }
   if (!out.ga.best_genome.empty()) {
     out.best = evaluate(space_.design(out.ga.best_genome));
-    out.best_objective = objectiveOf(out.best, study_.objective, reference);
+    out.best_objective = objectiveOf(out.best, study_.objective, out.baseline);
   }
+  if (!out.history.empty())
+    out.front = out.history.back().front;
   out.reduction_percent = reductionPercent(out.best.normalized, reference);
   out.computed = computed;
   out.wall_s = secondsSince(start);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "rotorstudio/input_error.hpp"
 #include "rotorstudio/model/rotor_file.hpp"
@@ -42,10 +43,11 @@ void switchOptimizer(StudySpec& s, optim::OptimizerKind kind) {
 }
 
 std::string settingsName(const StudySpec& s) {
-  constexpr std::array<const char*, 3> kObjectives = {"Euclidean", "min-max", "weighted"};
+  constexpr std::array<const char*, 4> kObjectives = {"Euclidean", "min-max", "weighted", "pareto"};
   constexpr std::array<const char*, 3> kInflows = {"uniform", "linear (Drees)", "free-wake"};
   constexpr std::array<const char*, 2> kAerodynamics = {"quasi-steady", "unsteady"};
-  constexpr std::array<const char*, 3> kOptimizers = {"", ", CMA-ES", ", DE"};  // GA: unnamed
+  constexpr std::array<const char*, 4> kOptimizers = {"", ", CMA-ES", ", DE",
+                                                      ", NSGA-II"};  // GA: unnamed
   const auto& a = s.rotor.analysis;
   return std::string(kObjectives.at(static_cast<std::size_t>(s.objective.kind))) + " objective, " +
          kInflows.at(static_cast<std::size_t>(a.inflow)) + " inflow, " +
@@ -89,6 +91,30 @@ void validateStudy(const StudySpec& s, const std::string& source) {
     }
     if (sum == 0.0)
       throw InputError(source, "objective.weights", "at least one weight must be positive");
+  }
+  const bool pareto = o.kind == ObjectiveKind::Pareto;
+  if (pareto != (s.optimizer == optim::OptimizerKind::Nsga2)) {
+    if (pareto)
+      throw InputError(source, "optimizer.kind",
+                       "a pareto objective needs the multi-objective optimizer \"nsga2\"");
+    throw InputError(source, "objective.kind",
+                     "nsga2 is multi-objective: it needs a pareto objective (\"kind\": "
+                     "\"pareto\")");
+  }
+  if (pareto) {
+    if (o.pareto.size() < 2 || o.pareto.size() > 3)
+      throw InputError(source, "objective.objectives",
+                       "expected two or three objectives, got " + std::to_string(o.pareto.size()));
+    for (std::size_t i = 0; i < o.pareto.size(); ++i) {
+      if (o.pareto[i] >= kParetoObjectiveCount)
+        throw InputError(source, "objective.objectives", "an unknown objective");
+      for (std::size_t j = 0; j < i; ++j) {
+        if (o.pareto[j] == o.pareto[i])
+          throw InputError(
+              source, "objective.objectives",
+              std::string("\"") + kParetoObjectiveNames[o.pareto[i]] + "\" is listed twice");
+      }
+    }
   }
   try {
     s.ga.validate();

@@ -37,9 +37,14 @@ aeroelastic::TrimSummary trimFromValues(const std::array<double, kTrimValues>& v
 DesignResult toDesignResult(const model::DesignVector& x, const aeroelastic::Evaluation& e);
 
 // The study objective of a result: +infinity when it did not converge (docs/model.md section 9).
-// `baseline` holds the baseline's normalised loads (min-max and weighted objectives).
+// `baseline` holds the baseline's normalised loads (min-max and weighted objectives). A pareto
+// objective needs the baseline's design as well: std::invalid_argument, use the overload below.
 double objectiveOf(const DesignResult& r, const ObjectiveSpec& objective,
                    const loads::LoadVector& baseline);
+// The same against the baseline's result; a pareto objective's is its first objective
+// (pareto_objectives.hpp), what the single-objective columns of a run show.
+double objectiveOf(const DesignResult& r, const ObjectiveSpec& objective,
+                   const DesignResult& baseline);
 
 // 100 (1 - f_i / f_i,baseline) for each load: positive is a reduction.
 std::array<double, 6> reductionPercent(const loads::LoadVector& normalized,

@@ -1,8 +1,9 @@
 #pragma once
 // StudyRunner: one optimization run of a study (docs/model.md sections 8-9): the baseline evaluated
 // once with the run's model, then the study's optimizer (the paper's genetic algorithm,
-// genetic_algorithm.hpp, or a pagmo optimizer, pagmo_optimizers.hpp) over the study's design
-// space, every batch of candidates evaluated in parallel on a thread pool.
+// genetic_algorithm.hpp, a pagmo optimizer, pagmo_optimizers.hpp, or NSGA-II for a pareto
+// objective, nsga2.hpp) over the study's design space, every batch of candidates evaluated in
+// parallel on a thread pool.
 //
 // Determinism: an evaluation is a pure function of the design and the model (each candidate is
 // warm-started from the baseline's solution, never from whichever candidate a thread did before;
@@ -44,7 +45,18 @@ class ThreadPool;
 
 namespace rotorstudio::study {
 
-// What an observer (the CLI's progress line, the GUI's plots) gets after every generation.
+// A member of a pareto run's non-dominated front: its design and its objective vector (the
+// study's pareto names in order, each over the baseline's value: pareto_objectives.hpp).
+struct FrontPoint {
+  model::DesignVector design;
+  std::vector<double> objectives;
+  bool operator==(const FrontPoint&) const = default;
+};
+
+// What an observer (the CLI's progress line, the GUI's plots) gets after every generation. For a
+// pareto run the objective statistics are the first objective's (best: the front's lowest; mean
+// and worst over the population) and `best` is the front's member with the lowest first
+// objective.
 struct StudyProgress {
   int generation = 0;  // 0: the initial population
   double best_objective = 0.0, mean_objective = 0.0, worst_objective = 0.0;
@@ -56,6 +68,7 @@ struct StudyProgress {
   double wall_s = 0.0;                        // since the run started (baseline included)
   optim::GenerationReport report;             // the GA's own report (population, fitness)
   std::vector<DesignResult> batch;  // the results of the generation's batch (what a store keeps)
+  std::vector<FrontPoint> front;    // a pareto run's front, by the first objective (else empty)
 };
 
 struct StudyResult {
@@ -66,6 +79,7 @@ struct StudyResult {
   double best_objective = 0.0;
   std::array<double, 6> reduction_percent{};
   std::vector<StudyProgress> history;
+  std::vector<FrontPoint> front;  // a pareto run's final front (else empty)
   std::size_t computed = 0;
   double wall_s = 0.0;
 };

@@ -5,6 +5,7 @@
 #include <array>
 #include <cstddef>
 #include <string>
+#include <vector>
 
 #include "rotorstudio/model/design_vector.hpp"
 #include "rotorstudio/model/rotor_spec.hpp"
@@ -23,16 +24,27 @@ struct VariableSpec {
   bool operator==(const VariableSpec&) const = default;
 };
 
-enum class ObjectiveKind { Euclidean, MinMax, Weighted };
-inline constexpr std::array<const char*, 3> kObjectiveNames = {"euclidean", "minmax", "weighted"};
+enum class ObjectiveKind { Euclidean, MinMax, Weighted, Pareto };
+inline constexpr std::array<const char*, 4> kObjectiveNames = {"euclidean", "minmax", "weighted",
+                                                               "pareto"};
+
+// The objectives a pareto objective trades against each other, each normalised by the baseline's
+// value (pareto_objectives.hpp): the six 4/rev hub loads (loads::kLoadNames), the Euclidean and
+// min-max objectives, and the blade mass.
+inline constexpr std::size_t kParetoObjectiveCount = 9;
+inline constexpr std::array<const char*, kParetoObjectiveCount> kParetoObjectiveNames = {
+    "Fx", "Fy", "Fz", "Mx", "My", "Mz", "euclidean", "minmax", "mass"};
 
 // The vibration objective (docs/model.md section 8; objectives.hpp): Euclidean with its two weights
-// and utopia point, min-max against the baseline, or a weighted sum of the loads relative to the
-// baseline with one weight per load.
+// and utopia point, min-max against the baseline, a weighted sum of the loads relative to the
+// baseline with one weight per load, or a pareto objective: two or three of
+// kParetoObjectiveNames (indices in `pareto`), minimised together by NSGA-II (the Euclidean one
+// with `euclidean`'s weights and utopia).
 struct ObjectiveSpec {
   ObjectiveKind kind = ObjectiveKind::MinMax;
   optim::EuclideanSettings euclidean;
   std::array<double, 6> weights{1.0, 1.0, 1.0, 1.0, 1.0, 1.0};
+  std::vector<std::size_t> pareto;
 };
 
 // The budget of each evaluation of the study (aeroelastic::EvaluationBudget, whose stop is the
@@ -55,7 +67,8 @@ struct StudySpec {
   std::array<VariableSpec, 4> variables{};  // EIy, EIz, GJ, mass (kDesignVariableNames)
   ObjectiveSpec objective;
   // The optimizer: the paper's GA (its settings in `ga`), or a pagmo optimizer with population,
-  // generations, stall_generations and seed from `ga` and its own settings in `pagmo`.
+  // generations, stall_generations and seed from `ga` and its own settings in `pagmo` (NSGA-II,
+  // with a pareto objective only: pagmo.nsga2).
   optim::OptimizerKind optimizer = optim::OptimizerKind::PaperGa;
   optim::GaSettings ga;
   optim::PagmoSettings pagmo;
@@ -90,8 +103,9 @@ std::string settingsName(const StudySpec& study);
 // the rotor (validateRotor), every bound finite and positive with lower <= upper, at least one
 // active variable, the baseline inside the bounds of fixed variables irrelevant, weights finite
 // and non-negative with one positive, GA settings (GaSettings::validate), a pagmo optimizer's
-// settings (validatePagmoSettings, key "optimizer"), threads in [1, 256] and the budget's caps
-// non-negative (the wall-clock cap finite). Throws InputError(source, key, problem).
+// settings (validatePagmoSettings, key "optimizer"), a pareto objective with two or three
+// distinct names and run by nsga2, nsga2 with a pareto objective, threads in [1, 256] and the
+// budget's caps non-negative (the wall-clock cap finite). Throws InputError(source, key, problem).
 void validateStudy(const StudySpec& study, const std::string& source);
 
 }  // namespace rotorstudio::study
