@@ -175,6 +175,12 @@ class SidecarCleanup {
 
 }  // namespace
 
+Session::Session(Connection db, int schema) : db_(std::move(db)), schema_(schema) {
+  has_fronts_ = db_.queryInteger(
+                    "SELECT count(*) FROM sqlite_schema WHERE type = 'table' AND "
+                    "name = 'fronts'") > 0;
+}
+
 Session Session::create(const fs::path& path, const study::StudySpec& spec) {
   if (fs::exists(path))
     throw DatabaseError(path.string() +
@@ -331,6 +337,21 @@ void Session::recordGeneration(long long run, const study::StudyProgress& p) {
         .bindBlob(4, p.report.population[i])
         .bind(5, p.report.fitness[i])
         .run();
+  }
+  if (!p.front.empty()) {
+    if (!has_fronts_)
+      throw DatabaseError(path().string() + ": the session has no table for a pareto run's front");
+    Statement point(db_,
+                    "INSERT INTO fronts(run_id, generation, idx, design, objectives) "
+                    "VALUES (?, ?, ?, ?, ?)");
+    for (std::size_t i = 0; i < p.front.size(); ++i) {
+      point.bind(1, run)
+          .bind(2, static_cast<long long>(p.generation))
+          .bind(3, static_cast<long long>(i))
+          .bindBlob(4, designValues(p.front[i].design))
+          .bindBlob(5, p.front[i].objectives)
+          .run();
+    }
   }
   for (const auto& r : p.batch)
     storeEvaluation(model_key, r);
@@ -505,6 +526,19 @@ std::vector<GenerationRecord> Session::generations(long long run, bool with_popu
       members.reset();
     }
   }
+  return out;
+}
+
+std::vector<study::FrontPoint> Session::front(long long run, int generation) {
+  std::vector<study::FrontPoint> out;
+  if (!has_fronts_)
+    return out;
+  Statement q(db_,
+              "SELECT design, objectives FROM fronts WHERE run_id = ? AND generation = ? "
+              "ORDER BY idx");
+  q.bind(1, run).bind(2, static_cast<long long>(generation));
+  while (q.step())
+    out.push_back({toDesign(q.blob(0), path()), q.blob(1)});
   return out;
 }
 

@@ -85,6 +85,17 @@ CREATE TABLE responses(
     R"sql(
 ALTER TABLE runs ADD COLUMN failure TEXT;
 ALTER TABLE runs ADD COLUMN owner TEXT;
+)sql",
+    // A pareto run's non-dominated front of each generation (session.hpp: fronts()).
+    R"sql(
+CREATE TABLE fronts(
+  run_id INTEGER NOT NULL,
+  generation INTEGER NOT NULL,
+  idx INTEGER NOT NULL,
+  design BLOB NOT NULL,
+  objectives BLOB NOT NULL,
+  PRIMARY KEY (run_id, generation, idx),
+  FOREIGN KEY (run_id, generation) REFERENCES generations(run_id, generation) ON DELETE CASCADE);
 )sql"};
 
 }  // namespace

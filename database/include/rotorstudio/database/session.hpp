@@ -1,8 +1,8 @@
 #pragma once
 // Session: one study session database (`*.rotorstudy`, session_schema.hpp): the study as defined,
-// its runs, every generation and individual, the evaluation cache and the responses a user
-// looks at. Writers use one transaction per generation (a crash loses at most the generation in
-// flight); any number of reader connections may read while a run writes (WAL).
+// its runs, every generation and individual, a pareto run's fronts, the evaluation cache and the
+// responses a user looks at. Writers use one transaction per generation (a crash loses at most the
+// generation in flight); any number of reader connections may read while a run writes (WAL).
 //
 // Values are stored exactly: designs, genes and load vectors as blobs of doubles, objectives as
 // REAL (an infinite objective, a failed design, as NULL), so a stored evaluation replays bit for
@@ -92,8 +92,10 @@ class Session final : public study::RunRecorder {
   // "running", owned by this process. Refuses (DatabaseError) a run that another live process,
   // or one on another host, is running.
   void takeOverRun(long long run, const study::StudySpec& run_study) override;
-  // One generation of a run in one transaction: its statistics and best, every individual, and
-  // every evaluation of its batch (the cache). Replaces a generation already stored (a replay).
+  // One generation of a run in one transaction: its statistics and best, every individual, a
+  // pareto run's front, and every evaluation of its batch (the cache). Replaces a generation
+  // already stored (a replay). A pareto run's best, mean and worst are its first objective's
+  // (study::StudyProgress), as are the run's best objective and design.
   void recordGeneration(long long run, const study::StudyProgress& progress) override;
   // The run's final status and summary.
   void finishRun(long long run, const study::StudyResult& result) override;
@@ -113,6 +115,9 @@ class Session final : public study::RunRecorder {
   study::StudySpec runStudy(long long id) override;
   study::RecordedRun recordedRun(long long id) override;  // from run(id)
   std::vector<GenerationRecord> generations(long long run, bool with_population = false);
+  // A pareto run's front of `generation` (study::StudyProgress::front, in its order); empty for
+  // other runs, and for a session written before fronts were stored.
+  std::vector<study::FrontPoint> front(long long run, int generation);
 
   // The 4/rev reductions (percent) of the run's best design against its baseline, from the
   // stored evaluations; empty when the session does not hold the baseline's loads (runs written
@@ -128,11 +133,12 @@ class Session final : public study::RunRecorder {
   std::vector<ResponseRecord> responses(std::optional<long long> run);
 
  private:
-  Session(Connection db, int schema) : db_(std::move(db)), schema_(schema) {}
+  Session(Connection db, int schema);
   // Stores the end of a run (status, finish time, no owner) and copies the WAL into the file.
   void endRun(long long run, const std::string& status, const std::string& failure);
   Connection db_;
   int schema_;  // the file's schema version (a read-only one may be older than kSchemaVersion)
+  bool has_fronts_ = false;  // whether the file has the fronts table
 };
 
 }  // namespace rotorstudio::database

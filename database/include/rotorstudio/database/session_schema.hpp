@@ -12,12 +12,15 @@
 // Version 3: runs.failure (why a failed run could not go on) and runs.owner (the process writing
 // a running run, run_owner.hpp). A version-2 file opens read-only as it is: readers take the two
 // columns as empty.
+// Then: fronts (a pareto run's non-dominated front of each generation: design and objective
+// vector of every member, written with its generation). A file without the table opens
+// read-only as it is: readers find no front (Session checks for the table, not the version).
 #include "rotorstudio/database/connection.hpp"
 
 namespace rotorstudio::database {
 
 inline constexpr long long kApplicationId = 0x524F5453;  // "ROTS"
-inline constexpr int kSchemaVersion = 3;
+inline constexpr int kSchemaVersion = 4;
 // The oldest version a read-only connection reads without upgrading the file.
 inline constexpr int kOldestReadOnlyVersion = 2;
 
