@@ -13,6 +13,7 @@
 
 #include "commands.hpp"
 #include "distribution.hpp"
+#include "front_output.hpp"
 #include "rotorstudio/database/session.hpp"
 #include "rotorstudio/input_error.hpp"
 #include "rotorstudio/loads/load_vector.hpp"
@@ -42,8 +43,9 @@ void chooseOptimizer(const OptimizeOptions& o, study::StudySpec& s) {
   const auto& names = optim::kOptimizerNames;
   const auto found = std::find(names.begin(), names.end(), o.optimizer);
   if (found == names.end())
-    throw InputError("--optimizer", "",
-                     "unknown optimizer \"" + o.optimizer + "\" (expected paper_ga, cmaes or de)");
+    throw InputError(
+        "--optimizer", "",
+        "unknown optimizer \"" + o.optimizer + "\" (expected paper_ga, cmaes, de or nsga2)");
   const auto kind = static_cast<optim::OptimizerKind>(found - names.begin());
   if (o.generations)
     s.optimizer = kind;
@@ -101,14 +103,16 @@ void announce(const study::StudySpec& s) {
                s.threads);
 }
 
-// The run: in memory, as a new run of a session, or the continuation of a session's run.
-study::RunOutcome execute(const OptimizeOptions& o) {
+// The run: in memory, as a new run of a session, or the continuation of a session's run;
+// `objective` is set to the run's.
+study::RunOutcome execute(const OptimizeOptions& o, study::ObjectiveSpec& objective) {
   if (o.db.empty()) {
     if (o.resume || o.run)
       throw InputError("--resume", "", "needs --db FILE (the session to continue)");
     study::StudyRunner runner(loadStudy(o));
     runner.distributeWith(candidateDistributor());
     announce(runner.study());
+    objective = runner.study().objective;
     return {0, runner.run(printProgress)};
   }
   if (!o.resume) {
@@ -120,6 +124,7 @@ study::RunOutcome execute(const OptimizeOptions& o) {
     if (session.readOnly())
       throw InputError(o.db, "(file)", "is read-only: a run cannot be written to it");
     announce(spec);
+    objective = spec.objective;
     return study::StudyService(session, candidateDistributor())
         .start(spec, study::RunCallbacks(printProgress));
   }
@@ -136,14 +141,18 @@ study::RunOutcome execute(const OptimizeOptions& o) {
   const long long id = o.run ? *o.run : runs.back().id;
   session.run(id);  // an unknown id is refused here
   std::fprintf(stderr, "resuming run %lld of %s\n", id, o.db.c_str());
+  objective = session.runStudy(id).objective;
   return study::StudyService(session, candidateDistributor())
       .resume(id, o.generations, o.threads, study::RunCallbacks(printProgress));
 }
 
 int runOptimize(const OptimizeOptions& o) {
-  const study::RunOutcome outcome = execute(o);
+  study::ObjectiveSpec objective;
+  const study::RunOutcome outcome = execute(o, objective);
   const study::StudyResult& r = outcome.result;
-  const nlohmann::json out = {
+  const study::ObjectiveSpec* pareto =
+      objective.kind == study::ObjectiveKind::Pareto ? &objective : nullptr;
+  nlohmann::json out = {
       {"run_id", o.db.empty() ? nlohmann::json(nullptr) : nlohmann::json(outcome.run_id)},
       {"status", optim::toString(r.ga.status)},
       {"generations", r.history.empty() ? 0 : r.history.back().generation},
@@ -159,6 +168,10 @@ int runOptimize(const OptimizeOptions& o) {
         {"normalized", loadsJson(r.best.normalized)},
         {"reduction_percent", loadsJson(r.reduction_percent)}}},
       {"wall_s", r.wall_s}};
+  if (pareto) {
+    out["front_objectives"] = frontObjectiveNames(*pareto);
+    out["front"] = frontJson(r.front);
+  }
   if (o.json) {
     std::cout << out.dump(2) << '\n';
   } else {
@@ -173,6 +186,11 @@ int runOptimize(const OptimizeOptions& o) {
     for (std::size_t i = 0; i < 6; ++i)
       std::printf(" %s %.1f", loads::kLoadNames[i], r.reduction_percent[i]);
     std::printf("\n");
+    if (pareto) {
+      std::printf("the best is the front's lowest %s; ",
+                  study::kParetoObjectiveNames.at(pareto->pareto.front()));
+      printFront(stdout, *pareto, r.front);
+    }
   }
   return r.ga.status == optim::GaStatus::Stopped ? 1 : 0;
 }
@@ -181,8 +199,8 @@ int runOptimize(const OptimizeOptions& o) {
 
 void addOptimizeCommand(CLI::App& app, CommandRunner& runner) {
   auto options = std::make_shared<OptimizeOptions>();
-  CLI::App* cmd =
-      app.add_subcommand("optimize", "Optimization of a study (the paper's GA, CMA-ES or DE)");
+  CLI::App* cmd = app.add_subcommand(
+      "optimize", "Optimization of a study (the paper's GA, CMA-ES, DE or NSGA-II)");
   cmd->add_option("--study", options->study, "Study file (*.study.json)");
   cmd->add_option("--case", options->case_number, "One of the paper's cases: 1, 2 or 3");
   cmd->add_option("--db", options->db,
@@ -194,8 +212,9 @@ void addOptimizeCommand(CLI::App& app, CommandRunner& runner) {
   cmd->add_option("--seed", options->seed, "Random seed (overrides the study's)");
   cmd->add_option("--population", options->population, "Population size");
   cmd->add_option("--optimizer", options->optimizer,
-                  "paper_ga, cmaes or de (overrides the study's; a pagmo optimizer gets the "
-                  "study's budget of evaluations unless --generations is given)");
+                  "paper_ga, cmaes, de or nsga2 (overrides the study's; a pagmo optimizer gets "
+                  "the study's budget of evaluations unless --generations is given; nsga2 "
+                  "needs a pareto objective)");
   cmd->add_option("--generations", options->generations, "Generations after the initial one");
   cmd->add_option("--threads", options->threads, "Evaluations in parallel");
   cmd->add_flag("--json", options->json, "Print one JSON document on stdout");

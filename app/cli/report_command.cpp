@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "commands.hpp"
+#include "front_output.hpp"
 #include "rotorstudio/database/session.hpp"
 #include "rotorstudio/input_error.hpp"
 #include "rotorstudio/loads/load_vector.hpp"
@@ -213,11 +214,21 @@ int runReport(const ReportOptions& o) {
     writeCsv(session, runs, o.csv);
   nlohmann::json out;
   out["study"] = session.study().name;
+  // A pareto run's final front (the last stored generation's).
+  std::optional<study::StudySpec> pareto;
+  std::vector<study::FrontPoint> front;
   if (o.run) {
     out["run"] = runJson(runs.front());
     out["generations"] = nlohmann::json::array();
     for (const auto& g : session.generations(*o.run))
       out["generations"].push_back(generationJson(g));
+    study::StudySpec spec = session.runStudy(*o.run);
+    if (spec.objective.kind == study::ObjectiveKind::Pareto) {
+      front = session.front(*o.run, runs.front().last_generation);
+      out["front_objectives"] = frontObjectiveNames(spec.objective);
+      out["front"] = frontJson(front);
+      pareto = std::move(spec);
+    }
   } else {
     out["runs"] = nlohmann::json::array();
     for (const auto& r : runs)
@@ -246,6 +257,11 @@ int runReport(const ReportOptions& o) {
               "evaluations");
   for (const auto& g : session.generations(*o.run))
     printGeneration(g);
+  if (pareto) {
+    std::printf("best, mean and worst are the first objective's (%s); ",
+                study::kParetoObjectiveNames.at(pareto->objective.pareto.front()));
+    printFront(stdout, pareto->objective, front);
+  }
   return 0;
 }
 
