@@ -35,11 +35,13 @@ std::vector<Choice> aerodynamicsChoices() {
 
 std::vector<Choice> optimizerChoices() {
   return zip(optim::kOptimizerNames,
-             {tr("Paper's GA"), tr("CMA-ES"), tr("Differential evolution (SaDE)")});
+             {tr("Paper's GA"), tr("CMA-ES"), tr("Differential evolution (SaDE)"),
+              tr("NSGA-II (pareto objective)")});
 }
 
 std::vector<Choice> objectiveChoices() {
-  return zip(study::kObjectiveNames, {tr("Euclidean"), tr("Min-max"), tr("Weighted")});
+  return zip(study::kObjectiveNames,
+             {tr("Euclidean"), tr("Min-max"), tr("Weighted"), tr("Pareto (NSGA-II)")});
 }
 
 QString labelOf(model::InflowKind inflow) {

@@ -45,7 +45,7 @@ std::optional<Comparison> compareDesigns(const study::StudySpec& study,
   const study::DesignResult baseline = runner.baseline();
   const auto column = [&](const QString& label, const study::DesignResult& r) {
     return ComparisonColumn{label, r, study::reductionPercent(r.normalized, baseline.normalized),
-                            study::objectiveOf(r, study.objective, baseline.normalized)};
+                            study::objectiveOf(r, study.objective, baseline)};
   };
   out.columns.push_back(column(QObject::tr("baseline"), baseline));
   for (std::size_t i = 0; i < designs.size(); ++i) {

@@ -36,6 +36,7 @@
 #include "rotorstudio/ui/design_plot.hpp"
 #include "rotorstudio/ui/explore_panel.hpp"
 #include "rotorstudio/ui/fan_plot.hpp"
+#include "rotorstudio/ui/front_plot.hpp"
 #include "rotorstudio/ui/memory_run.hpp"
 #include "rotorstudio/ui/plot_refresher.hpp"
 #include "rotorstudio/ui/progress_text.hpp"
@@ -228,16 +229,35 @@ QWidget* MainWindow::buildPlots() {
   grid->addWidget(hub_plot_, 2, 1);
   for (int row = 0; row < 3; ++row)  // equal rows, whatever each plot's size hint
     grid->setRowStretch(row, 1);
+  front_plot_ = new FrontPlot(area);
+  front_plot_->hide();
+  grid->addWidget(front_plot_, 3, 0, 1, 2);
   for (LivePlot* plot : runPlots()) {
     refresher_->add(plot);
     connect(plot, &LivePlot::exported, this, [this](const QString& text) { showMessage(text); });
   }
+  connect(front_plot_, &FrontPlot::designChosen, this, [this](const model::DesignVector& x) {
+    explore_->setHandDesign(x);
+    tabs_->setCurrentWidget(explore_);
+    showMessage(tr("A design of the front is in Explore: press Evaluate to compare it"));
+  });
   setEmptyText(tr("No run yet: press Run"));
   return area;
 }
 
-std::array<LivePlot*, 6> MainWindow::runPlots() const {
-  return {convergence_plot_, reduction_plot_, design_plot_, fan_plot_, tip_plot_, hub_plot_};
+std::array<LivePlot*, 7> MainWindow::runPlots() const {
+  return {convergence_plot_, reduction_plot_, design_plot_, fan_plot_,
+          tip_plot_,         hub_plot_,       front_plot_};
+}
+
+void MainWindow::prepareFrontPlot(const study::StudySpec& study) {
+  const bool pareto = study.objective.kind == study::ObjectiveKind::Pareto;
+  front_plot_->clear();
+  if (pareto)
+    front_plot_->setObjectives(study.objective);
+  front_plot_->setVisible(pareto);
+  if (auto* grid = qobject_cast<QGridLayout*>(front_plot_->parentWidget()->layout()))
+    grid->setRowStretch(3, pareto ? 1 : 0);
 }
 
 void MainWindow::setEmptyText(const QString& text) {
@@ -248,10 +268,11 @@ void MainWindow::setEmptyText(const QString& text) {
 void MainWindow::setPlotsSubject(const QString& study_name, long long run_id) {
   const QString run = run_id != 0 ? tr("run %1").arg(run_id) : tr("run in memory");
   for (LivePlot* plot : runPlots()) {
-    if (plot != fan_plot_)  // its title names its design
+    if (plot != fan_plot_ && plot != front_plot_)  // its title names its design
       plot->setSubject(tr("%1; %2, best design").arg(study_name, run));
   }
   fan_plot_->setSubject(tr("%1; %2").arg(study_name, run));
+  front_plot_->setSubject(tr("%1; %2").arg(study_name, run));
 }
 
 void MainWindow::buildMenus() {
@@ -562,6 +583,7 @@ bool MainWindow::startRun() {
   run_in_memory_ = session_path_.isEmpty();
   shown_study_ = QString::fromStdString(spec->name);
   setPlotsSubject(shown_study_, 0);
+  prepareFrontPlot(*spec);
   controller_->start(*spec, session_path_);
   setRunning(true);
   showProgress(startingText());
@@ -598,7 +620,9 @@ bool MainWindow::resumeRun(long long run_id) {
   live_run_ = run_id;
   runs_before_ = runs_list_->count();
   try {
-    shown_study_ = QString::fromStdString(session_->runStudy(run_id).name);
+    const study::StudySpec study = session_->runStudy(run_id);
+    shown_study_ = QString::fromStdString(study.name);
+    prepareFrontPlot(study);
   } catch (const std::exception&) {  // the worker reads it again, and says why it cannot
     shown_study_.clear();
   }
@@ -630,6 +654,7 @@ void MainWindow::clearPlots() {
   convergence_plot_->clear();
   reduction_plot_->clear();
   design_plot_->clear();
+  front_plot_->clear();
   reduction_plot_->setFooter(QwtText());
   tip_plot_->clear();
   hub_plot_->clear();
@@ -755,6 +780,8 @@ void MainWindow::onGeneration(const RunSnapshot& s) {
     if (live_run_ != 0)
       reductions_[live_run_] = s.reduction_percent;
   }
+  if (!s.front.empty())
+    front_plot_->append({s.generation, s.front});
   tip_plot_->setResponses(s.baseline, std::isfinite(s.best_objective) ? s.best : AzimuthResponse{});
   hub_plot_->setResponses(s.baseline, std::isfinite(s.best_objective) ? s.best : AzimuthResponse{});
   showProgress(progressText(s));
@@ -823,6 +850,13 @@ void MainWindow::showStoredRun(qint64 run_id) {
     setPlotsSubject(shown_study_, run_id);
     convergence_plot_->setHistory(historyOf(generations));
     design_plot_->setHistory(designHistoryOf(generations, study.baseline()));
+    prepareFrontPlot(study);
+    if (study.objective.kind == study::ObjectiveKind::Pareto) {
+      std::vector<GenerationFront> fronts;
+      for (const database::GenerationRecord& g : generations)
+        fronts.push_back({g.generation, session_->front(run_id, g.generation)});
+      front_plot_->setHistory(std::move(fronts));
+    }
     const auto found = std::find_if(generations.rbegin(), generations.rend(), hasBestDesign);
     if (found != generations.rend()) {
       const auto best = model::DesignVector::fromArray(designOf(found->best_design));

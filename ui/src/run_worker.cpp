@@ -36,6 +36,7 @@ RunSnapshot snapshotOf(const study::StudySpec& spec, const study::StudyProgress&
   s.parallel = std::max(1, std::min(spec.threads, spec.ga.population));
   s.baseline = baseline;
   s.best = best;
+  s.front = p.front;
   return s;
 }
 

@@ -51,6 +51,7 @@ class ConvergencePlot;
 class DesignPlot;
 class ExplorePanel;
 class FanPlot;
+class FrontPlot;
 class LivePlot;
 class MemoryRun;
 class PlotRefresher;
@@ -104,6 +105,7 @@ class MainWindow : public QMainWindow {
   ConvergencePlot* convergencePlot() const { return convergence_plot_; }
   ReductionPlot* reductionPlot() const { return reduction_plot_; }
   DesignPlot* designPlot() const { return design_plot_; }
+  FrontPlot* frontPlot() const { return front_plot_; }
   FanPlot* fanPlot() const { return fan_plot_; }
   AzimuthPlot* tipResponsePlot() const { return tip_plot_; }
   AzimuthPlot* hubLoadPlot() const { return hub_plot_; }
@@ -137,7 +139,9 @@ class MainWindow : public QMainWindow {
   QWidget* buildControls(const study::StudySpec& study);
   QWidget* buildPlots();
   // The plots of the Plots tab, and the text they show while empty (LivePlot::setEmptyText).
-  std::array<LivePlot*, 6> runPlots() const;
+  std::array<LivePlot*, 7> runPlots() const;
+  // The front plot shown (with the study's objectives, empty) for a pareto study, hidden else.
+  void prepareFrontPlot(const study::StudySpec& study);
   void setEmptyText(const QString& text);
   // What the plots show, for the titles of exported images: the study, the run (0: in memory).
   void setPlotsSubject(const QString& study_name, long long run_id);
@@ -214,6 +218,7 @@ class MainWindow : public QMainWindow {
   ConvergencePlot* convergence_plot_ = nullptr;
   ReductionPlot* reduction_plot_ = nullptr;
   DesignPlot* design_plot_ = nullptr;
+  FrontPlot* front_plot_ = nullptr;  // a pareto run's front, below the others
   FanPlot* fan_plot_ = nullptr;
   AzimuthPlot* tip_plot_ = nullptr;
   AzimuthPlot* hub_plot_ = nullptr;

@@ -11,6 +11,7 @@
 
 #include "rotorstudio/aeroelastic/rotor_evaluation.hpp"
 #include "rotorstudio/database/session.hpp"
+#include "rotorstudio/study/study_runner.hpp"
 #include "rotorstudio/study/study_spec.hpp"
 #include "rotorstudio/ui/candidate_timing.hpp"
 
@@ -45,6 +46,7 @@ struct RunSnapshot {
   CandidateTiming timing;                     // of the candidates evaluated so far
   int parallel = 1;                           // candidates evaluated at once (threads, population)
   AzimuthResponse baseline, best;             // responses of the baseline and of the best so far
+  std::vector<study::FrontPoint> front;       // a pareto run's front (study::StudyProgress)
 };
 
 // How a run ended. `status` is the GA's ("completed", "stalled", "stopped") or "failed", with
