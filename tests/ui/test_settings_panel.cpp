@@ -58,8 +58,10 @@ class TestSettingsPanel : public QObject {
              (QStringList{"Uniform momentum", "Linear (Drees)", "Free vortex wake"}));
     QCOMPARE(texts(panel.aerodynamicsBox()), (QStringList{"Quasi-steady", "Unsteady (indicial)"}));
     QCOMPARE(texts(panel.optimizerBox()),
-             (QStringList{"Paper's GA", "CMA-ES", "Differential evolution (SaDE)"}));
-    QCOMPARE(texts(panel.objectiveBox()), (QStringList{"Euclidean", "Min-max", "Weighted"}));
+             (QStringList{"Paper's GA", "CMA-ES", "Differential evolution (SaDE)",
+                          "NSGA-II (pareto objective)"}));
+    QCOMPARE(texts(panel.objectiveBox()),
+             (QStringList{"Euclidean", "Min-max", "Weighted", "Pareto (NSGA-II)"}));
     QCOMPARE(panel.inflowBox()->currentText(), QStringLiteral("Linear (Drees)"));
     QVERIFY(selectKey(panel.inflowBox(), "free_wake"));
     QCOMPARE(panel.inflowBox()->currentText(), QStringLiteral("Free vortex wake"));
