@@ -38,7 +38,7 @@ std::size_t editDistance(const std::string& a, const std::string& b) {
 }
 }  // namespace
 
-const char* nearestName(const std::string& value, std::initializer_list<const char*> names) {
+const char* nearestName(const std::string& value, std::span<const char* const> names) {
   const char* nearest = nullptr;
   std::size_t best = 0;
   for (const char* name : names) {
@@ -177,7 +177,9 @@ void JsonReader::refuseUnknownKeys(std::initializer_list<const char*> known) con
     }
     const bool listed =
         std::any_of(known.begin(), known.end(), [&key](const char* name) { return key == name; });
-    const char* nearest = listed ? nullptr : nearestName(key, known);
+    const char* nearest =
+        listed ? nullptr
+               : nearestName(key, std::span<const char* const>(known.begin(), known.size()));
     if (nearest)
       fail(key, std::string("unknown key; did you mean '") + nearest +
                     "'? (notes go in keys starting with \"x-\" or in an \"extensions\" object)");

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include <initializer_list>
+#include <span>
 #include <string>
 #include <utility>
 
@@ -13,7 +14,7 @@ enum class Bound { Any, Positive, NonNegative };
 
 // The name of `names` nearest to `value` (fewest single-character edits; the first on a tie),
 // null when `names` is empty.
-const char* nearestName(const std::string& value, std::initializer_list<const char*> names);
+const char* nearestName(const std::string& value, std::span<const char* const> names);
 
 class JsonReader {
  public:

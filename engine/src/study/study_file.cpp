@@ -25,8 +25,6 @@ using nlohmann::json;
 constexpr std::initializer_list<const char*> kVariables = {"EIy", "EIz", "GJ", "mass"};
 constexpr std::initializer_list<const char*> kObjectives = {"euclidean", "minmax", "weighted",
                                                             "pareto"};
-constexpr std::initializer_list<const char*> kParetoNames = {
-    "Fx", "Fy", "Fz", "Mx", "My", "Mz", "euclidean", "minmax", "mass"};
 constexpr std::array<const char*, 3> kOperators = {"averaging", "heuristic", "mutation"};
 constexpr std::initializer_list<const char*> kOptimizers = {"paper_ga", "cmaes", "de", "nsga2"};
 constexpr int kPagmoGenerations = 90;
@@ -95,8 +93,8 @@ void readVariables(const JsonReader& top, StudySpec& s) {
   }
 }
 
-// A pareto objective's "objectives": two or three names of kParetoNames (an unknown one refused
-// naming the nearest name; the count and repeats are validateStudy's).
+// A pareto objective's "objectives": two or three of kParetoObjectiveNames (an unknown one
+// refused naming the nearest name; the count and repeats are validateStudy's).
 void readParetoNames(const JsonReader& r, ObjectiveSpec& o) {
   if (!r.has("objectives"))
     r.fail("objectives", "missing key (a pareto objective lists two or three objectives)");
@@ -104,12 +102,13 @@ void readParetoNames(const JsonReader& r, ObjectiveSpec& o) {
     if (!v.is_string())
       r.fail("objectives", "expected names only, got " + v.dump());
     const std::string name = v.get<std::string>();
-    const auto found = std::find_if(kParetoNames.begin(), kParetoNames.end(),
+    const auto& names = kParetoObjectiveNames;
+    const auto found = std::find_if(names.begin(), names.end(),
                                     [&name](const char* known) { return name == known; });
-    if (found == kParetoNames.end())
+    if (found == names.end())
       r.fail("objectives", "unknown objective \"" + name + "\"; did you mean \"" +
-                               model::nearestName(name, kParetoNames) + "\"?");
-    o.pareto.push_back(static_cast<std::size_t>(found - kParetoNames.begin()));
+                               model::nearestName(name, names) + "\"?");
+    o.pareto.push_back(static_cast<std::size_t>(found - names.begin()));
   }
 }
 
@@ -204,8 +203,7 @@ void readOptimizer(const JsonReader& r, StudySpec& s) {
       n.eta_c = r.numberIn("eta_c", 1.0, 100.0, true, n.eta_c);
       n.m = r.numberIn("m", 0.0, 1.0, true, n.m);
       n.eta_m = r.numberIn("eta_m", 1.0, 100.0, true, n.eta_m);
-      s.ga.generations = r.integer("generations", 0, 100000, kPagmoGenerations);
-      return;
+      break;  // no restart_tolerance key: it keeps its default, unused by NSGA-II
     }
   }
   s.ga.generations = r.integer("generations", 0, 100000, kPagmoGenerations);
