@@ -111,8 +111,10 @@ TEST(SessionSweeps, AnOlderSessionHasNoneUntilUpgraded) {
   const auto path = tempPath("older.rotorstudy");
   {
     Session s = newSession(path);
+    // Version 3: before sweep_points (step 4) and fronts (step 5).
+    s.connection().execute("DROP TABLE fronts");
     s.connection().execute("DROP TABLE sweep_points");
-    s.connection().execute("PRAGMA user_version=" + std::to_string(database::kSchemaVersion - 1));
+    s.connection().execute("PRAGMA user_version=3");
   }
   {
     Session old = Session::open(path, true);

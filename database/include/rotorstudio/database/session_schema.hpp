@@ -14,12 +14,15 @@
 // columns as empty.
 // Version 4: sweep_points (the points of flight-condition sweeps, sweep_record.hpp). Readers of an
 // older file find no sweep: they look for the table, not at the version.
+// Version 5: fronts (a pareto run's non-dominated front of each generation: design and objective
+// vector of every member, written with its generation). Readers of an older file find no front:
+// they look for the table, not at the version.
 #include "rotorstudio/database/connection.hpp"
 
 namespace rotorstudio::database {
 
 inline constexpr long long kApplicationId = 0x524F5453;  // "ROTS"
-inline constexpr int kSchemaVersion = 4;
+inline constexpr int kSchemaVersion = 5;
 // The oldest version a read-only connection reads without upgrading the file.
 inline constexpr int kOldestReadOnlyVersion = 2;
 
