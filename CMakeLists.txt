@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(RotorStudio VERSION 0.5.0 LANGUAGES CXX
+project(RotorStudio VERSION 0.6.0 LANGUAGES CXX
   DESCRIPTION "Helicopter rotor aeroelastic optimization for vibration reduction")
 
 # Layers (dependencies point down only):
