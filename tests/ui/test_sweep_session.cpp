@@ -9,6 +9,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "answer_question.hpp"
 #include "rotorstudio/database/session.hpp"
 #include "rotorstudio/ui/main_window.hpp"
 #include "rotorstudio/ui/recent_files.hpp"
@@ -121,6 +122,21 @@ class TestSweepSession : public QObject {
         reopened.sweepPanel()->message().contains(QStringLiteral("Not stored: another session")),
         qPrintable(reopened.sweepPanel()->message()));
     QVERIFY(database::Session::open(other.toStdString(), true).sweeps().empty());
+  }
+
+  void closingOverASweepWithoutASessionFileAsksFirst() {
+    MainWindow window;
+    window.show();
+    emit window.sweepPanel()->started();
+    emit window.sweepPanel()->computed(computedSweep());
+    bool asked = false;
+    ui::testing::answerNextQuestion(QMessageBox::Cancel, &asked);
+    QVERIFY(!window.close());
+    QVERIFY(asked);
+    asked = false;
+    ui::testing::answerNextQuestion(QMessageBox::Discard, &asked);
+    QVERIFY(window.close());
+    QVERIFY(asked);
   }
 
   void aSweepWithoutASessionFileGoesIntoSaveAs() {

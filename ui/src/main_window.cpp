@@ -995,13 +995,16 @@ bool MainWindow::confirmUnsavedRotor() {
 }
 
 bool MainWindow::confirmRunInMemory(const QString& action) {
-  if (!run_in_memory_)
+  if (!run_in_memory_ && !pending_sweep_)
     return true;
+  const QString what = run_in_memory_ && pending_sweep_ ? tr("The run shown and the last sweep are")
+                       : run_in_memory_                 ? tr("The run shown is")
+                                                        : tr("The last sweep is");
   const QMessageBox::StandardButton answer = QMessageBox::question(
-      this, tr("Run not in a session file"),
-      tr("The run shown is kept in memory only (it was started with no session file): %1 loses "
-         "it. Go on anyway? (To keep it, cancel and use File > Save session as.)")
-          .arg(action),
+      this, tr("Not in a session file"),
+      tr("%1 kept in memory only (computed with no session file): %2 loses it. Go on anyway? "
+         "(To keep it, cancel and use File > Save session as.)")
+          .arg(what, action),
       QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Cancel);
   return answer == QMessageBox::Discard;
 }

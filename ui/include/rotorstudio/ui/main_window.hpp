@@ -140,8 +140,8 @@ class MainWindow : public QMainWindow {
  private:
   // Whether closing may go on as far as the rotor's unexported edits go (closeEvent).
   bool confirmUnsavedRotor();
-  // Whether `action` (closing the window, opening a session) may go on as far as a run kept in
-  // memory only goes: asks, Discard or Cancel, when there is one.
+  // Whether `action` (closing the window, opening a session) may go on as far as a run or a sweep
+  // kept in memory only goes: asks, Discard or Cancel, when there is one.
   bool confirmRunInMemory(const QString& action);
   QWidget* buildControls(const study::StudySpec& study);
   QWidget* buildPlots();
