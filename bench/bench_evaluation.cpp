@@ -35,6 +35,25 @@ void BM_BaselineEvaluation(benchmark::State& state) {
 }
 BENCHMARK(BM_BaselineEvaluation)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3);
 
+// The same evaluation (unsteady aerodynamics) with the Floquet analysis of its trimmed response
+// (EvaluationOptions::stability; docs/model.md section 4): its cost is the difference from
+// BM_BaselineEvaluation/1.
+void BM_BaselineStability(benchmark::State& state) {
+  const auto rotor = baseline(model::Aerodynamics::Unsteady);
+  aeroelastic::EvaluationOptions options;
+  options.stability = true;
+  std::size_t modes = 0;
+  for (auto _ : state) {
+    const auto e = aeroelastic::evaluateRotor(rotor, options);
+    if (!e.converged || !e.stability || !e.stability->failure.empty())
+      state.SkipWithError("the baseline's stability was not analysed");
+    else
+      modes = e.stability->floquet.modes.size();
+  }
+  state.counters["floquet_modes"] = static_cast<double>(modes);
+}
+BENCHMARK(BM_BaselineStability)->Unit(benchmark::kMillisecond)->Iterations(3);
+
 // The free-wake baseline (issue 6's target: at most 2 s on one thread): unsteady aerodynamics,
 // the wake coupled with the trim at the rotor file's default discretisation; Arg = threads of
 // the Biot-Savart sums.
