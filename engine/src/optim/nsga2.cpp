@@ -103,20 +103,7 @@ class Nsga2Driver {
     report.best_genome = report.population[best];
     report.objectives = std::move(objectives);
     report.front = std::move(front);
-    report.failed_candidates = failed_candidates;
-    report.evaluations = result_.evaluations;
-    const bool improved = report.best_fitness < result_.best_fitness;
-    report.generations_without_improvement =
-        (improved || result_.history.empty())
-            ? 0
-            : result_.history.back().generations_without_improvement + 1;
-    result_.best_fitness = report.best_fitness;
-    result_.best_genome = report.best_genome;
-    result_.population = report.population;
-    result_.fitness = report.fitness;
-    result_.history.push_back(std::move(report));
-    if (observe_)
-      observe_(result_.history.back());
+    recordGeneration(result_, std::move(report), failed_candidates, observe_);
   }
 
   GaResult finish(GaStatus status) {

@@ -33,6 +33,13 @@ std::vector<Genome> initialGenomes(const Bounds& bounds, const GaSettings& commo
 // The seed of the pagmo algorithm's generator for a run of seed `seed`.
 unsigned pagmoSeed(std::uint64_t seed);
 
+// Ends a pagmo driver's generation: `report`, its best already set, gets the failures, the run's
+// evaluation count and its stall count from the last report's (0 when its best improves on the
+// run's), becomes the run's best, population and fitness, is appended to the history and is then
+// observed.
+void recordGeneration(GaResult& result, GenerationReport report, int failed_candidates,
+                      const GenerationObserver& observe);
+
 // The fitness vectors of a batch of genomes, one per genome, in order.
 using ObjectiveBatch = std::function<std::vector<ObjectiveVector>(const std::vector<Genome>&)>;
 

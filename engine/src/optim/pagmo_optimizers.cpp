@@ -158,20 +158,7 @@ class Driver {
         summarizeGeneration(generation, std::move(members), std::move(fitness));
     report.best_fitness = best_fitness_;
     report.best_genome = best_genome_;
-    report.failed_candidates = failed_candidates;
-    report.evaluations = result_.evaluations;
-    const bool improved = best_fitness_ < result_.best_fitness;
-    report.generations_without_improvement =
-        (improved || result_.history.empty())
-            ? 0
-            : result_.history.back().generations_without_improvement + 1;
-    result_.best_fitness = best_fitness_;
-    result_.best_genome = best_genome_;
-    result_.population = report.population;
-    result_.fitness = report.fitness;
-    result_.history.push_back(std::move(report));
-    if (observe_)
-      observe_(result_.history.back());
+    recordGeneration(result_, std::move(report), failed_candidates, observe_);
   }
 
   GaResult finish(GaStatus status) {
