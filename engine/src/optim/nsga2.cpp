@@ -85,14 +85,6 @@ class Nsga2Driver {
     return out;
   }
 
-  static std::vector<double> firstObjectives(const std::vector<ObjectiveVector>& objectives) {
-    std::vector<double> out;
-    out.reserve(objectives.size());
-    for (const ObjectiveVector& f : objectives)
-      out.push_back(f.front());
-    return out;
-  }
-
   void record(int generation, std::vector<Genome> members, std::vector<ObjectiveVector> objectives,
               int failed_candidates) {
     std::vector<std::size_t> front = nonDominatedFront(objectives);

@@ -69,6 +69,14 @@ std::optional<SteppedGeneration> stepThroughBatch(PagmoStepper& stepper, const U
   return out;
 }
 
+std::vector<double> firstObjectives(const std::vector<ObjectiveVector>& objectives) {
+  std::vector<double> out;
+  out.reserve(objectives.size());
+  for (const ObjectiveVector& f : objectives)
+    out.push_back(f.front());
+  return out;
+}
+
 void recordGeneration(GaResult& result, GenerationReport report, int failed_candidates,
                       const GenerationObserver& observe) {
   report.failed_candidates = failed_candidates;

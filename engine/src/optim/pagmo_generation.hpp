@@ -33,6 +33,10 @@ std::vector<Genome> initialGenomes(const Bounds& bounds, const GaSettings& commo
 // The seed of the pagmo algorithm's generator for a run of seed `seed`.
 unsigned pagmoSeed(std::uint64_t seed);
 
+// The first objective of each vector (a single-objective run's fitness; a pareto run's figure
+// for the single-objective columns).
+std::vector<double> firstObjectives(const std::vector<ObjectiveVector>& objectives);
+
 // Ends a pagmo driver's generation: `report`, its best already set, gets the failures, the run's
 // evaluation count and its stall count from the last report's (0 when its best improves on the
 // run's), becomes the run's best, population and fitness, is appended to the history and is then

@@ -112,9 +112,9 @@ class Driver {
     std::optional<SteppedGeneration> step = stepThroughBatch(*stepper_, map_, batch, stop_);
     if (!step)
       return false;
-    const std::vector<double> fitness = scalars(step->fitness);
+    const std::vector<double> fitness = firstObjectives(step->fitness);
     considerBest(step->candidates, fitness);
-    std::vector<double> member_fitness = scalars(step->member_fitness);
+    std::vector<double> member_fitness = firstObjectives(step->member_fitness);
     for (double& f : member_fitness)
       f = fitnessOrInfinity(f);
     record(result_.history.back().generation + 1, std::move(step->members),
@@ -126,19 +126,12 @@ class Driver {
     return evaluateCounted(evaluate_, designs, stop_, result_.evaluations);
   }
 
-  // Single-objective fitness as the stepper's vectors of one value, and back.
+  // Single-objective fitness as the stepper's vectors of one value (back: firstObjectives).
   static std::vector<ObjectiveVector> vectors(const std::vector<double>& fitness) {
     std::vector<ObjectiveVector> out;
     out.reserve(fitness.size());
     for (const double f : fitness)
       out.push_back({f});
-    return out;
-  }
-  static std::vector<double> scalars(const std::vector<ObjectiveVector>& fitness) {
-    std::vector<double> out;
-    out.reserve(fitness.size());
-    for (const ObjectiveVector& f : fitness)
-      out.push_back(f.front());
     return out;
   }
 
