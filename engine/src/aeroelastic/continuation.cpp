@@ -108,6 +108,7 @@ Evaluation continueFrom(const model::RotorSpec& rotor, const EvaluationOptions& 
       if (stage.budget.wall_s <= 0.0)
         return direct;
     }
+    stage.stability = last && options.stability;  // only the rotor as given is analysed
     detail::DirectEvaluation e =
         detail::evaluateDirect(last ? rotor : path.rotorAt(path.stages[i]), stage);
     iterations += e.evaluation.response_iterations;
