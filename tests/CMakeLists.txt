@@ -41,6 +41,17 @@ target_compile_definitions(test_reproduce PRIVATE
 if(ROTORSTUDIO_HAS_MPI)
   rotorstudio_gtest(mpi mpi 600 rotorstudio_database SQLite::SQLite3 nlohmann_json::nlohmann_json)
   target_compile_definitions(test_mpi PRIVATE ROTORSTUDIO_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  # Several runs at once over the ranks (seconds): a program that mpirun starts itself, as three
+  # ranks (oversubscribed), with the environment a root test machine needs.
+  add_executable(test_mpi_runs ${CMAKE_CURRENT_SOURCE_DIR}/mpi_runs/test_concurrent_runs_over_ranks.cpp)
+  target_link_libraries(test_mpi_runs PRIVATE rotorstudio_distributed nlohmann_json::nlohmann_json
+    GTest::gtest rotorstudio_warnings)
+  target_include_directories(test_mpi_runs PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(test_mpi_runs PRIVATE ROTORSTUDIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_test(NAME mpi.ConcurrentRunsOverRanks COMMAND ${MPIEXEC_EXECUTABLE} -n 3 --bind-to none
+    $<TARGET_FILE:test_mpi_runs>)
+  set_tests_properties(mpi.ConcurrentRunsOverRanks PROPERTIES LABELS mpi TIMEOUT 300
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
 endif()
 
 foreach(cli_user IN ITEMS test_cli test_slow test_reproduce test_mpi)

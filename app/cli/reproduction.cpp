@@ -1,11 +1,17 @@
 #include "reproduction.hpp"
 
 #include <chrono>
+#include <condition_variable>
 #include <cstdio>
+#include <exception>
+#include <functional>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <stdexcept>
+#include <stop_token>
+#include <thread>
 
 #include "distribution.hpp"
 #include "rotorstudio/aeroelastic/rotor_evaluation.hpp"
@@ -13,6 +19,7 @@
 #include "rotorstudio/input_error.hpp"
 #include "rotorstudio/optim/objectives.hpp"
 #include "rotorstudio/resources.hpp"
+#include "rotorstudio/study/shared_threads_distributor.hpp"
 #include "rotorstudio/study/study_file.hpp"
 #include "rotorstudio/study/study_runner.hpp"
 #include "rotorstudio/study/study_service.hpp"
@@ -95,11 +102,13 @@ CaseRun summarize(int case_number, const study::StudySpec& spec, const study::Ru
   return c;
 }
 
-// The session's evaluations, loaded on first use and shared by every replayed run.
+// The session's evaluations, loaded on first use and shared by every replayed run (of any
+// thread: the cache is thread-safe, and the session is read under the lock).
 class ReplayCache {
  public:
   explicit ReplayCache(database::Session& session) : session_(session) {}
-  const std::shared_ptr<study::EvaluationCache>& get() {
+  std::shared_ptr<study::EvaluationCache> get() {
+    const std::lock_guard lock(mutex_);
     if (!cache_) {
       cache_ = std::make_shared<study::EvaluationCache>();
       session_.loadCache(*cache_);
@@ -108,6 +117,7 @@ class ReplayCache {
   }
 
  private:
+  std::mutex mutex_;
   database::Session& session_;
   std::shared_ptr<study::EvaluationCache> cache_;
 };
@@ -127,48 +137,145 @@ class Runners {
   std::map<std::string, std::unique_ptr<study::StudyRunner>> by_model_;
 };
 
-CaseRun runCase(database::Session& session, ReplayCache& replay, const study::StudySpec& spec,
-                int case_number, bool primary, const ReproductionSettings& s,
-                const ReproductionLog& log) {
-  char line[200];
-  std::snprintf(
-      line, sizeof line, "case %s, %s, seed %llu: population %d, %d generations",
-      caseNumeral(case_number), optim::kOptimizerNames[static_cast<std::size_t>(spec.optimizer)],
-      static_cast<unsigned long long>(spec.ga.seed), spec.ga.population, spec.ga.generations);
+// The runs start in the jobs' order, one after the other, so that their ids in the session and
+// the log's opening lines do not depend on the threads' timing; once started they go on
+// together. Job k waits for its turn, and gives it on when its run's row exists (or it found
+// its run in the session, or it failed).
+class StartOrder {
+ public:
+  void waitFor(std::size_t job) {
+    std::unique_lock lock(mutex_);
+    turn_.wait(lock, [&] { return next_ == job; });
+  }
+  void started(std::size_t job) {
+    {
+      const std::lock_guard lock(mutex_);
+      if (next_ == job)
+        next_ = job + 1;
+    }
+    turn_.notify_all();
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable turn_;
+  std::size_t next_ = 0;
+};
+
+// One optimizer run of a reproduction.
+struct RunJob {
+  study::StudySpec spec;
+  int case_number = 0;
+  bool primary = false;
+};
+
+// What the runs share: the session's replay cache, where their candidates are evaluated, the
+// log, and the stop that ends them all when one fails.
+struct RunContext {
+  const ReproductionSettings& settings;
+  ReplayCache& replay;
+  std::shared_ptr<study::CandidateDistributor> distributor;
+  const ReproductionLog& log;
+  std::stop_token stop;
+};
+
+// `job` in `session`: replayed if the session holds it completed, resumed if it holds it
+// unfinished, else a new run. `started` once its run is known (found or begun).
+CaseRun runCase(database::Session& session, const RunJob& job, const RunContext& context,
+                const std::function<void()>& started) {
+  const study::StudySpec& spec = job.spec;
+  char label[120];
+  std::snprintf(label, sizeof label, "case %s, %s, seed %llu", caseNumeral(job.case_number),
+                optim::kOptimizerNames[static_cast<std::size_t>(spec.optimizer)],
+                static_cast<unsigned long long>(spec.ga.seed));
+  const std::string line = std::string(label) + ": population " +
+                           std::to_string(spec.ga.population) + ", " +
+                           std::to_string(spec.ga.generations) + " generations";
   const std::optional<database::RunRecord> existing = findRun(session, spec);
   const auto progress = [&](const study::StudyProgress& p) {
-    char g[160];
-    std::snprintf(g, sizeof g, "  generation %d: best %.5f, %zu evaluations (%zu computed), %.0f s",
+    char g[220];
+    std::snprintf(g, sizeof g,
+                  "  %s, generation %d: best %.5f, %zu evaluations (%zu computed), %.0f s", label,
                   p.generation, p.best_objective, p.evaluations, p.computed, p.wall_s);
-    log(g);
+    context.log(g);
   };
+  study::StudyService service(session, context.distributor);
+  if (existing)
+    started();
   if (existing && existing->status == "completed") {
     // Replayed in memory from the session's evaluations: the stored run is not rewritten, and
     // its own computed count and wall time are reported.
-    log(std::string(line) + ": run " + std::to_string(existing->id) +
-        " of the session (completed), replayed from its evaluations");
-    study::StudyRunner runner(spec, replay.get());
-    runner.distributeWith(candidateDistributor());
-    study::RunOutcome outcome{existing->id, runner.run(progress)};
+    context.log(line + ": run " + std::to_string(existing->id) +
+                " of the session (completed), replayed from its evaluations");
+    study::StudyRunner runner(spec, context.replay.get());
+    runner.distributeWith(context.distributor);
+    study::RunOutcome outcome{existing->id, runner.run(progress, context.stop)};
     const bool replayed = outcome.result.computed == 0;
     outcome.result.computed = static_cast<std::size_t>(existing->computed);
     outcome.result.wall_s = existing->wall_s;
-    return summarize(case_number, spec, outcome, primary, replayed);
+    return summarize(job.case_number, spec, outcome, job.primary, replayed);
   }
   if (existing) {
-    log(std::string(line) + ": run " + std::to_string(existing->id) + " of the session (" +
-        existing->status + "), resumed");
-    return summarize(
-        case_number, spec,
-        study::StudyService(session, candidateDistributor())
-            .resume(existing->id, std::nullopt, s.threads, study::RunCallbacks(progress)),
-        primary, false);
+    context.log(line + ": run " + std::to_string(existing->id) + " of the session (" +
+                existing->status + "), resumed");
+    return summarize(job.case_number, spec,
+                     service.resume(existing->id, std::nullopt, context.settings.threads,
+                                    study::RunCallbacks(progress), context.stop),
+                     job.primary, false);
   }
-  log(std::string(line) + ": a new run");
-  return summarize(case_number, spec,
-                   study::StudyService(session, candidateDistributor())
-                       .start(spec, study::RunCallbacks(progress)),
-                   primary, false);
+  context.log(line + ": a new run");
+  study::RunCallbacks callbacks(progress);
+  callbacks.started = [&](long long) { started(); };
+  return summarize(job.case_number, spec, service.start(spec, callbacks, context.stop), job.primary,
+                   false);
+}
+
+// Every job at once (started in order: StartOrder), each on its own connection to the session,
+// their candidates evaluated through one distributor: the MPI job's ranks, or this process's
+// `threads` shared by all (so that no core waits for one run's slowest candidate while another run
+// has work). The runs do not depend on one another, so each gives what it gives alone. The first
+// failure stops the others (they stay in the session, resumable) and is rethrown once all have
+// ended.
+std::vector<CaseRun> runAll(database::Session& session, const std::vector<RunJob>& jobs,
+                            const ReproductionSettings& s, const ReproductionLog& log) {
+  std::shared_ptr<study::CandidateDistributor> distributor = candidateDistributor();
+  if (!distributor)
+    distributor = std::make_shared<study::SharedThreadsDistributor>(s.threads);
+  std::mutex log_mutex;
+  const ReproductionLog serialized = [&](const std::string& line) {
+    const std::lock_guard lock(log_mutex);
+    log(line);
+  };
+  ReplayCache replay(session);
+  std::stop_source stop;
+  const RunContext context{s, replay, distributor, serialized, stop.get_token()};
+  std::vector<std::optional<CaseRun>> done(jobs.size());
+  std::vector<std::exception_ptr> failures(jobs.size());
+  StartOrder order;
+  {
+    std::vector<std::jthread> threads;
+    for (std::size_t k = 0; k < jobs.size(); ++k) {
+      threads.emplace_back([&, k] {
+        order.waitFor(k);
+        try {
+          database::Session own = database::Session::open(s.db);
+          done[k] = runCase(own, jobs[k], context, [&] { order.started(k); });
+        } catch (...) {
+          failures[k] = std::current_exception();
+          stop.request_stop();
+        }
+        order.started(k);  // if it failed before
+      });
+    }
+  }
+  for (const std::exception_ptr& failure : failures) {
+    if (failure)
+      std::rethrow_exception(failure);
+  }
+  std::vector<CaseRun> runs;
+  for (std::optional<CaseRun>& run : done)
+    runs.push_back(std::move(*run));
+  return runs;
 }
 
 ResponseCurves curves(const std::string& label, model::InflowKind inflow, bool optimum,
@@ -255,19 +362,17 @@ Reproduction reproduce(const ReproductionSettings& s, const ReproductionLog& log
                      : database::Session::create(s.db, caseStudy(1, 1, s));
   if (session.readOnly())
     throw InputError(s.db.string(), "(file)", "is read-only: the reproduction cannot be stored");
-  ReplayCache replay(session);
+  std::vector<RunJob> jobs;
   for (int case_number = 1; case_number <= 3; ++case_number) {
     const std::uint64_t seed0 = study::presetStudy(case_number, resources::find).ga.seed;
     for (int k = 0; k < seeds; ++k) {
-      const study::StudySpec spec =
-          caseStudy(case_number, seed0 + static_cast<std::uint64_t>(k), s);
-      out.runs.push_back(runCase(session, replay, spec, case_number, k == 0, s, log));
+      jobs.push_back(
+          {caseStudy(case_number, seed0 + static_cast<std::uint64_t>(k), s), case_number, k == 0});
     }
-    if (s.reference) {
-      out.runs.push_back(runCase(session, replay, caseStudy(case_number, seed0, s, true),
-                                 case_number, false, s, log));
-    }
+    if (s.reference)
+      jobs.push_back({caseStudy(case_number, seed0, s, true), case_number, false});
   }
+  out.runs = runAll(session, jobs, s, log);
   log("cross-evaluations and responses");
   const CaseRun &two = out.primary(2), &three = out.primary(3);
   const study::StudySpec two_spec = caseStudy(2, two.seed, s),

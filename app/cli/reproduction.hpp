@@ -6,6 +6,10 @@
 // the paper's GA's optima and, where another run found a better one, of the best optima too; and
 // the azimuthal responses of the baseline and the optima with both inflow models (Fig. 7-12).
 //
+// The runs go on at once (reproduction.cpp, runAll), their candidates through one distributor:
+// an MPI job's ranks, or this process's `threads` shared by all; each run gives what it gives
+// alone, and its stored wall time is its own span, shared with the others.
+//
 // Runs already in the session are reused: a completed run of the same study (the preset with its
 // seed, population and generations; threads do not matter) is replayed in memory from the
 // session's evaluation cache without computing or rewriting it, an interrupted one is resumed. So a

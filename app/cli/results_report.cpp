@@ -247,7 +247,7 @@ Conclusion gaIsEfficient(const Reproduction& r) {
                " generations, " + std::to_string(three.evaluations) + " candidates of which " +
                std::to_string(three.computed) + " were computed (the rest from the cache) and " +
                std::to_string(three.failed) + " did not converge; " + number(three.wall_s, 0) +
-               " s on this machine when it was computed" +
+               " s of wall time when it was computed, beside the other runs" +
                ". Whether that is efficient is a judgement, not a measurement: the verdict only "
                "says that the run improved on the baseline." +
                against;
@@ -473,7 +473,8 @@ void writeResultsMarkdown(const Reproduction& r, const std::vector<Figure>& figu
                  : std::string())
      << ". Wall time " << number(r.wall_s, 0)
      << " s (runs already in the session are replayed from it, not recomputed; the wall time "
-        "of each run when it was computed is in the table). Session: `"
+        "of each run when it was computed is in the table: its span, the reproduction's runs "
+        "going on at once). Session: `"
      << r.db.filename().string() << "`.\n\n";
   const std::size_t seeds = runsOf(r, 1).size();
   if (!r.quick && seeds < 3) {

@@ -1,10 +1,8 @@
 #include "rotorstudio/distributed/mpi_distributor.hpp"
 
-#include <atomic>
-#include <mutex>
+#include <algorithm>
 #include <stdexcept>
 #include <string_view>
-#include <thread>
 #include <vector>
 
 #include "messages.hpp"
@@ -53,19 +51,47 @@ std::string evaluationKey(const study::StudySpec& study, const std::string& mode
 
 }  // namespace
 
+// One evaluate() call: its candidates, results and the chunks it has at the workers. The results
+// of a chunk are stored by whichever thread receives them (under the distributor's lock).
+struct MpiCandidateDistributor::Batch {
+  Batch(std::uint64_t study_id, std::size_t chunk_size,
+        std::span<const model::DesignVector> batch_designs, std::stop_token stop)
+      : id(study_id),
+        chunk(chunk_size),
+        designs(batch_designs),
+        results(batch_designs.size()),
+        queue(batch_designs.size(), std::move(stop)) {}
+
+  const std::uint64_t id;
+  const std::size_t chunk;  // candidates per message to a worker
+  const std::span<const model::DesignVector> designs;
+  std::vector<std::optional<study::DesignResult>> results;
+  CandidateQueue queue;
+  int outstanding = 0;  // chunks at the workers
+  std::string failure;  // the first worker's failure
+};
+
 MpiCandidateDistributor::MpiCandidateDistributor(int ranks)
-    : ranks_(ranks), evaluated_(static_cast<std::size_t>(ranks), 0) {}
+    : ranks_(ranks),
+      working_for_(static_cast<std::size_t>(ranks), nullptr),
+      evaluated_(static_cast<std::size_t>(ranks), 0) {}
 
 MpiCandidateDistributor::~MpiCandidateDistributor() {
   stopWorkers();
 }
 
 void MpiCandidateDistributor::stopWorkers() {
+  const std::lock_guard lock(mpi_);
   if (stopped_)
     return;
   stopped_ = true;
   for (int rank = 1; rank < ranks_; ++rank)
     send({}, rank, kStop);
+}
+
+std::vector<std::size_t> MpiCandidateDistributor::evaluatedByRank() const {
+  const std::lock_guard lock(mpi_);
+  return evaluated_;
 }
 
 std::uint64_t MpiCandidateDistributor::studyId(const study::StudySpec& study,
@@ -75,6 +101,7 @@ std::uint64_t MpiCandidateDistributor::studyId(const study::StudySpec& study,
     return it->second;
   const std::uint64_t id = study_ids_.size() + 1;
   study_ids_.emplace(key, id);
+  local_slots_.widen(study.threads);
   std::string message;
   appendValue(message, id);
   message += study::writeStudy(study);
@@ -84,90 +111,109 @@ std::uint64_t MpiCandidateDistributor::studyId(const study::StudySpec& study,
 }
 
 void MpiCandidateDistributor::prepare(const study::StudySpec& study, const std::string& model_key) {
+  const std::lock_guard lock(mpi_);
   studyId(study, model_key);
+}
+
+bool MpiCandidateDistributor::exchange(Batch& batch) {
+  const std::lock_guard lock(mpi_);
+  for (int rank = 1; rank < ranks_ && batch.failure.empty(); ++rank) {
+    Batch*& owner = working_for_[static_cast<std::size_t>(rank)];
+    if (owner)
+      continue;
+    const std::vector<std::uint32_t> slots = batch.queue.take(batch.chunk);
+    if (slots.empty())
+      break;
+    std::string message;
+    appendValue(message, batch.id);
+    appendValue(message, static_cast<std::uint32_t>(slots.size()));
+    for (const std::uint32_t slot : slots) {
+      appendValue(message, slot);
+      study::appendBytes(message, batch.designs[slot]);
+    }
+    send(message, rank, kWork);
+    owner = &batch;
+    ++batch.outstanding;
+  }
+  int flag = 0;
+  MPI_Status status;
+  MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status);
+  if (!flag)
+    return false;
+  const std::string bytes = receive(status);
+  const std::string rank = std::to_string(status.MPI_SOURCE);
+  Batch* const owner = working_for_[static_cast<std::size_t>(status.MPI_SOURCE)];
+  if (!owner)
+    throw std::runtime_error("MPI rank " + rank + " answered without having been sent work");
+  working_for_[static_cast<std::size_t>(status.MPI_SOURCE)] = nullptr;
+  --owner->outstanding;
+  if (status.MPI_TAG != kResults) {
+    if (owner->failure.empty()) {
+      owner->failure = status.MPI_TAG == kFailure
+                           ? "MPI rank " + rank + ": " + bytes
+                           : "an MPI message of unknown tag " + std::to_string(status.MPI_TAG) +
+                                 " from rank " + rank;
+    }
+    owner->queue.abandon();
+    return true;
+  }
+  std::string_view in = bytes;
+  const auto count = readValue<std::uint32_t>(in);
+  for (std::uint32_t k = 0; k < count; ++k) {
+    const auto slot = readValue<std::uint32_t>(in);
+    if (slot >= owner->results.size()) {
+      owner->failure = "MPI rank " + rank + " answered for a candidate it was not sent";
+      owner->queue.abandon();
+      return true;
+    }
+    owner->results[slot] = study::readDesignResult(in);
+  }
+  evaluated_[static_cast<std::size_t>(status.MPI_SOURCE)] += count;
+  return true;
 }
 
 std::vector<std::optional<study::DesignResult>> MpiCandidateDistributor::evaluate(
     const study::StudySpec& study, const std::string& model_key,
     std::span<const model::DesignVector> designs, const LocalEvaluation& local,
     std::stop_token stop) {
-  const std::uint64_t id = studyId(study, model_key);
-  const auto chunk = static_cast<std::size_t>(std::max(1, study.threads));
-  std::vector<std::optional<study::DesignResult>> results(designs.size());
-  CandidateQueue queue(designs.size(), stop);
-
-  std::atomic<std::size_t> evaluated_here = 0;
-  std::vector<std::jthread> threads;
-  for (std::size_t t = 0; t < (evaluate_here_ ? chunk : 0); ++t) {
-    threads.emplace_back([&] {
-      for (auto slots = queue.take(1); !slots.empty(); slots = queue.take(1)) {
-        results[slots[0]] = local(designs[slots[0]]);
-        ++evaluated_here;
-      }
-    });
+  std::uint64_t id = 0;
+  {
+    const std::lock_guard lock(mpi_);
+    id = studyId(study, model_key);
   }
+  const auto chunk = static_cast<std::size_t>(std::max(1, study.threads));
+  Batch batch(id, chunk, designs, std::move(stop));
 
-  std::vector<bool> busy(static_cast<std::size_t>(ranks_), false);
-  int outstanding = 0;
-  std::string failure;
+  study::SlotEvaluations here(
+      local_slots_, evaluate_here_ ? static_cast<int>(chunk) : 0,
+      [&]() -> std::optional<std::size_t> {
+        const std::vector<std::uint32_t> slots = batch.queue.take(1);
+        return slots.empty() ? std::nullopt : std::optional<std::size_t>(slots[0]);
+      },
+      [&] { return batch.queue.exhausted(); },
+      [&](std::size_t k) { batch.results[k] = local(designs[k]); });
+
   Poller poller;
   for (;;) {
-    for (int rank = 1; rank < ranks_ && failure.empty(); ++rank) {
-      if (busy[static_cast<std::size_t>(rank)])
-        continue;
-      const std::vector<std::uint32_t> slots = queue.take(chunk);
-      if (slots.empty())
-        break;
-      std::string message;
-      appendValue(message, id);
-      appendValue(message, static_cast<std::uint32_t>(slots.size()));
-      for (const std::uint32_t slot : slots) {
-        appendValue(message, slot);
-        study::appendBytes(message, designs[slot]);
-      }
-      send(message, rank, kWork);
-      busy[static_cast<std::size_t>(rank)] = true;
-      ++outstanding;
+    if (exchange(batch)) {
       poller.restart();
-    }
-    if (outstanding == 0 && (queue.exhausted() || !failure.empty()))
-      break;
-    int flag = 0;
-    MPI_Status status;
-    MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status);
-    if (!flag) {
-      poller.pause();
       continue;
     }
-    poller.restart();
-    const std::string bytes = receive(status);
-    busy[static_cast<std::size_t>(status.MPI_SOURCE)] = false;
-    --outstanding;
-    std::string_view in = bytes;
-    if (status.MPI_TAG == kFailure) {
-      if (failure.empty())
-        failure = "MPI rank " + std::to_string(status.MPI_SOURCE) + ": " + bytes;
-      queue.abandon();
-      continue;
+    {
+      const std::lock_guard lock(mpi_);
+      if (batch.outstanding == 0 && (batch.queue.exhausted() || !batch.failure.empty()))
+        break;
     }
-    if (status.MPI_TAG != kResults)
-      throw std::runtime_error("an MPI message of unknown tag " + std::to_string(status.MPI_TAG) +
-                               " from rank " + std::to_string(status.MPI_SOURCE));
-    const auto count = readValue<std::uint32_t>(in);
-    for (std::uint32_t k = 0; k < count; ++k) {
-      const auto slot = readValue<std::uint32_t>(in);
-      if (slot >= results.size())
-        throw std::runtime_error("MPI rank " + std::to_string(status.MPI_SOURCE) +
-                                 " answered for a candidate it was not sent");
-      results[slot] = study::readDesignResult(in);
-    }
-    evaluated_[static_cast<std::size_t>(status.MPI_SOURCE)] += count;
+    poller.pause();
   }
-  threads.clear();  // joins this process's evaluations
-  evaluated_[0] += evaluated_here;
-  if (!failure.empty())
-    throw std::runtime_error(failure);
-  return results;
+  const std::size_t evaluated_here = here.finish();
+  {
+    const std::lock_guard lock(mpi_);
+    evaluated_[0] += evaluated_here;
+  }
+  if (!batch.failure.empty())
+    throw std::runtime_error(batch.failure);
+  return std::move(batch.results);
 }
 
 }  // namespace rotorstudio::distributed

@@ -19,11 +19,12 @@ MpiJob::MpiJob(int& argc, char**& argv) {
   if (!launchedByMpi())
     return;
   int provided = 0;
-  if (MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided) != MPI_SUCCESS)
+  if (MPI_Init_thread(&argc, &argv, MPI_THREAD_SERIALIZED, &provided) != MPI_SUCCESS)
     throw std::runtime_error("MPI_Init_thread failed");
-  if (provided < MPI_THREAD_FUNNELED) {
+  if (provided < MPI_THREAD_SERIALIZED) {
     MPI_Finalize();
-    throw std::runtime_error("the MPI library does not allow threads (MPI_THREAD_FUNNELED)");
+    throw std::runtime_error(
+        "the MPI library does not allow calls from several threads (MPI_THREAD_SERIALIZED)");
   }
   joined_ = true;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank_);

@@ -1,8 +1,9 @@
 #pragma once
 // MpiJob: this process's place in an MPI job (Open MPI), or none. A process started by mpirun or
 // srun (the launcher's environment says so: OMPI_COMM_WORLD_SIZE, PMIX_RANK or PMI_RANK) joins
-// the job (MPI_Init_thread, MPI_THREAD_FUNNELED: only the thread that made the MpiJob calls MPI);
-// any other process does not touch MPI. The destructor leaves the job (MPI_Finalize).
+// the job (MPI_Init_thread, MPI_THREAD_SERIALIZED: any thread may call MPI, one at a time, as
+// the distributor's lock ensures); any other process does not touch MPI. The destructor leaves the
+// job (MPI_Finalize).
 namespace rotorstudio::distributed {
 
 class MpiJob {
