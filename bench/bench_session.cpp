@@ -1,4 +1,4 @@
-// The cost of writing one generation to a study session (issue 8): one transaction with the
+// The cost of writing one generation to a study session: one transaction with the
 // generation's row, its 20 individuals and the 60 evaluations of its batch (a default run's
 // generation), against the 60 evaluations it records (about 0.5 s each, CHANGELOG.md, 0.2.0).
 #include <benchmark/benchmark.h>

@@ -1,6 +1,6 @@
 // rotorstudio-cli reproduce: the paper's three cases with several seeds, its two
 // cross-evaluations and the azimuthal responses, into one session database, and a report
-// (DIR/results.md, the figures' CSV data and, with Qt, their PNG plots) from it (issue 10).
+// (DIR/results.md, the figures' CSV data and, with Qt, their PNG plots) from it.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>

@@ -1,5 +1,5 @@
 #pragma once
-// The paper's reproduction (issue 10, `rotorstudio-cli reproduce`): the three cases of
+// The paper's reproduction (`rotorstudio-cli reproduce`): the three cases of
 // resources/studies/ with the paper's GA and several seeds each, plus one run of the reference
 // optimizer per case, run into one session database; the two cross-evaluations of the paper (the
 // case-II optimum with the free wake, Fig. 3; the case-III optimum with linear inflow, Fig. 5) of

@@ -69,7 +69,7 @@ TEST(CliOptimize, BadFlagsAndStudiesExitTwoWithOneLine) {
   std::filesystem::remove_all(dir);
 }
 
-// A seed beyond the study file's range [0, 2^31 - 1] is refused, not clamped (issue 35, item 10:
+// A seed beyond the study file's range [0, 2^31 - 1] is refused, not clamped (item 10:
 // 99999999999999999999999 ran as seed 9223372036854775807).
 TEST(CliOptimize, ASeedOutOfRangeIsRefused) {
   for (const char* seed : {"99999999999999999999999", "2147483648"}) {

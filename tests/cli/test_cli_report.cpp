@@ -1,4 +1,4 @@
-// rotorstudio-cli report --csv (issue 35, item 10): a folder that cannot be made is refused with
+// rotorstudio-cli report --csv: a folder that cannot be made is refused with
 // exit code 2 and its path, and only the named folder is ever created, not missing parents.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// rotorstudio-cli sensitivity (issue 34): the derivatives of the 4/rev loads and the objectives
+// rotorstudio-cli sensitivity: the derivatives of the 4/rev loads and the objectives
 // by design variable, named, as text and JSON; a bad step or design refused with exit 2.
 #include <gtest/gtest.h>
 

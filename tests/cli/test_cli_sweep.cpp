@@ -1,4 +1,4 @@
-// rotorstudio-cli sweep (issue 36): 4/rev hub loads over a range of advance ratio or CT/sigma,
+// rotorstudio-cli sweep: 4/rev hub loads over a range of advance ratio or CT/sigma,
 // each point warm-started from the one before; a warm start saves time and changes nothing a
 // user reads (the point equals `evaluate` at that flight condition, from rest).
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// A damaged session file is refused in one line (issue 35, item 11): the first problem SQLite's
+// A damaged session file is refused in one line: the first problem SQLite's
 // check found and how many there are; DatabaseError::details() holds every one (what the CLI
 // prints with --verbose), not a hundred-line message.
 #include <gtest/gtest.h>

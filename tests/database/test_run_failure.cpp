@@ -1,4 +1,4 @@
-// A run that cannot go on is marked "failed" with its reason (issue 35, item 4), not left
+// A run that cannot go on is marked "failed" with its reason, not left
 // "running": here the observer of its first generation throws (as a full disk would), and the
 // run's row says so.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// A run whose process is gone is not "running" (issue 35, item 2): a process that began a run and
+// A run whose process is gone is not "running": a process that began a run and
 // was killed (SIGKILL, no chance to write anything) leaves a run that the next opening of the
 // session marks "interrupted", read-write (stored) or read-only (as read); a run whose process
 // is alive stays "running".

@@ -1,4 +1,4 @@
-// The `.rotorstudy` file alone is the whole session (issue 35, item 1): a finished run is in the
+// The `.rotorstudy` file alone is the whole session: a finished run is in the
 // main file, not only in its `-wal` file, while the session stays open and after every
 // connection closed (a read-only one last, as the GUI's); a Save As copy is whole by itself; a
 // file refused on opening keeps no `-wal`/`-shm` files beside it.

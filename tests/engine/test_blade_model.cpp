@@ -304,7 +304,7 @@ TEST(BladeModel, ReducedAxialForceMatchesTheFullOne) {
                std::invalid_argument);
 }
 
-// A negative (divergent) or non-finite frequency is not a result to show (issue 35, item 7);
+// A negative (divergent) or non-finite frequency is not a result to show;
 // zero up to round-off is a rigid-body mode.
 TEST(RequirePhysical, RefusesNegativeAndNonFiniteFrequencies) {
   EXPECT_NO_THROW(structure::requirePhysical({0.0, -1e-9, 1.12, 3.4}, 1.0));

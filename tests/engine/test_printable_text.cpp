@@ -1,4 +1,4 @@
-// Error messages are printable (issue 35, item 11): bytes that are not printable or not UTF-8
+// Error messages are printable: bytes that are not printable or not UTF-8
 // (a binary file's bytes echoed by the JSON parser) are escaped as \xHH, so stderr stays valid
 // UTF-8 on one line; printable ASCII and valid UTF-8 pass unchanged.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// One candidate never ends a study (issue 35, item 4): a design whose evaluation throws from the
+// One candidate never ends a study: a design whose evaluation throws from the
 // engine (here the static equilibrium of a blade 77 000 times stiffer in flap than the baseline
 // does not converge) is a failed candidate with the engine's reason kept, not an exception. Item
 // 5: a candidate beyond the study's budget is a failed candidate; a cancelled one is not cached.

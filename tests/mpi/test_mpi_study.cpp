@@ -1,4 +1,4 @@
-// A study over MPI ranks (issue 32; docs/cluster.md): `mpirun -n N rotorstudio-cli optimize`
+// A study over MPI ranks (docs/cluster.md): `mpirun -n N rotorstudio-cli optimize`
 // gives the run of a single process, whatever N (1-4, oversubscribed on a 2-core machine) and
 // the threads per rank, down to the session's stored tables; a worker rank killed mid-run ends
 // the job with the rank named, leaves a sound session holding its finished generations, and a

@@ -1,4 +1,4 @@
-// rotorstudio-cli reproduce --quick (issue 10): what must hold whatever the physics concludes.
+// rotorstudio-cli reproduce --quick: what must hold whatever the physics concludes.
 // Every run completes and is no worse than its baseline objective (the baseline starts in the
 // initial population, StudyRunner; whether 104 evaluations find a better design is the
 // physics': at engine 0.3.6 the free-wake case III quick run does not); a min-max optimum below 1

@@ -67,6 +67,6 @@ TEST(ConvergenceSweep, EveryPointConverges) {
             << " response iterations\n";
   EXPECT_EQ(failures.str(), "");
   EXPECT_EQ(converged, 64);
-  // A study's default budget (issue 35 item 5) cuts none of these evaluations from rest.
+  // A study's default budget cuts none of these evaluations from rest.
   EXPECT_LE(most_iterations, study::EvaluationBudgetSpec{}.response_iterations);
 }

@@ -1,4 +1,4 @@
-// `report --follow` (issue 32): started while another process writes a run, it prints every
+// `report --follow`: started while another process writes a run, it prints every
 // generation of it exactly once, in order, the ones committed before it started included, and
 // ends with the run's final status when the writer finishes.
 #include <gtest/gtest.h>

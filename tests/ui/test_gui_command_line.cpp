@@ -1,4 +1,4 @@
-// The app's command line on a machine with no display (issue 35, item 10): `rotorstudio --help`
+// The app's command line on a machine with no display: `rotorstudio --help`
 // and `--version` print and exit 0 instead of aborting in QApplication (exit code 134). A
 // screenshot with `--explore-best` evaluates the run's best first: with no run to take it from it
 // fails naming why, and the demo's Explore screenshot is written.

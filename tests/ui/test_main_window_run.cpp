@@ -255,7 +255,7 @@ class TestMainWindowRun : public QObject {
   }
 
   // A run with no session file exists only in memory: closing asks first, as for unsaved rotor
-  // edits (issue 35, item 3); Cancel keeps the window, Discard closes it. A run into a session
+  // edits; Cancel keeps the window, Discard closes it. A run into a session
   // file closes without a question.
   void closingWithARunInMemoryOnlyAsksFirst() {
     MainWindow window;

@@ -114,7 +114,7 @@ class TestRotorEditing : public QObject {
     QCOMPARE(window.rotorDocument()->undoStack()->count(), 0);
   }
 
-  // A table cell typed to a refused value and committed with Enter says why (issue 35, item 10:
+  // A table cell typed to a refused value and committed with Enter says why (item 10:
   // EIy 0 and Enter did nothing), and the rotor keeps its value.
   void aRefusedCellSaysWhyOnEnter() {
     MainWindow window;

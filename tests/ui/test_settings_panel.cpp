@@ -93,7 +93,7 @@ class TestSettingsPanel : public QObject {
   }
 
   // Case II's name says "linear (Drees) inflow": a run with the inflow changed is named after
-  // its own settings (issue 35, item 10).
+  // its own settings.
   // Issue 35 item 5: the budget per candidate is the study's, shown and edited here.
   void theCandidateBudgetReachesTheStudy() {
     auto spec = rotorstudio::ui::testing::shortStudy(4, 2);

@@ -1,5 +1,5 @@
 #pragma once
-// The budget of one evaluation (issue 35 item 5; docs/evaluation.md, "Budget"): a cap on its
+// The budget of one evaluation (docs/evaluation.md, "Budget"): a cap on its
 // response iterations and on its wall-clock time, after which it is a failed evaluation with its
 // reason, and a stop token whose stop cancels it (no result at all).
 #include <chrono>
