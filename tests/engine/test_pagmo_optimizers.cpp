@@ -219,8 +219,11 @@ TEST(PagmoOptimizers, StallEndsARunWhoseBestDoesNotImprove) {
 // pagmo goes on from the collapsed one.
 TEST(PagmoOptimizers, RestartAfterTheirPopulationCollapsed) {
   const Objective flat = [](const Genome&) { return 1.0; };
+  PagmoSettings same_size;
+  same_size.restart_growth = 1;
   for (const OptimizerKind kind : kKinds) {
-    const GaResult r = run(kind, common(2, 6), inOrder(flat));
+    const GaResult r =
+        runPagmoOptimizer(kind, box(-3.0, 7.0), common(2, 6), same_size, inOrder(flat));
     ASSERT_EQ(r.history.size(), 3U);
     EXPECT_EQ(r.evaluations, 60U);
     for (std::size_t j = 0; j < 20; ++j) {
@@ -233,6 +236,23 @@ TEST(PagmoOptimizers, RestartAfterTheirPopulationCollapsed) {
         runPagmoOptimizer(kind, box(-3.0, 7.0), common(2, 6), never, inOrder(flat));
     Rng rng = Rng::stream(6, 1, 0);
     EXPECT_NE(plain.history[1].population[0], randomGenome(box(-3.0, 7.0), rng)) << name(kind);
+  }
+}
+
+// With restart_growth 2 (IPOP) each restart's population is twice the last one's, and the run
+// ends once the next batch would exceed its budget of (generations + 1) x population evaluations.
+TEST(PagmoOptimizers, AGrowingRestartDoublesThePopulationWithinTheBudget) {
+  const Objective flat = [](const Genome&) { return 1.0; };
+  const PagmoSettings ipop;  // the default
+  ASSERT_EQ(ipop.restart_growth, 2);
+  for (const OptimizerKind kind : kKinds) {
+    const GaResult r = runPagmoOptimizer(kind, box(-3.0, 7.0), common(6, 6), ipop, inOrder(flat));
+    EXPECT_EQ(r.status, GaStatus::Completed) << name(kind);
+    ASSERT_EQ(r.history.size(), 3U)
+        << name(kind);  // 20 + 40 + 80 = 140 = 7 x 20; 160 more won't fit
+    EXPECT_EQ(r.history[1].population.size(), 40U);
+    EXPECT_EQ(r.history[2].population.size(), 80U);
+    EXPECT_EQ(r.evaluations, 140U);
   }
 }
 
@@ -256,6 +276,7 @@ TEST(PagmoOptimizers, RefuseBadSettings) {
   refuses(OptimizerKind::Cmaes, common(5, 1), {1.5, 2}, "sigma0");
   refuses(OptimizerKind::De, common(5, 1), {0.3, 19}, "variant");
   refuses(OptimizerKind::De, common(5, 1), {0.3, 2, -1.0}, "restart_tolerance");
+  refuses(OptimizerKind::Cmaes, common(5, 1), {0.3, 2, 1e-4, 0}, "restart_growth");
   refuses(OptimizerKind::PaperGa, common(5, 1), {}, "kind");
   GaSettings outside = common(5, 1);
   outside.initial_genomes = {Genome{8.0, 0.0, 0.0, 0.0}};

@@ -318,13 +318,18 @@ TEST(StudyFile, OptimizerNamesThePagmoOptimizersAndTheirSettings) {
   EXPECT_EQ(c.threads, 2);
   EXPECT_EQ(c.pagmo.sigma0, 0.2);
   EXPECT_EQ(study::evaluationBudget(c), 12u * 91u);
-  const study::StudySpec e = parse(withOptimizer(
-      {{"kind", "de"}, {"generations", 10}, {"variant", 5}, {"restart_tolerance", 0}}));
+  const study::StudySpec e = parse(withOptimizer({{"kind", "de"},
+                                                  {"generations", 10},
+                                                  {"variant", 5},
+                                                  {"restart_tolerance", 0},
+                                                  {"restart_growth", 1}}));
   EXPECT_EQ(e.optimizer, optim::OptimizerKind::De);
   EXPECT_EQ(e.ga.population, 20);
   EXPECT_EQ(e.pagmo.de_variant, 5);
   EXPECT_EQ(e.pagmo.restart_tolerance, 0.0);
   EXPECT_EQ(c.pagmo.restart_tolerance, 1e-4);
+  EXPECT_EQ(e.pagmo.restart_growth, 1);
+  EXPECT_EQ(c.pagmo.restart_growth, 2);  // IPOP restarts by default
   EXPECT_EQ(study::evaluationBudget(e), 220u);
   const study::StudySpec g =
       parse(withOptimizer({{"kind", "paper_ga"}, {"population", 10}, {"mutation_rate", 0.3}}));
@@ -358,6 +363,8 @@ TEST(StudyFile, BrokenOptimizerSettingsNameTheKey) {
   expectMessage(withOptimizer({{"kind", "de"}, {"variant", 19}}), "optimizer.variant");
   expectMessage(withOptimizer({{"kind", "cmaes"}, {"restart_tolerance", -1}}),
                 "optimizer.restart_tolerance");
+  expectMessage(withOptimizer({{"kind", "cmaes"}, {"restart_growth", 9}}),
+                "optimizer.restart_growth");
   expectMessage(withOptimizer({{"kind", "de"}, {"population", 6}}), "optimizer: ");
   // The GA's operator settings belong to the paper's GA only; sigma0 to CMA-ES only.
   expectMessage(withOptimizer({{"kind", "cmaes"}, {"mutation_rate", 0.2}}),

@@ -27,6 +27,7 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 struct DriverSettings {
   PagmoStepperSettings stepper;
   double restart_tolerance = 0.0;
+  int restart_growth = 1;
 };
 
 // One run: generation 0 by the project's generator, then pagmo's generations.
@@ -39,8 +40,12 @@ class Driver {
         common_(common),
         evaluate_(evaluate),
         observe_(observe),
-        stop_(std::move(stop)) {}
+        stop_(std::move(stop)),
+        size_(static_cast<std::size_t>(common.population)),
+        budget_(static_cast<std::size_t>(common.generations + 1) * size_) {}
 
+  // Generations until `generations` or, with restarts that grow the population, until the next
+  // batch would exceed the budget of (generations + 1) x population evaluations.
   GaResult run() {
     if (!initialize())
       return finish(GaStatus::Stopped);
@@ -51,7 +56,14 @@ class Driver {
       if (common_.stall_generations > 0 &&
           last.generations_without_improvement >= common_.stall_generations)
         return finish(GaStatus::Stalled);
-      if (stop_.stop_requested() || !advance())
+      const bool restarting = collapsed(last);
+      const std::size_t next =
+          restarting ? size_ * static_cast<std::size_t>(settings_.restart_growth) : size_;
+      if (settings_.restart_growth > 1 && result_.evaluations + next > budget_)
+        return finish(GaStatus::Completed);
+      if (stop_.stop_requested())
+        return finish(GaStatus::Stopped);
+      if (!(restarting ? restart(last.generation + 1, next) : advance()))
         return finish(GaStatus::Stopped);
     }
   }
@@ -87,11 +99,11 @@ class Driver {
     return *high - *low <= settings_.restart_tolerance * std::max(std::abs(*low), 1e-300);
   }
 
-  // A restart as generation `generation`: a new population uniform within the bounds from
+  // A restart as generation `generation`: a new population of `n` uniform within the bounds from
   // Rng::stream(seed, generation, j), evaluated as one batch, and a new pagmo state (its seed
   // offset by the generation); the best so far is kept. False if a stop was requested.
-  bool restart(int generation) {
-    const auto n = static_cast<std::size_t>(common_.population);
+  bool restart(int generation, std::size_t n) {
+    size_ = n;
     std::vector<Genome> genomes(n);
     for (std::size_t j = 0; j < n; ++j) {
       Rng rng = Rng::stream(common_.seed, static_cast<std::uint64_t>(generation), j);
@@ -101,11 +113,8 @@ class Driver {
                  settings_.stepper.seed + 7919u * static_cast<unsigned>(generation));
   }
 
-  // One pagmo generation through one batch (or a restart after a collapse); false if a stop was
-  // requested.
+  // One pagmo generation through one batch; false if a stop was requested.
   bool advance() {
-    if (collapsed(result_.history.back()))
-      return restart(result_.history.back().generation + 1);
     const ObjectiveBatch batch = [this](const std::vector<Genome>& designs) {
       return vectors(evaluateBatch(designs));
     };
@@ -166,6 +175,8 @@ class Driver {
   const GenerationObserver& observe_;
   std::stop_token stop_;
   std::unique_ptr<PagmoStepper> stepper_;
+  std::size_t size_;          // the population's current size
+  const std::size_t budget_;  // evaluations
   GaResult result_;
   Genome best_genome_;
   double best_fitness_ = kInfinity;
@@ -197,6 +208,9 @@ void validatePagmoSettings(OptimizerKind kind, const GaSettings& common,
   if (!std::isfinite(settings.restart_tolerance) || settings.restart_tolerance < 0.0)
     badSetting("restart_tolerance", "must be finite and non-negative",
                std::to_string(settings.restart_tolerance));
+  if (settings.restart_growth < 1 || settings.restart_growth > 8)
+    badSetting("restart_growth", "must be an integer in [1, 8]",
+               std::to_string(settings.restart_growth));
   if (settings.de_variant < 1 || settings.de_variant > 18)
     badSetting("variant", "must be in [1, 18]", std::to_string(settings.de_variant));
   const Nsga2Settings& n = settings.nsga2;
@@ -230,6 +244,7 @@ GaResult runPagmoOptimizer(OptimizerKind kind, const Bounds& bounds, const GaSet
   stepper.variant = static_cast<unsigned>(settings.de_variant);
   stepper.seed = pagmoSeed(common.seed);
   driver_settings.restart_tolerance = settings.restart_tolerance;
+  driver_settings.restart_growth = settings.restart_growth;
   Driver driver(driver_settings, bounds, common, evaluate, observe, std::move(stop));
   return driver.run();
 }

@@ -209,6 +209,8 @@ void readOptimizer(const JsonReader& r, StudySpec& s) {
   s.ga.generations = r.integer("generations", 0, 100000, kPagmoGenerations);
   s.pagmo.restart_tolerance =
       r.number("restart_tolerance", Bound::NonNegative, s.pagmo.restart_tolerance);
+  if (s.optimizer != optim::OptimizerKind::Nsga2)
+    s.pagmo.restart_growth = r.integer("restart_growth", 1, 8, s.pagmo.restart_growth);
 }
 
 json numberArray(const auto& values) {
@@ -234,6 +236,7 @@ json writeOptimizer(const StudySpec& s) {
   }
   optimizer["stall_generations"] = s.ga.stall_generations;
   optimizer["restart_tolerance"] = s.pagmo.restart_tolerance;
+  optimizer["restart_growth"] = s.pagmo.restart_growth;
   if (s.optimizer == optim::OptimizerKind::Cmaes)
     optimizer["sigma0"] = s.pagmo.sigma0;
   else

@@ -30,11 +30,11 @@ inline constexpr std::initializer_list<const char*> kOptimizerPaperGa = {
     "kind",       "population", "generations",       "crossover_rate", "mutation_rate", "operators",
     "tournament", "elitism",    "stall_generations", "seed",           "threads"};
 inline constexpr std::initializer_list<const char*> kOptimizerCmaes = {
-    "kind", "population", "generations", "stall_generations",
-    "seed", "threads",    "sigma0",      "restart_tolerance"};
+    "kind",    "population", "generations",       "stall_generations", "seed",
+    "threads", "sigma0",     "restart_tolerance", "restart_growth"};
 inline constexpr std::initializer_list<const char*> kOptimizerDe = {
-    "kind", "population", "generations", "stall_generations",
-    "seed", "threads",    "variant",     "restart_tolerance"};
+    "kind",    "population", "generations",       "stall_generations", "seed",
+    "threads", "variant",    "restart_tolerance", "restart_growth"};
 
 inline constexpr std::initializer_list<const char*> kOptimizerNsga2 = {
     "kind", "population", "generations", "seed", "threads", "cr", "eta_c", "m", "eta_m"};

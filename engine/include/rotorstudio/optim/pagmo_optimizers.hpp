@@ -26,7 +26,9 @@
 // Restart: when a generation's population has collapsed (PagmoSettings::restart_tolerance), the
 // next generation is a new population uniform within the bounds from Rng::stream(seed,
 // generation, j), evaluated as one batch, with a new pagmo state: the rest of the budget searches
-// afresh instead of sampling one point (case II's seed 3 collapsed in a local basin at J = 0.93).
+// afresh instead of sampling one point (case II's seed 3 collapsed in a local basin at J = 0.93),
+// and with a larger population each time (PagmoSettings::restart_growth, IPOP), which searches
+// more widely (case II's seed 3 collapsed again at J = 0.8428 with restarts of the same size).
 // Best: report.best_genome and best_fitness are the best candidate ever evaluated (the first on
 // a tie), mean and worst are over the current population. Termination, stop and failures are as
 // for the GA (Completed after `generations`, Stalled after `stall_generations` without
@@ -60,6 +62,9 @@ struct PagmoSettings {
   // A restart once the population has collapsed: all its members finite and their fitness spread
   // (worst - best) at most this times |best|. 0: never.
   double restart_tolerance = 1e-4;
+  // Each restart's population is this many times the last one's (2: IPOP, Auger & Hansen 2005),
+  // within the run's budget of (generations + 1) x population evaluations; 1: the same size.
+  int restart_growth = 2;
   Nsga2Settings nsga2{};  // NSGA-II only
   bool operator==(const PagmoSettings&) const = default;
 };
