@@ -1,4 +1,4 @@
-// The full aeroelastic evaluation of the baseline (issue 5's speed target: median <= 50 ms,
+// The full aeroelastic evaluation of the baseline (the speed target: median <= 50 ms,
 // unsteady aerodynamics, linear inflow, propulsive trim, one thread), and the re-evaluation of a
 // nearby design. Figures and the profile are in docs/performance.md.
 #include <benchmark/benchmark.h>
@@ -54,7 +54,7 @@ void BM_BaselineStability(benchmark::State& state) {
 }
 BENCHMARK(BM_BaselineStability)->Unit(benchmark::kMillisecond)->Iterations(3);
 
-// The free-wake baseline (issue 6's target: at most 2 s on one thread): unsteady aerodynamics,
+// The free-wake baseline (the target: at most 1.0 s on one thread): unsteady aerodynamics,
 // the wake coupled with the trim at the rotor file's default discretisation; Arg = threads of
 // the Biot-Savart sums.
 void BM_FreeWakeEvaluation(benchmark::State& state) {

@@ -278,8 +278,8 @@ TEST(DesignVector, ParsesFourPositiveNumbers) {
   }
 }
 
-// A misspelled or unknown key is refused with its path and the nearest known key (issue 35,
-// item 9), in every object of the file; "x-..." keys and an "extensions" object hold notes.
+// A misspelled or unknown key is refused with its path and the nearest known key, in every
+// object of the file; "x-..." keys and an "extensions" object hold notes.
 TEST(RotorFile, UnknownKeysAreRefusedWithTheNearestKnownKey) {
   const InputError typo = errorAfter([](json& j) { j["analysis"]["structural_dampng"] = 0.01; });
   EXPECT_EQ(typo.source(), "broken.rotor.json");
@@ -306,9 +306,9 @@ TEST(RotorFile, UnknownKeysAreRefusedWithTheNearestKnownKey) {
   EXPECT_NO_THROW(model::parseRotor(notes.dump(), "notes.rotor.json"));
 }
 
-// Values beyond any rotor's range are refused by the reader with the key named (issue 35,
-// item 7): a flap stiffness of 1e300 gave mode frequencies of -2.7e145 /rev with exit 0, a
-// radius of 1e308 was reported later as "tip_mach ... (got inf)".
+// Values beyond any rotor's range are refused by the reader with the key named: a flap
+// stiffness of 1e300 would give mode frequencies of -2.7e145 /rev, and a radius of 1e308 fail
+// later as "tip_mach ... (got inf)".
 TEST(RotorFile, ValuesBeyondAnyRotorsRangeAreRefused) {
   const auto expectRefused = [](const std::function<void(json&)>& edit, const std::string& key) {
     const InputError e = errorAfter(edit);

@@ -244,8 +244,8 @@ TEST(DesignResult, FailedDesignsHaveAnInfiniteObjective) {
   EXPECT_DOUBLE_EQ(reduction[5], -100.0);
 }
 
-// A misspelled or unknown key of a study file is refused with the nearest known key (issue 35,
-// item 9); "x-..." keys and an "extensions" object hold notes.
+// A misspelled or unknown key of a study file is refused with the nearest known key; "x-..."
+// keys and an "extensions" object hold notes.
 TEST(StudyFile, UnknownKeysAreRefusedWithTheNearestKnownKey) {
   const auto expectRefused = [](const json& d, const std::string& key, const std::string& near) {
     const std::string message = failure(d);

@@ -1,5 +1,5 @@
-// Sensitivities of the 4/rev hub loads and the objectives to the design variables (issue 34;
-// study::designSensitivities): at the shipped rotor's baseline, every derivative whose
+// Sensitivities of the 4/rev hub loads and the objectives to the design variables
+// (study::designSensitivities): at the shipped rotor's baseline, every derivative whose
 // elasticity (x / f df/dx) exceeds 0.01 agrees with its step-halving estimate within 1 %, and
 // the min-max objective's derivative is the mean of the one-sided ones of its six tied loads'.
 #include <gtest/gtest.h>
