@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace rotorstudio::optim {
 
@@ -58,6 +59,26 @@ std::vector<double> evaluateCounted(const BatchEvaluator& evaluate,
   if (!stop.stop_requested())
     evaluations += designs.size();
   return fitness;
+}
+
+void recordGeneration(GaResult& result, GenerationReport report, int failed_candidates,
+                      const GenerationObserver& observe) {
+  report.failed_candidates = failed_candidates;
+  report.evaluations = result.evaluations;
+  const bool improved = report.best_fitness < result.best_fitness;
+  if (improved || result.best_genome.empty()) {
+    result.best_fitness = report.best_fitness;
+    result.best_genome = report.best_genome;
+  }
+  report.generations_without_improvement =
+      (improved || result.history.empty())
+          ? 0
+          : result.history.back().generations_without_improvement + 1;
+  result.population = report.population;
+  result.fitness = report.fitness;
+  result.history.push_back(std::move(report));
+  if (observe)
+    observe(result.history.back());
 }
 
 }  // namespace rotorstudio::optim

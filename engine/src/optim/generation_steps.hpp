@@ -19,6 +19,13 @@ GenerationReport summarizeGeneration(int generation, std::vector<Genome> populat
 // How many entries of a batch's fitness are +infinity (failed evaluations).
 int countFailures(const std::vector<double>& fitness);
 
+// Ends an optimizer's generation: `report` gets the failures, the run's evaluation count and its
+// stall count (0 when its best improves on the run's, else the last report's plus one); its best
+// becomes the run's when it is better (or the run has none); it becomes the run's population and
+// fitness, is appended to the history and is then observed.
+void recordGeneration(GaResult& result, GenerationReport report, int failed_candidates,
+                      const GenerationObserver& observe);
+
 // The fitness of every design through `evaluate` (NaN and unwritten entries as +infinity); adds
 // the batch's size to `evaluations` unless a stop was requested meanwhile. An empty batch is not
 // sent.

@@ -248,24 +248,9 @@ class Run {
 
   void record(int generation, std::vector<Genome> population, std::vector<double> fitness,
               int failed_candidates) {
-    GenerationReport report =
-        summarizeGeneration(generation, std::move(population), std::move(fitness));
-    report.failed_candidates = failed_candidates;
-    report.evaluations = result_.evaluations;
-    const bool improved = report.best_fitness < result_.best_fitness;
-    if (improved || result_.best_genome.empty()) {
-      result_.best_fitness = report.best_fitness;
-      result_.best_genome = report.best_genome;
-    }
-    report.generations_without_improvement =
-        (improved || result_.history.empty())
-            ? 0
-            : result_.history.back().generations_without_improvement + 1;
-    result_.population = report.population;
-    result_.fitness = report.fitness;
-    result_.history.push_back(std::move(report));
-    if (observe_)
-      observe_(result_.history.back());
+    recordGeneration(result_,
+                     summarizeGeneration(generation, std::move(population), std::move(fitness)),
+                     failed_candidates, observe_);
   }
 
   const Bounds& bounds_;

@@ -77,22 +77,4 @@ std::vector<double> firstObjectives(const std::vector<ObjectiveVector>& objectiv
   return out;
 }
 
-void recordGeneration(GaResult& result, GenerationReport report, int failed_candidates,
-                      const GenerationObserver& observe) {
-  report.failed_candidates = failed_candidates;
-  report.evaluations = result.evaluations;
-  const bool improved = report.best_fitness < result.best_fitness;
-  report.generations_without_improvement =
-      (improved || result.history.empty())
-          ? 0
-          : result.history.back().generations_without_improvement + 1;
-  result.best_fitness = report.best_fitness;
-  result.best_genome = report.best_genome;
-  result.population = report.population;
-  result.fitness = report.fitness;
-  result.history.push_back(std::move(report));
-  if (observe)
-    observe(result.history.back());
-}
-
 }  // namespace rotorstudio::optim

@@ -37,13 +37,6 @@ unsigned pagmoSeed(std::uint64_t seed);
 // for the single-objective columns).
 std::vector<double> firstObjectives(const std::vector<ObjectiveVector>& objectives);
 
-// Ends a pagmo driver's generation: `report`, its best already set, gets the failures, the run's
-// evaluation count and its stall count from the last report's (0 when its best improves on the
-// run's), becomes the run's best, population and fitness, is appended to the history and is then
-// observed.
-void recordGeneration(GaResult& result, GenerationReport report, int failed_candidates,
-                      const GenerationObserver& observe);
-
 // The fitness vectors of a batch of genomes, one per genome, in order.
 using ObjectiveBatch = std::function<std::vector<ObjectiveVector>(const std::vector<Genome>&)>;
 
