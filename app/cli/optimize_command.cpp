@@ -10,8 +10,10 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <string>
 
 #include "commands.hpp"
+#include "constraints_output.hpp"
 #include "distribution.hpp"
 #include "front_output.hpp"
 #include "rotorstudio/database/session.hpp"
@@ -31,6 +33,7 @@ struct OptimizeOptions {
   bool resume = false;
   std::optional<long long> run;
   int case_number = 0;
+  std::string preset;
   std::optional<long long> seed;
   std::optional<int> population, generations, threads;
   std::string optimizer;  // empty: the study's
@@ -54,10 +57,12 @@ void chooseOptimizer(const OptimizeOptions& o, study::StudySpec& s) {
 }
 
 study::StudySpec loadStudy(const OptimizeOptions& o) {
-  if (o.study.empty() == (o.case_number == 0))
-    throw InputError("optimize", "", "give exactly one of --study FILE and --case 1|2|3");
-  study::StudySpec s = o.study.empty() ? study::presetStudy(o.case_number, resources::find)
-                                       : study::readStudyFile(o.study);
+  if (!o.study.empty() + (o.case_number != 0) + !o.preset.empty() != 1)
+    throw InputError("optimize", "",
+                     "give exactly one of --study FILE, --case 1|2|3 and --preset NAME");
+  study::StudySpec s = !o.study.empty() ? study::readStudyFile(o.study)
+                       : o.case_number  ? study::presetStudy(o.case_number, resources::find)
+                                        : study::presetStudy(o.preset, resources::find);
   if (o.seed) {
     // What a study file's ga.seed takes; CLI11 saturates a longer number at 2^63 - 1.
     if (*o.seed < 0 || *o.seed > INT_MAX)
@@ -89,11 +94,13 @@ nlohmann::json loadsJson(const std::array<double, 6>& v) {
 
 void printProgress(const study::StudyProgress& p) {
   const auto& x = p.best.design;
+  const std::string infeasible =
+      p.constraints.empty() ? "" : " infeasible " + std::to_string(p.infeasible);
   std::fprintf(stderr,
-               "generation %3d: best %.5f mean %.5f worst %.5f failed %d | design [%.5g, %.5g, "
+               "generation %3d: best %.5f mean %.5f worst %.5f failed %d%s | design [%.5g, %.5g, "
                "%.5g, %.4g] | evaluations %zu (%zu computed) | %.1f s\n",
-               p.generation, p.best_objective, p.mean_objective, p.worst_objective, p.failed, x.EIy,
-               x.EIz, x.GJ, x.mass, p.evaluations, p.computed, p.wall_s);
+               p.generation, p.best_objective, p.mean_objective, p.worst_objective, p.failed,
+               infeasible.c_str(), x.EIy, x.EIz, x.GJ, x.mass, p.evaluations, p.computed, p.wall_s);
 }
 
 void announce(const study::StudySpec& s) {
@@ -128,7 +135,8 @@ study::RunOutcome execute(const OptimizeOptions& o, study::ObjectiveSpec& object
     return study::StudyService(session, candidateDistributor())
         .start(spec, study::RunCallbacks(printProgress));
   }
-  if (!o.study.empty() || o.case_number != 0 || o.seed || o.population || !o.optimizer.empty())
+  if (!o.study.empty() || o.case_number != 0 || !o.preset.empty() || o.seed || o.population ||
+      !o.optimizer.empty())
     throw InputError("--resume", "",
                      "continues a stored run with its own study, seed and population (give "
                      "only --db, --run, --generations and --threads)");
@@ -172,6 +180,10 @@ int runOptimize(const OptimizeOptions& o) {
     out["front_objectives"] = frontObjectiveNames(*pareto);
     out["front"] = frontJson(r.front);
   }
+  if (!r.best_constraints.values.empty()) {
+    out["best"]["constraints"] = constraintsJson(r.best_constraints.values);
+    out["best"]["feasible"] = r.best_constraints.feasible();
+  }
   if (o.json) {
     std::cout << out.dump(2) << '\n';
   } else {
@@ -186,6 +198,7 @@ int runOptimize(const OptimizeOptions& o) {
     for (std::size_t i = 0; i < 6; ++i)
       std::printf(" %s %.1f", loads::kLoadNames[i], r.reduction_percent[i]);
     std::printf("\n");
+    printConstraints(stdout, r.best_constraints.values);
     if (pareto) {
       std::printf("the best is the front's lowest %s; ",
                   study::kParetoObjectiveNames.at(pareto->pareto.front()));
@@ -203,6 +216,9 @@ void addOptimizeCommand(CLI::App& app, CommandRunner& runner) {
       "optimize", "Optimization of a study (the paper's GA, CMA-ES, DE or NSGA-II)");
   cmd->add_option("--study", options->study, "Study file (*.study.json)");
   cmd->add_option("--case", options->case_number, "One of the paper's cases: 1, 2 or 3");
+  cmd->add_option("--preset", options->preset,
+                  "A shipped study: case1, case2, case3 or case2_constrained (case II over three "
+                  "flight conditions with frequency placement)");
   cmd->add_option("--db", options->db,
                   "Study session database (*.rotorstudy): created if missing, else the run is "
                   "added to it");

@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "commands.hpp"
+#include "constraints_output.hpp"
 #include "front_output.hpp"
 #include "rotorstudio/database/session.hpp"
 #include "rotorstudio/input_error.hpp"
@@ -217,7 +218,15 @@ int runReport(const ReportOptions& o) {
   // A pareto run's final front (the last stored generation's).
   std::optional<study::StudySpec> pareto;
   std::vector<study::FrontPoint> front;
+  std::vector<study::ConstraintValue> best_constraints;  // a constrained run's best's
   if (o.run) {
+    const std::vector<double>& best = runs.front().best_design;
+    if (best.size() == 4) {
+      best_constraints =
+          session.constraintValues(*o.run, model::DesignVector{best[0], best[1], best[2], best[3]});
+    }
+    if (!best_constraints.empty())
+      out["best_constraints"] = constraintsJson(best_constraints);
     out["run"] = runJson(runs.front());
     out["generations"] = nlohmann::json::array();
     for (const auto& g : session.generations(*o.run))
@@ -257,6 +266,7 @@ int runReport(const ReportOptions& o) {
               "evaluations");
   for (const auto& g : session.generations(*o.run))
     printGeneration(g);
+  printConstraints(stdout, best_constraints);
   if (pareto) {
     std::printf("best, mean and worst are the first objective's (%s); ",
                 study::kParetoObjectiveNames.at(pareto->objective.pareto.front()));

@@ -12,6 +12,7 @@
 #include <cstring>
 #include <ctime>
 #include <functional>
+#include <limits>
 
 #include "rotorstudio/database/run_owner.hpp"
 #include "rotorstudio/database/session_schema.hpp"
@@ -25,6 +26,9 @@ namespace rotorstudio::database {
 namespace {
 
 namespace fs = std::filesystem;
+
+// How a constraint's absent bound is stored (NULL: Statement::bind of a non-finite value).
+constexpr double kNoBound = std::numeric_limits<double>::infinity();
 
 std::string now() {
   const std::time_t t = std::time(nullptr);
@@ -176,9 +180,12 @@ class SidecarCleanup {
 }  // namespace
 
 Session::Session(Connection db, int schema) : db_(std::move(db)), schema_(schema) {
-  has_fronts_ = db_.queryInteger(
-                    "SELECT count(*) FROM sqlite_schema WHERE type = 'table' AND "
-                    "name = 'fronts'") > 0;
+  const auto hasTable = [this](const std::string& name) {
+    return db_.queryInteger("SELECT count(*) FROM sqlite_schema WHERE type = 'table' AND name = '" +
+                            name + "'") > 0;
+  };
+  has_fronts_ = hasTable("fronts");
+  has_constraints_ = hasTable("constraint_values");
 }
 
 Session Session::create(const fs::path& path, const study::StudySpec& spec) {
@@ -355,6 +362,31 @@ void Session::recordGeneration(long long run, const study::StudyProgress& p) {
   }
   for (const auto& r : p.batch)
     storeEvaluation(model_key, r);
+  for (const auto& c : p.condition_results)
+    storeEvaluation(c.model_key, c.result);
+  if (!p.constraints.empty()) {
+    if (!has_constraints_)
+      throw DatabaseError(path().string() + ": the session has no table for constraint values");
+    Statement value(
+        db_,
+        "INSERT OR REPLACE INTO constraint_values(run_id, design, name, unit, value, "
+        "lower, upper, margin, violation, detail) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+    for (std::size_t i = 0; i < p.constraints.size() && i < p.batch.size(); ++i) {
+      for (const study::ConstraintValue& c : p.constraints[i].values) {
+        value.bind(1, run)
+            .bindBlob(2, designValues(p.batch[i].design))
+            .bind(3, c.name)
+            .bind(4, c.unit)
+            .bind(5, c.value)
+            .bind(6, c.lower.value_or(kNoBound))
+            .bind(7, c.upper.value_or(kNoBound))
+            .bind(8, c.margin)
+            .bind(9, c.violation)
+            .bind(10, c.detail)
+            .run();
+      }
+    }
+  }
   Statement(db_,
             "UPDATE runs SET evaluations = ?, computed = ?, wall_s = ?, best_objective = ?, "
             "best_design = ? WHERE id = ?")
@@ -539,6 +571,25 @@ std::vector<study::FrontPoint> Session::front(long long run, int generation) {
   q.bind(1, run).bind(2, static_cast<long long>(generation));
   while (q.step())
     out.push_back({toDesign(q.blob(0), path()), q.blob(1)});
+  return out;
+}
+
+std::vector<study::ConstraintValue> Session::constraintValues(long long run,
+                                                              const model::DesignVector& design) {
+  std::vector<study::ConstraintValue> out;
+  if (!has_constraints_)
+    return out;
+  Statement q(db_,
+              "SELECT name, unit, value, lower, upper, margin, violation, detail "
+              "FROM constraint_values WHERE run_id = ? AND design = ? ORDER BY rowid");
+  q.bind(1, run).bindBlob(2, designValues(design));
+  while (q.step()) {
+    const auto bound = [&q](int column) {
+      return q.isNull(column) ? std::nullopt : std::optional<double>(q.real(column));
+    };
+    out.push_back(
+        {q.text(0), q.text(1), q.real(2), bound(3), bound(4), q.real(5), q.real(6), q.text(7)});
+  }
   return out;
 }
 

@@ -117,6 +117,21 @@ CREATE TABLE fronts(
   objectives BLOB NOT NULL,
   PRIMARY KEY (run_id, generation, idx),
   FOREIGN KEY (run_id, generation) REFERENCES generations(run_id, generation) ON DELETE CASCADE);
+)sql",
+    // A constrained run's constraints of each candidate (session.hpp: constraintValues()).
+    R"sql(
+CREATE TABLE constraint_values(
+  run_id INTEGER NOT NULL REFERENCES runs(id) ON DELETE CASCADE,
+  design BLOB NOT NULL,
+  name TEXT NOT NULL,
+  unit TEXT NOT NULL,
+  value REAL NOT NULL,
+  lower REAL,
+  upper REAL,
+  margin REAL NOT NULL,
+  violation REAL NOT NULL,
+  detail TEXT NOT NULL,
+  PRIMARY KEY (run_id, design, name));
 )sql"};
 
 }  // namespace

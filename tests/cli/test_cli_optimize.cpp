@@ -41,6 +41,26 @@ TEST(CliOptimize, OptimizerFlagRunsTheNamedOptimizer) {
   EXPECT_NE(r.err.find(": cmaes, population 5, 0 generations"), std::string::npos) << r.err;
 }
 
+// The shipped constrained preset: case II over three flight conditions with frequency placement
+// and an inertia floor; the best design's constraints in the result, the progress lines counting
+// the infeasible candidates.
+TEST(CliOptimize, TheConstrainedPresetReportsItsBestsConstraints) {
+  const auto r = runCli(
+      "optimize --preset case2_constrained --population 5 --generations 0 --threads 2 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["evaluations"], 5);
+  EXPECT_DOUBLE_EQ(j["baseline"]["objective"].get<double>(), 1.0);  // the worst of three J = 1
+  ASSERT_EQ(j["best"]["constraints"].size(), 2u);
+  EXPECT_EQ(j["best"]["constraints"][0]["name"], "frequency_placement");
+  EXPECT_EQ(j["best"]["constraints"][0]["unit"], "/rev");
+  EXPECT_EQ(j["best"]["constraints"][0]["lower"], 0.2);
+  EXPECT_TRUE(j["best"]["constraints"][0]["upper"].is_null());
+  EXPECT_EQ(j["best"]["constraints"][1]["name"], "rotational_inertia");
+  EXPECT_TRUE(j["best"]["feasible"].get<bool>());  // the baseline is feasible and competes
+  EXPECT_NE(r.err.find("infeasible "), std::string::npos) << r.err;
+}
+
 TEST(CliOptimize, BadFlagsAndStudiesExitTwoWithOneLine) {
   const auto dir = std::filesystem::temp_directory_path() / "rotorstudio_cli_optimize_test";
   std::filesystem::create_directories(dir);
@@ -60,6 +80,7 @@ TEST(CliOptimize, BadFlagsAndStudiesExitTwoWithOneLine) {
         std::string("optimize --case 2 --optimizer cma"),
         std::string("optimize --case 2 --optimizer de --population 6"),
         std::string("optimize --study /nonexistent.study.json"), "optimize --study " + not_json,
+        std::string("optimize --preset case9"), std::string("optimize --preset case2 --case 2"),
         "optimize --study " + bad_bound}) {
     const auto r = runCli(args);
     EXPECT_EQ(r.exit_code, 2) << args << ": " << r.err;

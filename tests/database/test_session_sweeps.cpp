@@ -111,7 +111,8 @@ TEST(SessionSweeps, AnOlderSessionHasNoneUntilUpgraded) {
   const auto path = tempPath("older.rotorstudy");
   {
     Session s = newSession(path);
-    // Version 3: before sweep_points (step 4) and fronts (step 5).
+    // Version 3: before sweep_points (step 4), fronts (step 5) and constraint_values (step 6).
+    s.connection().execute("DROP TABLE constraint_values");
     s.connection().execute("DROP TABLE fronts");
     s.connection().execute("DROP TABLE sweep_points");
     s.connection().execute("PRAGMA user_version=3");

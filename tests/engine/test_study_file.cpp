@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -444,4 +445,102 @@ TEST(StudyFile, BrokenParetoStudiesNameTheKey) {
   json missing = withOptimizer(nsga2);
   missing["objective"] = {{"kind", "pareto"}};
   expectMessage(missing, "objective.objectives: missing key");
+}
+
+TEST(StudyFile, ConstraintsAreReadWrittenAndChecked) {
+  json d = caseTwo();
+  EXPECT_FALSE(parse(d).constraints.any());
+  // A study without constraints is written without the key, as before constraints existed.
+  EXPECT_EQ(json::parse(study::writeStudy(parse(d))).count("constraints"), 0u);
+  d["constraints"] = {
+      {"frequency_placement",
+       {{"margin_per_rev", 0.15}, {"speed_range", {0.95, 1.05}}, {"exclude", {"flap 1", "lag 1"}}}},
+      {"rotational_inertia", {{"min_fraction", 0.95}}},
+      {"blade_mass", {{"max_fraction", 1.1}}},
+      {"collective", {{"lower_deg", 2.0}, {"upper_deg", 14.0}}},
+      {"steady_hub_loads", {{"max_change", 0.1}}}};
+  const study::StudySpec s = parse(d);
+  ASSERT_TRUE(s.constraints.frequency_placement);
+  EXPECT_EQ(s.constraints.frequency_placement->margin_per_rev, 0.15);
+  EXPECT_EQ(s.constraints.frequency_placement->up_to_per_rev, 6.0);  // the default
+  EXPECT_EQ(s.constraints.frequency_placement->speeds, 3);           // a range's default
+  EXPECT_EQ(s.constraints.frequency_placement->exclude,
+            (std::vector<std::string>{"flap 1", "lag 1"}));
+  EXPECT_EQ(s.constraints.rotational_inertia->min_fraction, 0.95);
+  EXPECT_EQ(s.constraints.blade_mass->min_fraction, 0.0);
+  EXPECT_EQ(s.constraints.blade_mass->max_fraction, 1.1);
+  EXPECT_EQ(s.constraints.collective->upper_deg, 14.0);
+  EXPECT_EQ(s.constraints.steady_hub_loads->max_change, 0.1);
+  const study::StudySpec again = study::parseStudy(
+      study::writeStudy(s), "written", [](const std::string&) -> study::RotorText {
+        throw InputError("written", "rotor", "the rotor is inline");
+      });
+  EXPECT_EQ(again.constraints, s.constraints);
+
+  d["constraints"] = {{"frequency_placement", {{"margin_per_rev", 0.7}}}};
+  EXPECT_NE(failure(d).find("constraints.frequency_placement.margin_per_rev"), std::string::npos)
+      << failure(d);
+  d["constraints"] = {{"frequency_placement", {{"exclude", {"pitch 1"}}}}};
+  EXPECT_NE(failure(d).find("constraints.frequency_placement.exclude"), std::string::npos)
+      << failure(d);
+  d["constraints"] = {{"rotational_inertia", json::object()}};
+  EXPECT_NE(failure(d).find("constraints.rotational_inertia.min_fraction"), std::string::npos)
+      << failure(d);
+  d["constraints"] = {{"mass", {{"min_fraction", 0.9}}}};
+  EXPECT_NE(failure(d).find("blade_mass"), std::string::npos) << failure(d);  // the nearest key
+}
+
+TEST(StudyFile, ConditionsAreReadWrittenAndChecked) {
+  json d = caseTwo();
+  EXPECT_TRUE(parse(d).conditions.empty());
+  EXPECT_EQ(json::parse(study::writeStudy(parse(d))).count("conditions"), 0u);
+  d["conditions"] = {{{"advance_ratio", 0.15}, {"ct_over_sigma", 0.07}},
+                     {{"advance_ratio", 0.35}, {"ct_over_sigma", 0.08}, {"weight", 2.0}}};
+  d["objective"]["over_conditions"] = "worst";
+  const study::StudySpec s = parse(d);
+  ASSERT_EQ(s.conditions.size(), 2u);
+  EXPECT_EQ(s.conditions[0], (study::ConditionSpec{0.15, 0.07, 1.0}));  // weight 1 by default
+  EXPECT_EQ(s.conditions[1], (study::ConditionSpec{0.35, 0.08, 2.0}));
+  EXPECT_EQ(s.combine, study::ConditionCombination::Worst);
+  EXPECT_EQ(study::settingsName(s),
+            "min-max objective (worst of 2 flight conditions), linear (Drees) inflow, unsteady "
+            "aerodynamics");
+  const study::StudySpec again = study::parseStudy(
+      study::writeStudy(s), "written", [](const std::string&) -> study::RotorText {
+        throw InputError("written", "rotor", "the rotor is inline");
+      });
+  EXPECT_EQ(again.conditions, s.conditions);
+  EXPECT_EQ(again.combine, s.combine);
+  // The condition's study: the rotor at that condition, alone.
+  const study::StudySpec second = study::conditionStudy(s, 1);
+  EXPECT_EQ(second.rotor.flight.advance_ratio, 0.35);
+  EXPECT_EQ(second.rotor.flight.ct_over_sigma, 0.08);
+  EXPECT_TRUE(second.conditions.empty());
+
+  d["conditions"][1]["advance_ratio"] = 0.7;
+  EXPECT_NE(failure(d).find("conditions[1].advance_ratio"), std::string::npos) << failure(d);
+  d["conditions"][1]["advance_ratio"] = 0.35;
+  d["conditions"][0]["weight"] = 0.0;
+  d["conditions"][1]["weight"] = 0.0;
+  EXPECT_NE(failure(d).find("every weight is zero"), std::string::npos) << failure(d);
+  d["conditions"] = json::array();
+  EXPECT_NE(failure(d).find("conditions"), std::string::npos) << failure(d);
+  d["conditions"] = {{{"advance_ratio", 0.15}, {"ct_over_sigma", 0.07}, {"mu", 0.1}}};
+  EXPECT_NE(failure(d).find("mu"), std::string::npos) << failure(d);
+  d = caseTwo();
+  d["objective"]["over_conditions"] = "best";
+  EXPECT_NE(failure(d).find("over_conditions"), std::string::npos) << failure(d);
+}
+
+TEST(StudySpec, ConditionsCombineAsAWeightedSumOrTheWorstEachOverItsBaseline) {
+  study::StudySpec s;
+  EXPECT_EQ(study::combineConditions(s, {0.8}, {1.0}), 0.8);  // no conditions: J itself
+  s.conditions = {{0.3, 0.07, 1.0}};
+  EXPECT_EQ(study::combineConditions(s, {0.03}, {0.04}), 0.03);  // one: unscaled, the study's own
+  s.conditions = {{0.3, 0.07, 0.5}, {0.15, 0.07, 2.0}};
+  EXPECT_DOUBLE_EQ(study::combineConditions(s, {0.9, 0.03}, {1.0, 0.04}), 0.5 * 0.9 + 2.0 * 0.75);
+  s.combine = study::ConditionCombination::Worst;
+  EXPECT_DOUBLE_EQ(study::combineConditions(s, {0.9, 0.03}, {1.0, 0.04}), 0.9);
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(study::combineConditions(s, {0.9, inf}, {1.0, 0.04}), inf);
 }

@@ -16,28 +16,15 @@
 #include "rotorstudio/study/study_file.hpp"
 #include "rotorstudio/study/study_runner.hpp"
 #include "rotorstudio/study/study_service.hpp"
-#include "support/test_rotors.hpp"
+#include "support/source_resources.hpp"
 
 using namespace rotorstudio;
 
 namespace {
 
-std::optional<std::string_view> findResource(std::string_view name) {
-  static std::map<std::string, std::string, std::less<>> texts;
-  const auto found = texts.find(name);
-  if (found != texts.end())
-    return std::string_view(found->second);
-  std::ifstream in(test::sourcePath("resources/" + std::string(name)));
-  if (!in)
-    return std::nullopt;
-  std::stringstream text;
-  text << in.rdbuf();
-  return std::string_view(texts.emplace(std::string(name), text.str()).first->second);
-}
-
 // Case II reduced: two active variables, a small population, quasi-steady airloads (fast).
 study::StudySpec smallStudy(int threads) {
-  study::StudySpec s = study::presetStudy(2, findResource);
+  study::StudySpec s = study::presetStudy(2, test::findSourceResource);
   s.rotor.analysis.aerodynamics = model::Aerodynamics::QuasiSteady;
   s.variables[2].active = false;
   s.variables[3].active = false;
@@ -96,7 +83,7 @@ TEST(StudyRunner, StopEndsTheRunWithTheLastCompleteGeneration) {
 }
 
 TEST(StudyRunner, ShortCaseTwoRunReducesEveryLoad) {
-  study::StudySpec s = study::presetStudy(2, findResource);
+  study::StudySpec s = study::presetStudy(2, test::findSourceResource);
   s.ga.population = 10;
   s.ga.generations = 8;
   s.ga.seed = 2;

@@ -26,7 +26,7 @@ GenerationReport summarizeGeneration(int generation, std::vector<Genome> populat
       report.best_fitness = f;
       best = i;
     }
-    if (std::isfinite(f)) {
+    if (isFeasibleFitness(f)) {
       sum += f;
       ++finite;
       report.worst_fitness = std::max(report.worst_fitness, f);

@@ -10,7 +10,8 @@
 namespace rotorstudio::optim {
 
 // A generation's report with generation, best (the population's fittest, the first on a tie),
-// mean and worst (over the finite values; +infinity when there is none), failed (entries at
+// mean and worst (over the feasible values, isFeasibleFitness; +infinity when there is none),
+// failed (entries at
 // +infinity), best_genome, population and fitness (moved in; NaN must already be replaced by
 // +infinity). The other fields are left at their defaults for the caller.
 GenerationReport summarizeGeneration(int generation, std::vector<Genome> population,

@@ -55,6 +55,14 @@ double fitnessOrInfinity(double fitness) {
   return std::isnan(fitness) ? std::numeric_limits<double>::infinity() : fitness;
 }
 
+double infeasibleFitness(double total_violation) {
+  return kInfeasibleFitness + total_violation;
+}
+
+bool isFeasibleFitness(double fitness) {
+  return fitness < kInfeasibleFitness;
+}
+
 bool fitterThan(double a, double b) {
   return fitnessOrInfinity(a) < fitnessOrInfinity(b);
 }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "rotorstudio/optim/genetic_operators.hpp"
+
 namespace rotorstudio::optim {
 
 bool dominates(const std::vector<double>& a, const std::vector<double>& b) {
@@ -17,7 +19,7 @@ bool dominates(const std::vector<double>& a, const std::vector<double>& b) {
 
 std::vector<std::size_t> nonDominatedFront(const std::vector<std::vector<double>>& points) {
   const auto finite = [](const std::vector<double>& p) {
-    return !p.empty() && std::all_of(p.begin(), p.end(), [](double v) { return std::isfinite(v); });
+    return !p.empty() && std::all_of(p.begin(), p.end(), isFeasibleFitness);
   };
   std::vector<std::size_t> front;
   for (std::size_t i = 0; i < points.size(); ++i) {

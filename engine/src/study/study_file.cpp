@@ -145,6 +145,103 @@ EvaluationBudgetSpec readBudget(const JsonReader& r) {
   return b;
 }
 
+// "conditions": an array of {advance_ratio, ct_over_sigma, weight}, at least one (checked by
+// validateStudy once the study is read).
+std::vector<ConditionSpec> readConditions(const JsonReader& top) {
+  const json& list = top.array("conditions");
+  if (list.empty())
+    top.fail("conditions", "give at least one condition, or leave the key out");
+  std::vector<ConditionSpec> out;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const JsonReader c = top.element("conditions", i);
+    c.refuseUnknownKeys(keys::kCondition);
+    ConditionSpec k;
+    k.advance_ratio = c.number("advance_ratio", Bound::NonNegative);
+    k.ct_over_sigma = c.number("ct_over_sigma", Bound::Positive);
+    k.weight = c.number("weight", Bound::NonNegative, k.weight);
+    out.push_back(k);
+  }
+  return out;
+}
+
+// "constraints": the entries present switched on, with their settings (checked by
+// validateConstraints once the study is read).
+ConstraintsSpec readConstraints(const JsonReader& r) {
+  r.refuseUnknownKeys(keys::kConstraints);
+  ConstraintsSpec c;
+  if (r.has(kFrequencyPlacement)) {
+    const JsonReader f = r.object(kFrequencyPlacement);
+    f.refuseUnknownKeys(keys::kFrequencyPlacement);
+    FrequencyPlacementSpec p;
+    p.margin_per_rev = f.number("margin_per_rev", Bound::Positive, p.margin_per_rev);
+    p.up_to_per_rev = f.number("up_to_per_rev", Bound::Positive, p.up_to_per_rev);
+    p.highest_harmonic = f.integer("highest_harmonic", 0, 50, p.highest_harmonic);
+    if (f.has("speed_range")) {
+      const auto range = numbers(f, "speed_range", 2);
+      p.speed_min = range[0];
+      p.speed_max = range[1];
+      p.speeds = 3;
+    }
+    p.speeds = f.integer("speeds", 1, 21, p.speeds);
+    if (f.has("exclude")) {
+      p.exclude.clear();
+      for (const auto& name : f.array("exclude")) {
+        if (!name.is_string())
+          f.fail("exclude", "expected mode names such as \"flap 1\"");
+        p.exclude.push_back(name.get<std::string>());
+      }
+    }
+    c.frequency_placement = p;
+  }
+  if (r.has(kRotationalInertia)) {
+    const JsonReader i = r.object(kRotationalInertia);
+    i.refuseUnknownKeys(keys::kInertia);
+    c.rotational_inertia = FractionBoundsSpec{i.number("min_fraction", Bound::Positive), 0.0};
+  }
+  if (r.has(kBladeMass)) {
+    const JsonReader m = r.object(kBladeMass);
+    m.refuseUnknownKeys(keys::kMass);
+    c.blade_mass = FractionBoundsSpec{m.number("min_fraction", Bound::NonNegative, 0.0),
+                                      m.number("max_fraction", Bound::NonNegative, 0.0)};
+  }
+  if (r.has(kCollective)) {
+    const JsonReader t = r.object(kCollective);
+    t.refuseUnknownKeys(keys::kCollective);
+    c.collective = CollectiveBoundsSpec{t.number("lower_deg"), t.number("upper_deg")};
+  }
+  if (r.has(kSteadyHubLoads)) {
+    const JsonReader l = r.object(kSteadyHubLoads);
+    l.refuseUnknownKeys(keys::kSteadyLoads);
+    c.steady_hub_loads = SteadyLoadsSpec{l.number("max_change", Bound::Positive)};
+  }
+  return c;
+}
+
+json writeConstraints(const ConstraintsSpec& c) {
+  json out = json::object();
+  if (const auto& f = c.frequency_placement) {
+    out[kFrequencyPlacement] = {{"margin_per_rev", f->margin_per_rev},
+                                {"up_to_per_rev", f->up_to_per_rev},
+                                {"highest_harmonic", f->highest_harmonic},
+                                {"speed_range", {f->speed_min, f->speed_max}},
+                                {"speeds", f->speeds},
+                                {"exclude", f->exclude}};
+  }
+  if (c.rotational_inertia)
+    out[kRotationalInertia] = {{"min_fraction", c.rotational_inertia->min_fraction}};
+  if (c.blade_mass) {
+    out[kBladeMass] = {{"min_fraction", c.blade_mass->min_fraction},
+                       {"max_fraction", c.blade_mass->max_fraction}};
+  }
+  if (c.collective) {
+    out[kCollective] = {{"lower_deg", c.collective->lower_deg},
+                        {"upper_deg", c.collective->upper_deg}};
+  }
+  if (c.steady_hub_loads)
+    out[kSteadyHubLoads] = {{"max_change", c.steady_hub_loads->max_change}};
+  return out;
+}
+
 // The GA's settings of `r`, whose keys must be among `known` (a key of "ga" absent: its default).
 optim::GaSettings readGa(const JsonReader& r, int& threads,
                          std::initializer_list<const char*> known = keys::kGa) {
@@ -270,8 +367,14 @@ StudySpec parseStudy(std::string_view text, const std::string& source,
   s.variables = paperBounds(s.baseline());
   if (top.has("variables"))
     readVariables(top, s);
-  if (top.has("objective"))
-    s.objective = readObjective(top.object("objective"));
+  if (top.has("objective")) {
+    const JsonReader objective = top.object("objective");
+    s.objective = readObjective(objective);
+    s.combine = static_cast<ConditionCombination>(
+        objective.choice("over_conditions", {"weighted_sum", "worst"}, 0));
+  }
+  if (top.has("conditions"))
+    s.conditions = readConditions(top);
   if (top.has("ga") && top.has("optimizer"))
     top.fail("optimizer", "give the optimizer's settings here or in \"ga\", not both");
   if (top.has("ga"))
@@ -280,6 +383,8 @@ StudySpec parseStudy(std::string_view text, const std::string& source,
     s.budget = readBudget(top.object("budget"));
   if (top.has("optimizer"))
     readOptimizer(top.object("optimizer"), s);
+  if (top.has("constraints"))
+    s.constraints = readConstraints(top.object("constraints"));
   validateStudy(s, source);
   return s;
 }
@@ -296,10 +401,16 @@ StudySpec presetStudy(
     int case_number, const std::function<std::optional<std::string_view>(std::string_view)>& find) {
   if (case_number < 1 || case_number > 3)
     throw InputError("--case", "", "must be 1, 2 or 3 (the paper's cases)");
-  const std::string name = "studies/case" + std::to_string(case_number) + ".study.json";
+  return presetStudy("case" + std::to_string(case_number), find);
+}
+
+StudySpec presetStudy(
+    std::string_view preset,
+    const std::function<std::optional<std::string_view>(std::string_view)>& find) {
+  const std::string name = "studies/" + std::string(preset) + ".study.json";
   const auto text = find(name);
   if (!text)
-    throw InputError(name, "(file)", "not among the shipped resources");
+    throw InputError("--preset", std::string(preset), "not among the shipped studies");
   return parseStudy(*text, name, [&find](const std::string& rotor) {
     // Shipped studies name shipped rotors as "../rotors/NAME" (relative to studies/).
     const std::string key = rotor.starts_with("../") ? rotor.substr(3) : rotor;
@@ -359,6 +470,18 @@ std::string writeStudy(const StudySpec& s) {
   }
   document["budget"] = {{"response_iterations", s.budget.response_iterations},
                         {"wall_s", s.budget.wall_s}};
+  if (s.constraints.any())  // a study without constraints is written as before they existed
+    document["constraints"] = writeConstraints(s.constraints);
+  if (!s.conditions.empty()) {  // likewise a study at the rotor's own condition
+    document["objective"]["over_conditions"] =
+        kConditionCombinationNames[static_cast<std::size_t>(s.combine)];
+    document["conditions"] = json::array();
+    for (const ConditionSpec& c : s.conditions) {
+      document["conditions"].push_back({{"advance_ratio", c.advance_ratio},
+                                        {"ct_over_sigma", c.ct_over_sigma},
+                                        {"weight", c.weight}});
+    }
+  }
   return document.dump(2) + "\n";
 }
 

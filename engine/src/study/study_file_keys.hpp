@@ -8,7 +8,18 @@
 namespace rotorstudio::study::keys {
 
 inline constexpr std::initializer_list<const char*> kStudy = {
-    "format", "name", "rotor", "model", "variables", "objective", "ga", "budget", "optimizer"};
+    "format", "name",   "rotor",     "model",       "variables", "objective",
+    "ga",     "budget", "optimizer", "constraints", "conditions"};
+
+// "constraints" (design_constraints.hpp): one object per constraint that is on.
+inline constexpr std::initializer_list<const char*> kConstraints = {
+    "frequency_placement", "rotational_inertia", "blade_mass", "collective", "steady_hub_loads"};
+inline constexpr std::initializer_list<const char*> kFrequencyPlacement = {
+    "margin_per_rev", "up_to_per_rev", "highest_harmonic", "speed_range", "speeds", "exclude"};
+inline constexpr std::initializer_list<const char*> kInertia = {"min_fraction"};
+inline constexpr std::initializer_list<const char*> kMass = {"min_fraction", "max_fraction"};
+inline constexpr std::initializer_list<const char*> kCollective = {"lower_deg", "upper_deg"};
+inline constexpr std::initializer_list<const char*> kSteadyLoads = {"max_change"};
 
 inline constexpr std::initializer_list<const char*> kBudget = {"response_iterations", "wall_s"};
 
@@ -18,7 +29,11 @@ inline constexpr std::initializer_list<const char*> kVariable = {"name", "active
                                                                  "upper"};
 
 inline constexpr std::initializer_list<const char*> kObjective = {"kind", "weights", "utopia",
-                                                                  "objectives"};
+                                                                  "objectives", "over_conditions"};
+
+// One element of "conditions".
+inline constexpr std::initializer_list<const char*> kCondition = {"advance_ratio", "ct_over_sigma",
+                                                                  "weight"};
 
 inline constexpr std::initializer_list<const char*> kGa = {
     "population", "generations", "crossover_rate",    "mutation_rate", "operators",

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <exception>
+#include <limits>
 #include <span>
 #include <stdexcept>
 
@@ -33,10 +35,21 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 
 StudyRunner::StudyRunner(StudySpec study, std::shared_ptr<EvaluationCache> cache)
     : study_(std::move(study)),
+      primary_(conditionStudy(study_, 0)),
       space_(study_),
-      model_key_(study::modelKey(study_.rotor)),
+      model_key_(study::modelKey(primary_.rotor)),
       cache_(cache ? std::move(cache) : std::make_shared<EvaluationCache>()) {
   validateStudy(study_, "study");
+  for (std::size_t c = 1; c < study_.conditions.size(); ++c)
+    others_.push_back(std::make_unique<StudyRunner>(conditionStudy(study_, c), cache_));
+}
+
+StudyRunner::~StudyRunner() = default;
+
+void StudyRunner::distributeWith(std::shared_ptr<CandidateDistributor> distributor) {
+  for (const auto& other : others_)
+    other->distributeWith(distributor);
+  distributor_ = std::move(distributor);
 }
 
 aeroelastic::Evaluation StudyRunner::evaluateInDetail(const model::DesignVector& x,
@@ -46,7 +59,7 @@ aeroelastic::Evaluation StudyRunner::evaluateInDetail(const model::DesignVector&
   options.keep_airloads = keep_airloads;
   options.budget = {study_.budget.response_iterations, study_.budget.wall_s, std::move(stop)};
   return aeroelastic::evaluateWarmStarted(
-             model::applyDesign(study_.rotor, x, "design"), options,
+             model::applyDesign(primary_.rotor, x, "design"), options,
              baseline_evaluation_ ? baseline_evaluation_->warm_start : nullptr)
       .evaluation;
 }
@@ -60,12 +73,18 @@ const DesignResult& StudyRunner::baseline() {
     aeroelastic::EvaluationOptions options;
     options.keep_airloads = true;
     aeroelastic::Evaluation e =
-        aeroelastic::evaluateRotor(model::applyDesign(study_.rotor, x, "design"), options);
+        aeroelastic::evaluateRotor(model::applyDesign(primary_.rotor, x, "design"), options);
     DesignResult r = toDesignResult(x, e);
     if (!r.converged)
       throw std::runtime_error("the baseline design does not converge: " + r.failure);
     baseline_evaluation_ = std::move(e);
+    constraint_reference_ = constraintReference(model::applyDesign(primary_.rotor, x, "design"), r);
     cache_->insert(model_key_, r);
+    baseline_objectives_ = {objectiveOf(r, study_.objective, r)};
+    for (const auto& other : others_) {
+      const DesignResult& b = other->baseline();
+      baseline_objectives_.push_back(objectiveOf(b, study_.objective, b));
+    }
     baseline_ = std::move(r);
   }
   return *baseline_;
@@ -74,6 +93,26 @@ const DesignResult& StudyRunner::baseline() {
 const aeroelastic::Evaluation& StudyRunner::baselineEvaluation() {
   baseline();
   return *baseline_evaluation_;
+}
+
+ConstraintReport StudyRunner::constraints(const DesignResult& r) {
+  baseline();
+  return constraintsAfterBaseline(r);
+}
+
+ConstraintReport StudyRunner::constraintsAfterBaseline(const DesignResult& r) const {
+  if (!study_.constraints.any())
+    return {};
+  try {
+    return evaluateConstraints(study_.constraints,
+                               model::applyDesign(primary_.rotor, r.design, "design"), r,
+                               *constraint_reference_);
+  } catch (const std::exception&) {
+    // A blade whose modes the model cannot resolve: as bad as a failed evaluation.
+    ConstraintReport failed;
+    failed.total_violation = std::numeric_limits<double>::infinity();
+    return failed;
+  }
 }
 
 std::optional<DesignResult> StudyRunner::compute(const model::DesignVector& x,
@@ -90,6 +129,23 @@ std::optional<DesignResult> StudyRunner::compute(const model::DesignVector& x,
     r.failure = e.what();
     return r;
   }
+}
+
+double StudyRunner::combinedObjective(const DesignResult& primary) {
+  baseline();
+  const double first = objectiveOf(primary, study_.objective, *baseline_);
+  if (others_.empty() || !(first < kFailedObjective))
+    return first;  // failed (or cancelled) at the primary condition: not evaluated at the others
+  std::vector<double> objectives = {first};
+  for (const auto& other : others_) {
+    const DesignResult r = other->evaluate(primary.design);
+    objectives.push_back(objectiveOf(r, study_.objective, other->baseline()));
+  }
+  return combineConditions(study_, objectives, baseline_objectives_);
+}
+
+double StudyRunner::objective(const model::DesignVector& x) {
+  return combinedObjective(evaluate(x));
 }
 
 DesignResult StudyRunner::evaluate(const model::DesignVector& x, bool* computed,
@@ -120,7 +176,7 @@ std::size_t StudyRunner::computeMissing(std::span<const model::DesignVector> des
   if (distributor_) {
     const CandidateDistributor::LocalEvaluation local =
         [this, &stop](const model::DesignVector& x) { return compute(x, stop); };
-    results = distributor_->evaluate(study_, model_key_, missing, local, stop);
+    results = distributor_->evaluate(primary_, model_key_, missing, local, stop);
   } else {
     pool.parallelFor(0, missing.size(), [&](std::size_t begin, std::size_t end) {
       for (std::size_t i = begin; i < end && !stop.stop_requested(); ++i)
@@ -134,6 +190,9 @@ std::size_t StudyRunner::computeMissing(std::span<const model::DesignVector> des
       ++computed;
     }
   }
+  // The other conditions' (a candidate's conditions count as one computed evaluation).
+  for (const auto& other : others_)
+    other->computeMissing(designs, pool, stop);
   return computed;
 }
 
@@ -150,16 +209,18 @@ StudyResult StudyRunner::execute(const optim::GaResult* previous, const StudyObs
                                  std::stop_token stop) {
   const auto start = std::chrono::steady_clock::now();
   if (distributor_)  // the helpers evaluate their baselines while this process does
-    distributor_->prepare(study_, model_key_);
+    distributor_->prepare(primary_, model_key_);
   StudyResult out;
   out.baseline = baseline();
   const loads::LoadVector& reference = out.baseline.normalized;
-  out.baseline_objective = objectiveOf(out.baseline, study_.objective, out.baseline);
+  out.baseline_objective = combinedObjective(out.baseline);
   out.best = out.baseline;
   out.best_objective = out.baseline_objective;
 
   numerics::ThreadPool pool(static_cast<std::size_t>(study_.threads));
-  std::vector<DesignResult> results;  // of the current batch, one slot per candidate
+  std::vector<DesignResult> results;               // of the current batch, one slot per candidate
+  std::vector<ConstraintReport> reports;           // their constraints (empty without constraints)
+  std::vector<ConditionResult> condition_results;  // their results at the other conditions
   std::size_t computed = 0;
   const optim::BatchEvaluator batch = [&](std::span<const optim::Genome> designs,
                                           std::span<double> fitness, std::stop_token token) {
@@ -169,9 +230,23 @@ StudyResult StudyRunner::execute(const optim::GaResult* previous, const StudyObs
       xs.push_back(space_.design(g));
     computed += computeMissing(xs, pool, token);
     results.clear();
-    for (std::size_t i = 0; i < xs.size(); ++i) {
-      results.push_back(cache_->find(model_key_, xs[i]).value_or(cancelledResult(xs[i])));
-      fitness[i] = objectiveOf(results[i], study_.objective, out.baseline);
+    for (const model::DesignVector& x : xs)
+      results.push_back(cache_->find(model_key_, x).value_or(cancelledResult(x)));
+    condition_results.clear();
+    for (const auto& other : others_) {
+      for (const model::DesignVector& x : xs) {
+        if (auto r = cache_->find(other->model_key_, x))
+          condition_results.push_back({other->model_key_, std::move(*r)});
+      }
+    }
+    reports.assign(study_.constraints.any() ? results.size() : 0, {});
+    pool.parallelFor(0, reports.size(), [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i)
+        reports[i] = constraintsAfterBaseline(results[i]);
+    });
+    for (std::size_t i = 0; i < results.size(); ++i) {
+      const double objective = combinedObjective(results[i]);
+      fitness[i] = reports.empty() ? objective : constrainedFitness(objective, reports[i]);
     }
   };
   // A pareto objective's vectors (pareto_objectives.hpp) through the same batch.
@@ -180,8 +255,13 @@ StudyResult StudyRunner::execute(const optim::GaResult* previous, const StudyObs
           std::stop_token token) {
         std::vector<double> first(designs.size());
         batch(designs, first, std::move(token));
-        for (std::size_t i = 0; i < results.size(); ++i)
+        for (std::size_t i = 0; i < results.size(); ++i) {
           objectives[i] = paretoObjectives(results[i], study_.objective, out.baseline);
+          if (!reports.empty()) {
+            for (double& v : objectives[i])
+              v = constrainedFitness(v, reports[i]);
+          }
+        }
       };
   const optim::GenerationObserver report = [&](const optim::GenerationReport& g) {
     StudyProgress p;
@@ -191,6 +271,9 @@ StudyResult StudyRunner::execute(const optim::GaResult* previous, const StudyObs
     p.worst_objective = g.worst_fitness;
     p.failed = g.failed_candidates;
     p.best = g.best_genome.empty() ? out.baseline : evaluate(space_.design(g.best_genome));
+    p.best_constraints = constraintsAfterBaseline(p.best);
+    if (!optim::isFeasibleFitness(p.best_objective) && std::isfinite(p.best_objective))
+      p.best_objective = combinedObjective(p.best);  // no feasible design yet
     p.reduction_percent = reductionPercent(p.best.normalized, reference);
     p.evaluations = g.evaluations;
     p.computed = computed;
@@ -199,6 +282,10 @@ StudyResult StudyRunner::execute(const optim::GaResult* previous, const StudyObs
       p.front.push_back({space_.design(g.population[i]), g.objectives[i]});
     p.report = g;
     p.batch = results;
+    p.condition_results = condition_results;
+    p.constraints = reports;
+    for (std::size_t i = 0; i < reports.size(); ++i)
+      p.infeasible += results[i].converged && !reports[i].feasible() ? 1 : 0;
     out.history.push_back(p);
     if (observe)
       observe(p);
@@ -226,8 +313,9 @@ StudyResult StudyRunner::execute(const optim::GaResult* previous, const StudyObs
   }
   if (!out.ga.best_genome.empty()) {
     out.best = evaluate(space_.design(out.ga.best_genome));
-    out.best_objective = objectiveOf(out.best, study_.objective, out.baseline);
+    out.best_objective = combinedObjective(out.best);
   }
+  out.best_constraints = constraintsAfterBaseline(out.best);
   if (!out.history.empty())
     out.front = out.history.back().front;
   out.reduction_percent = reductionPercent(out.best.normalized, reference);

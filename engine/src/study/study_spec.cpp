@@ -1,6 +1,8 @@
 #include "rotorstudio/study/study_spec.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -8,6 +10,10 @@
 #include "rotorstudio/model/rotor_file.hpp"
 
 namespace rotorstudio::study {
+
+namespace {
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+}  // namespace
 
 std::array<VariableSpec, 4> paperBounds(const model::DesignVector& baseline) {
   const auto b = baseline.asArray();
@@ -17,6 +23,32 @@ std::array<VariableSpec, 4> paperBounds(const model::DesignVector& baseline) {
     v[k] = {true, b[k] * (1.0 - limit), b[k] * (1.0 + limit)};
   }
   return v;
+}
+
+StudySpec conditionStudy(const StudySpec& study, std::size_t c) {
+  if (study.conditions.empty())
+    return study;
+  StudySpec out = study;
+  out.rotor.flight.advance_ratio = study.conditions.at(c).advance_ratio;
+  out.rotor.flight.ct_over_sigma = study.conditions.at(c).ct_over_sigma;
+  out.conditions.clear();
+  out.constraints = {};
+  return out;
+}
+
+double combineConditions(const StudySpec& study, const std::vector<double>& objectives,
+                         const std::vector<double>& baseline_objectives) {
+  if (objectives.size() < 2)
+    return objectives.empty() ? kInfinity : objectives.front();
+  double sum = 0.0, worst = 0.0;
+  for (std::size_t c = 0; c < objectives.size(); ++c) {
+    if (!(objectives[c] < kInfinity))
+      return kInfinity;
+    const double relative = objectives[c] / baseline_objectives[c];
+    sum += study.conditions[c].weight * relative;
+    worst = std::max(worst, relative);
+  }
+  return study.combine == ConditionCombination::Worst ? worst : sum;
 }
 
 std::size_t evaluationBudget(const StudySpec& s) {
@@ -49,10 +81,16 @@ std::string settingsName(const StudySpec& s) {
   constexpr std::array<const char*, 4> kOptimizers = {"", ", CMA-ES", ", DE",
                                                       ", NSGA-II"};  // GA: unnamed
   const auto& a = s.rotor.analysis;
-  return std::string(kObjectives.at(static_cast<std::size_t>(s.objective.kind))) + " objective, " +
-         kInflows.at(static_cast<std::size_t>(a.inflow)) + " inflow, " +
+  std::string conditions;
+  if (s.conditions.size() > 1) {
+    conditions = (s.combine == ConditionCombination::Worst ? " (worst of " : " (weighted sum of ") +
+                 std::to_string(s.conditions.size()) + " flight conditions)";
+  }
+  return std::string(kObjectives.at(static_cast<std::size_t>(s.objective.kind))) + " objective" +
+         conditions + ", " + kInflows.at(static_cast<std::size_t>(a.inflow)) + " inflow, " +
          kAerodynamics.at(static_cast<std::size_t>(a.aerodynamics)) + " aerodynamics" +
-         kOptimizers.at(static_cast<std::size_t>(s.optimizer));
+         kOptimizers.at(static_cast<std::size_t>(s.optimizer)) +
+         (s.constraints.any() ? ", constrained" : "");
 }
 
 void validateStudy(const StudySpec& s, const std::string& source) {
@@ -134,6 +172,25 @@ void validateStudy(const StudySpec& s, const std::string& source) {
     throw InputError(source, "budget.response_iterations", "must be non-negative (0: no cap)");
   if (!std::isfinite(s.budget.wall_s) || s.budget.wall_s < 0.0)
     throw InputError(source, "budget.wall_s", "must be finite and non-negative (0: no cap)");
+  validateConstraints(s.constraints, source);
+  if (s.conditions.size() > 8)
+    throw InputError(source, "conditions", "at most 8 flight conditions");
+  if (!s.conditions.empty() && s.objective.kind == ObjectiveKind::Pareto)
+    throw InputError(source, "conditions", "a pareto objective runs at the rotor's own condition");
+  bool weighted = s.conditions.empty();
+  for (std::size_t c = 0; c < s.conditions.size(); ++c) {
+    const ConditionSpec& k = s.conditions[c];
+    const std::string key = "conditions[" + std::to_string(c) + "].";
+    if (!std::isfinite(k.advance_ratio) || k.advance_ratio < 0.0 || k.advance_ratio > 0.6)
+      throw InputError(source, key + "advance_ratio", "must lie in [0, 0.6]");
+    if (!std::isfinite(k.ct_over_sigma) || !(k.ct_over_sigma > 0.0) || k.ct_over_sigma > 0.2)
+      throw InputError(source, key + "ct_over_sigma", "must lie in (0, 0.2]");
+    if (!std::isfinite(k.weight) || k.weight < 0.0)
+      throw InputError(source, key + "weight", "must be finite and non-negative");
+    weighted = weighted || k.weight > 0.0;
+  }
+  if (!weighted)
+    throw InputError(source, "conditions", "every weight is zero: give one condition a weight");
 }
 
 }  // namespace rotorstudio::study

@@ -119,6 +119,11 @@ class Session final : public study::RunRecorder {
   // A pareto run's front of `generation` (study::StudyProgress::front, in its order); empty for
   // other runs, and for a session written before fronts were stored.
   std::vector<study::FrontPoint> front(long long run, int generation);
+  // A constrained run's constraints of `design` as stored with its generation (study::
+  // ConstraintReport's values, in their order); empty for a design the run did not evaluate, an
+  // unconstrained run and a session written before constraints were stored.
+  std::vector<study::ConstraintValue> constraintValues(long long run,
+                                                       const model::DesignVector& design);
 
   // The 4/rev reductions (percent) of the run's best design against its baseline, from the
   // stored evaluations; empty when the session does not hold the baseline's loads (runs written
@@ -147,7 +152,8 @@ class Session final : public study::RunRecorder {
   void endRun(long long run, const std::string& status, const std::string& failure);
   Connection db_;
   int schema_;  // the file's schema version (a read-only one may be older than kSchemaVersion)
-  bool has_fronts_ = false;  // whether the file has the fronts table
+  bool has_fronts_ = false;       // whether the file has the fronts table
+  bool has_constraints_ = false;  // whether it has the constraint_values table
 };
 
 }  // namespace rotorstudio::database

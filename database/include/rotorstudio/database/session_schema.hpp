@@ -17,12 +17,15 @@
 // Version 5: fronts (a pareto run's non-dominated front of each generation: design and objective
 // vector of every member, written with its generation). Readers of an older file find no front:
 // they look for the table, not at the version.
+// Version 6: constraint_values (a constrained run's design constraints of every candidate it
+// evaluated: value, bounds, margin, violation; study/design_constraints.hpp). Readers of an older
+// file find none: they look for the table, not at the version.
 #include "rotorstudio/database/connection.hpp"
 
 namespace rotorstudio::database {
 
 inline constexpr long long kApplicationId = 0x524F5453;  // "ROTS"
-inline constexpr int kSchemaVersion = 5;
+inline constexpr int kSchemaVersion = 6;
 // The oldest version a read-only connection reads without upgrading the file.
 inline constexpr int kOldestReadOnlyVersion = 2;
 

@@ -77,8 +77,9 @@ struct GaSettings {
 struct GenerationReport {
   int generation = 0;  // 0: the initial population
   double best_fitness = 0.0;
-  double mean_fitness = 0.0;   // over the finite fitness values (+infinity if there is none)
-  double worst_fitness = 0.0;  // the largest finite value (+infinity if there is none)
+  // Over the feasible fitness values (isFeasibleFitness; +infinity if there is none).
+  double mean_fitness = 0.0;
+  double worst_fitness = 0.0;  // the largest feasible value (+infinity if there is none)
   int failed = 0;              // individuals with infinite fitness
   // Candidates evaluated for this generation (the initial population, or all the offspring)
   // with infinite fitness: failures that selection then drops are counted here, not in `failed`.

@@ -45,6 +45,16 @@ struct Bounds {
 double fitnessOrInfinity(double fitness);
 bool fitterThan(double a, double b);
 
+// Feasibility first (Deb 2000): the fitness of a design that violates its constraints is
+// kInfeasibleFitness plus its total violation, above every feasible design's objective and
+// below a failed one's +infinity, so that any optimizer that only compares or ranks fitness
+// prefers every feasible design to every infeasible one, and infeasible ones by their violation.
+// Objectives must stay below it (the study's are of order 1).
+inline constexpr double kInfeasibleFitness = 1e6;
+double infeasibleFitness(double total_violation);
+// Whether a fitness is a feasible, evaluated design's (below kInfeasibleFitness).
+bool isFeasibleFitness(double fitness);
+
 // x with every gene clamped into [lower_i, upper_i] (x.size() must equal bounds.size()).
 Genome clipToBounds(Genome x, const Bounds& bounds);
 

@@ -12,9 +12,10 @@ namespace rotorstudio::optim {
 bool dominates(const std::vector<double>& a, const std::vector<double>& b);
 
 // The indices of the members of `points` that no other member dominates, ordered by the first
-// objective, then the second, and so on (ties by index). A member with a non-finite value (a
-// failed candidate) is never on the front, and of members with identical vectors only the first
-// is: the front lists distinct points. Empty when no member is finite.
+// objective, then the second, and so on (ties by index). A member with a value that is not a
+// feasible one (isFeasibleFitness: a failed or an infeasible candidate) is never on the front,
+// and of members with identical vectors only the first is: the front lists distinct points.
+// Empty when no member is feasible.
 std::vector<std::size_t> nonDominatedFront(const std::vector<std::vector<double>>& points);
 
 }  // namespace rotorstudio::optim

@@ -41,6 +41,11 @@ StudySpec readStudyFile(const std::filesystem::path& path);
 // Throws InputError for an unknown case.
 StudySpec presetStudy(int case_number,
                       const std::function<std::optional<std::string_view>(std::string_view)>& find);
+// A shipped study by its name, resources/studies/NAME.study.json (case1, case2, case3,
+// case2_constrained), read through `find`. Throws InputError (key --preset) for a name not
+// shipped.
+StudySpec presetStudy(std::string_view name,
+                      const std::function<std::optional<std::string_view>(std::string_view)>& find);
 
 // The study as a study file with the rotor inline (and the model settings in it): parsing it
 // gives the same study, so writeStudy(parseStudy(writeStudy(s))) == writeStudy(s).

@@ -47,6 +47,12 @@ namespace rotorstudio::study {
 
 // A member of a pareto run's non-dominated front: its design and its objective vector (the
 // study's pareto names in order, each over the baseline's value: pareto_objectives.hpp).
+// A result at one of a study's other flight conditions, with the model key it is stored under.
+struct ConditionResult {
+  std::string model_key;
+  DesignResult result;
+};
+
 struct FrontPoint {
   model::DesignVector design;
   std::vector<double> objectives;
@@ -60,15 +66,21 @@ struct FrontPoint {
 struct StudyProgress {
   int generation = 0;  // 0: the initial population
   double best_objective = 0.0, mean_objective = 0.0, worst_objective = 0.0;
-  int failed = 0;                             // candidates of the generation that failed
-  DesignResult best;                          // the best design so far and its loads
+  int failed = 0;      // candidates of the generation that failed
+  int infeasible = 0;  // candidates of the batch that violate a constraint (evaluated ones)
+  DesignResult best;   // the best design so far and its loads
   std::array<double, 6> reduction_percent{};  // of the best against the baseline
   std::size_t evaluations = 0;                // candidates sent so far (cache hits included)
   std::size_t computed = 0;                   // evaluations actually computed (not from the cache)
   double wall_s = 0.0;                        // since the run started (baseline included)
   optim::GenerationReport report;             // the GA's own report (population, fitness)
   std::vector<DesignResult> batch;  // the results of the generation's batch (what a store keeps)
-  std::vector<FrontPoint> front;    // a pareto run's front, by the first objective (else empty)
+  // With several flight conditions, the batch's results at the other conditions.
+  std::vector<ConditionResult> condition_results;
+  // With constraints, each batch entry's (else empty), and the best design's.
+  std::vector<ConstraintReport> constraints;
+  ConstraintReport best_constraints;
+  std::vector<FrontPoint> front;  // a pareto run's front, by the first objective (else empty)
 };
 
 struct StudyResult {
@@ -79,7 +91,8 @@ struct StudyResult {
   double best_objective = 0.0;
   std::array<double, 6> reduction_percent{};
   std::vector<StudyProgress> history;
-  std::vector<FrontPoint> front;  // a pareto run's final front (else empty)
+  std::vector<FrontPoint> front;      // a pareto run's final front (else empty)
+  ConstraintReport best_constraints;  // with constraints: the best design's
   std::size_t computed = 0;
   double wall_s = 0.0;
 };
@@ -90,15 +103,18 @@ class StudyRunner {
  public:
   // Validates the study (InputError). `cache` may be shared with other runs; one is made if null.
   explicit StudyRunner(StudySpec study, std::shared_ptr<EvaluationCache> cache = nullptr);
+  ~StudyRunner();
+  StudyRunner(const StudyRunner&) = delete;
+  StudyRunner& operator=(const StudyRunner&) = delete;
 
   const StudySpec& study() const { return study_; }
   const DesignSpace& space() const { return space_; }
+  // The model of the study's primary condition (its rotor's own flight condition, or the first
+  // of its conditions), whose results evaluate() returns and a store keeps as the run's.
   const std::string& modelKey() const { return model_key_; }
   const std::shared_ptr<EvaluationCache>& cache() const { return cache_; }
   // The runs' batches are evaluated with `distributor`'s help (none: on this process's threads).
-  void distributeWith(std::shared_ptr<CandidateDistributor> distributor) {
-    distributor_ = std::move(distributor);
-  }
+  void distributeWith(std::shared_ptr<CandidateDistributor> distributor);
 
   // The baseline design's result (evaluated on first use, from rest). Throws std::runtime_error
   // when the baseline itself does not converge: no objective can be formed then.
@@ -110,6 +126,13 @@ class StudyRunner {
   // result is then failed with the reason "the evaluation was cancelled" and is not cached.
   DesignResult evaluate(const model::DesignVector& x, bool* computed = nullptr,
                         std::stop_token stop = {});
+  // The study's objective of a design over all its conditions (combineConditions; its objective
+  // at the primary one without conditions), each condition's evaluation through the cache.
+  double objective(const model::DesignVector& x);
+  // The study's constraints at a result of this runner's model (design_constraints.hpp), against
+  // the baseline's reference: an empty report without constraints. A design whose modes
+  // cannot be computed gets an infinite total violation and no values.
+  ConstraintReport constraints(const DesignResult& r);
   // The baseline's full evaluation (responses over azimuth and sectional airloads included),
   // from baseline().
   const aeroelastic::Evaluation& baselineEvaluation();
@@ -134,17 +157,27 @@ class StudyRunner {
   // The result of evaluating `x` now (the cache neither read nor written); nullopt if cancelled
   // by `stop`. Needs baseline().
   std::optional<DesignResult> compute(const model::DesignVector& x, std::stop_token stop) const;
+  // The objective over the conditions of the design whose primary result is `primary`.
+  double combinedObjective(const DesignResult& primary);
+  // constraints(r) once baseline() has run (safe from several threads).
+  ConstraintReport constraintsAfterBaseline(const DesignResult& r) const;
   // The distinct designs of `designs` not in the cache, computed (distributed if so set) and
   // cached; returns how many were computed.
   std::size_t computeMissing(std::span<const model::DesignVector> designs,
                              numerics::ThreadPool& pool, std::stop_token stop);
 
   StudySpec study_;
+  StudySpec primary_;  // the study at its primary condition alone (conditionStudy(study_, 0))
   DesignSpace space_;
   std::string model_key_;
   std::shared_ptr<EvaluationCache> cache_;
   std::shared_ptr<CandidateDistributor> distributor_;
   std::optional<DesignResult> baseline_;
+  std::optional<ConstraintReference> constraint_reference_;
+  // The study's other conditions, one runner each on this runner's cache, and the baseline's
+  // objective at every condition (the primary first).
+  std::vector<std::unique_ptr<StudyRunner>> others_;
+  std::vector<double> baseline_objectives_;
   std::optional<aeroelastic::Evaluation> baseline_evaluation_;
 };
 

@@ -12,6 +12,7 @@
 #include "rotorstudio/optim/genetic_algorithm.hpp"
 #include "rotorstudio/optim/objectives.hpp"
 #include "rotorstudio/optim/pagmo_optimizers.hpp"
+#include "rotorstudio/study/design_constraints.hpp"
 
 namespace rotorstudio::study {
 
@@ -61,6 +62,20 @@ struct EvaluationBudgetSpec {
   bool operator==(const EvaluationBudgetSpec&) const = default;
 };
 
+// One flight condition of a study's objective (the study file's "conditions"): the rotor's
+// flight condition at this advance ratio and CT/sigma, and the weight of its objective.
+struct ConditionSpec {
+  double advance_ratio = 0.3;
+  double ct_over_sigma = 0.07;
+  double weight = 1.0;
+  bool operator==(const ConditionSpec&) const = default;
+};
+
+// How a study's objective combines its conditions' (each over the baseline's at that condition):
+// their weighted sum, or the worst (the largest) of them, weights aside.
+enum class ConditionCombination { WeightedSum, Worst };
+inline constexpr std::array<const char*, 2> kConditionCombinationNames = {"weighted_sum", "worst"};
+
 struct StudySpec {
   std::string name;
   model::RotorSpec rotor;                   // the study's model settings applied
@@ -74,10 +89,31 @@ struct StudySpec {
   optim::PagmoSettings pagmo;
   int threads = 1;  // evaluations in parallel; results do not depend on it
   EvaluationBudgetSpec budget;
+  // Design constraints (design_constraints.hpp; none by default): the optimizers rank feasible
+  // designs first.
+  ConstraintsSpec constraints;
+  // The flight conditions of the objective (none: the rotor's own alone, as the paper's studies
+  // are). The first is the study's primary condition: its loads are the ones a run reports,
+  // stores as its best's and checks the trim constraints on. With two or more, a design's
+  // objective is combineConditions of its objective at each over the baseline's there.
+  std::vector<ConditionSpec> conditions;
+  ConditionCombination combine = ConditionCombination::WeightedSum;
 
   // The rotor's baseline design X_b (model::baselineDesign).
   model::DesignVector baseline() const { return model::baselineDesign(rotor); }
 };
+
+// The study at condition `c` of its conditions alone: the rotor's flight condition at that
+// advance ratio and CT/sigma, no conditions and no constraints (what evaluates that condition's
+// candidates). The study itself when it has no conditions.
+StudySpec conditionStudy(const StudySpec& study, std::size_t c);
+
+// A design's objective over the study's conditions from its objective J_c and the baseline's
+// J_c,b at each: with fewer than two conditions J_0 itself (the study's own objective, unscaled);
+// otherwise sum_c w_c J_c / J_c,b (WeightedSum) or max_c J_c / J_c,b (Worst). +infinity when any
+// J_c is (a condition that failed).
+double combineConditions(const StudySpec& study, const std::vector<double>& objectives,
+                         const std::vector<double>& baseline_objectives);
 
 // The paper's move limits about a baseline: +-30 % for the three stiffnesses, +-20 % for the
 // mass, all four active.
@@ -96,7 +132,9 @@ void switchOptimizer(StudySpec& study, optim::OptimizerKind kind);
 // A name that says what the study's settings are: "min-max objective, uniform inflow,
 // quasi-steady aerodynamics" (the GUI names its runs so: a preset's name, such as case II's
 // "... linear (Drees) inflow", would be wrong once its inflow is changed); a pagmo optimizer's
-// name follows (", CMA-ES", ", DE"), the paper's GA is not named.
+// name follows (", CMA-ES", ", DE"), the paper's GA is not named; several flight conditions
+// follow the objective ("min-max objective (worst of 3 flight conditions), ..."), and a study
+// with constraints ends with ", constrained".
 std::string settingsName(const StudySpec& study);
 
 // Checks what parsing enforces on a study built in code (for example after an edit in the GUI):
@@ -104,8 +142,11 @@ std::string settingsName(const StudySpec& study);
 // active variable, the baseline inside the bounds of fixed variables irrelevant, weights finite
 // and non-negative with one positive, GA settings (GaSettings::validate), a pagmo optimizer's
 // settings (validatePagmoSettings, key "optimizer"), a pareto objective with two or three
-// distinct names and run by nsga2, nsga2 with a pareto objective, threads in [1, 256] and the
-// budget's caps non-negative (the wall-clock cap finite). Throws InputError(source, key, problem).
+// distinct names and run by nsga2, nsga2 with a pareto objective, threads in [1, 256], the
+// budget's caps non-negative (the wall-clock cap finite), the constraints (validateConstraints)
+// and the conditions (at most 8, each advance ratio in [0, 0.6], CT/sigma in (0, 0.2], weights
+// finite and non-negative with one positive, none for a pareto objective). Throws
+// InputError(source, key, problem).
 void validateStudy(const StudySpec& study, const std::string& source);
 
 }  // namespace rotorstudio::study
