@@ -80,6 +80,49 @@ class TestExplorePanel : public QObject {
     QCOMPARE(model.columnCount(), 0);
   }
 
+  // The study's constraints: a row each, headed with its unit; value and margin per design, what
+  // decides it as the tooltip, a violated one in red, "-" where the design has none (a trim
+  // constraint of a design that did not trim).
+  void theConstraintRows() {
+    namespace study = rotorstudio::study;
+    Comparison c;
+    c.constraints = {study::kConstraintInfo[0], study::kConstraintInfo[3]};
+    c.columns = {column(QStringLiteral("baseline"), 1.0, true),
+                 column(QStringLiteral("hand design"), 0.8, true),
+                 column(QStringLiteral("odd"), 2.0, false)};
+    const auto placement = [](double value) {
+      return study::ConstraintValue{study::kFrequencyPlacement,
+                                    "/rev",
+                                    value,
+                                    0.2,
+                                    std::nullopt,
+                                    value - 0.2,
+                                    std::max(0.0, 0.2 - value) / 0.2,
+                                    "torsion 1 at 3.900 /rev"};
+    };
+    c.columns[0].constraints.values = {
+        placement(0.34), {study::kCollective, "deg", 8.5, 2.0, 14.0, 5.5, 0.0, "trimmed theta0"}};
+    c.columns[1].constraints.values = {
+        placement(0.1), {study::kCollective, "deg", 9.0, 2.0, 14.0, 5.0, 0.0, "trimmed theta0"}};
+    c.columns[2].constraints.values = {placement(0.3)};
+    ComparisonTableModel model;
+    QAbstractItemModelTester tester(&model, QAbstractItemModelTester::FailureReportingMode::QtTest);
+    model.setComparison(c);
+    const int first = ComparisonTableModel::kFirstConstraintRow;
+    QCOMPARE(model.rowCount(), first + 2);
+    QCOMPARE(model.headerData(first, Qt::Vertical).toString(),
+             QStringLiteral("frequency placement (/rev)"));
+    QCOMPARE(model.headerData(first + 1, Qt::Vertical).toString(),
+             QStringLiteral("collective (deg)"));
+    QCOMPARE(model.index(first, 0).data().toString(), QStringLiteral("0.340 (margin +0.140)"));
+    QCOMPARE(model.index(first, 1).data().toString(), QStringLiteral("0.100 (margin -0.100)"));
+    QVERIFY(model.index(first, 1).data(Qt::BackgroundRole).value<QColor>().isValid());
+    QVERIFY(!model.index(first, 0).data(Qt::BackgroundRole).isValid());
+    QCOMPARE(model.index(first, 1).data(Qt::ToolTipRole).toString(),
+             QStringLiteral("torsion 1 at 3.900 /rev"));
+    QCOMPARE(model.index(first + 1, 2).data().toString(), QStringLiteral("-"));
+  }
+
   // A design whose objective is above the baseline's under the model compared (J > 1 with the
   // min-max objective) is flagged in the table (colour, tooltip, header) and in the plot.
   void aDesignWorseThanTheBaselineIsFlagged() {

@@ -10,11 +10,13 @@
 #include <QStandardItemModel>
 #include <QtTest>
 
+#include "rotorstudio/ui/constraints_editor.hpp"
 #include "rotorstudio/ui/settings_panel.hpp"
 #include "rotorstudio/ui/variable_editor.hpp"
 #include "select_key.hpp"
 #include "short_study.hpp"
 
+using rotorstudio::ui::ConstraintsEditor;
 using rotorstudio::ui::SettingsPanel;
 using rotorstudio::ui::testing::currentKey;
 using rotorstudio::ui::testing::selectKey;
@@ -260,6 +262,51 @@ class TestSettingsPanel : public QObject {
     panel.setEditable(true);
     QVERIFY(panel.variable(0)->lowerBox()->isEnabled());
     QVERIFY(!panel.variable(3)->lowerBox()->isEnabled());  // still fixed
+  }
+
+  // The design constraints: a study's shown (its hidden settings kept), switched on and edited
+  // through the boxes, their values disabled while off or while a run goes.
+  void editsTheDesignConstraints() {
+    auto spec = shortStudy(4, 1);
+    spec.constraints.frequency_placement = rotorstudio::study::FrequencyPlacementSpec{};
+    spec.constraints.frequency_placement->exclude = {"flap 1", "lag 1"};
+    SettingsPanel panel(spec);
+    ConstraintsEditor* editor = panel.constraintsEditor();
+    QVERIFY(editor->enabledBox(0)->isChecked());
+    QVERIFY(!editor->enabledBox(1)->isChecked());
+    QVERIFY(!editor->valueBox(1, 0)->isEnabled());
+    QCOMPARE(panel.study()->constraints, spec.constraints);
+    editor->valueBox(0, 0)->setValue(0.15);
+    editor->valueBox(0, 2)->setValue(95.0);
+    editor->valueBox(0, 3)->setValue(105.0);
+    editor->enabledBox(2)->setChecked(true);
+    QVERIFY(editor->valueBox(2, 0)->isEnabled());
+    editor->valueBox(2, 0)->setValue(0.95);
+    editor->valueBox(2, 1)->setValue(0.0);  // no upper bound
+    const auto edited = panel.study();
+    QVERIFY(edited.has_value());
+    const auto& placement = *edited->constraints.frequency_placement;
+    QCOMPARE(placement.margin_per_rev, 0.15);
+    QCOMPARE(placement.speed_min, 0.95);
+    QCOMPARE(placement.speed_max, 1.05);
+    QCOMPARE(placement.speeds, 3);
+    QCOMPARE(placement.exclude, (std::vector<std::string>{"flap 1", "lag 1"}));
+    QCOMPARE(edited->constraints.blade_mass->min_fraction, 0.95);
+    QCOMPARE(edited->constraints.blade_mass->max_fraction, 0.0);
+    QVERIFY(!edited->constraints.collective.has_value());
+    panel.setEditable(false);
+    QVERIFY(!editor->enabledBox(0)->isEnabled());
+    QVERIFY(!editor->valueBox(0, 0)->isEnabled());
+    panel.setEditable(true);
+    QVERIFY(editor->valueBox(0, 0)->isEnabled());
+    // Bounds that cross are refused with their key.
+    editor->enabledBox(3)->setChecked(true);
+    editor->valueBox(3, 0)->setValue(12.0);
+    editor->valueBox(3, 1)->setValue(4.0);
+    QString error;
+    QVERIFY(!panel.study(&error).has_value());
+    QVERIFY2(error.contains(QStringLiteral("constraints.collective")), qPrintable(error));
+    QVERIFY(panel.problem().contains(QStringLiteral("constraints.collective")));
   }
 };
 

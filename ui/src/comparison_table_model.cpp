@@ -9,7 +9,6 @@ namespace rotorstudio::ui {
 
 namespace {
 
-constexpr int kRows = 8;
 const QColor kWarningBackground(255, 221, 221);
 const QColor kWarningText(150, 0, 20);
 
@@ -22,7 +21,9 @@ void ComparisonTableModel::setComparison(const Comparison& comparison) {
 }
 
 int ComparisonTableModel::rowCount(const QModelIndex& parent) const {
-  return parent.isValid() || comparison_.columns.empty() ? 0 : kRows;
+  return parent.isValid() || comparison_.columns.empty()
+             ? 0
+             : kFirstConstraintRow + static_cast<int>(comparison_.constraints.size());
 }
 
 int ComparisonTableModel::columnCount(const QModelIndex& parent) const {
@@ -35,11 +36,15 @@ QVariant ComparisonTableModel::data(const QModelIndex& index, int role) const {
     return {};
   const auto k = static_cast<std::size_t>(index.column());
   const ComparisonColumn& column = comparison_.columns[k];
-  const bool warn = index.row() == kObjectiveRow && worseThanBaseline(comparison_, k);
+  const study::ConstraintValue* constraint = constraintAt(column, index.row());
+  const bool warn = (index.row() == kObjectiveRow && worseThanBaseline(comparison_, k)) ||
+                    (constraint && constraint->violation > 0.0);
   switch (role) {
     case Qt::DisplayRole:
       return text(column, index.row(), index.column() == 0);
     case Qt::ToolTipRole:
+      if (constraint)
+        return QString::fromStdString(constraint->detail);
       if (warn)
         return worseThanBaselineText(comparison_, k);
       return column.result.converged ? QVariant() : QString::fromStdString(column.result.failure);
@@ -54,9 +59,30 @@ QVariant ComparisonTableModel::data(const QModelIndex& index, int role) const {
   }
 }
 
+const study::ConstraintValue* ComparisonTableModel::constraintAt(const ComparisonColumn& column,
+                                                                 int row) const {
+  const int i = row - kFirstConstraintRow;
+  if (i < 0 || i >= static_cast<int>(comparison_.constraints.size()))
+    return nullptr;
+  const std::string name = comparison_.constraints[static_cast<std::size_t>(i)].name;
+  for (const study::ConstraintValue& v : column.constraints.values) {
+    if (v.name == name)
+      return &v;
+  }
+  return nullptr;
+}
+
 QString ComparisonTableModel::text(const ComparisonColumn& column, int row, bool reference) const {
   const QLocale c = QLocale::c();
   const study::DesignResult& r = column.result;
+  if (row >= kFirstConstraintRow) {
+    const study::ConstraintValue* v = constraintAt(column, row);
+    if (!v)
+      return QStringLiteral("-");
+    return tr("%1 (margin %2%3)")
+        .arg(c.toString(v->value, 'f', 3), v->margin >= 0.0 ? QStringLiteral("+") : QString(),
+             c.toString(v->margin, 'f', 3));
+  }
   if (row == kTrimRow)
     return r.converged ? tr("yes, %1 iterations").arg(r.trim_iterations) : tr("no");
   if (!r.converged)
@@ -93,6 +119,11 @@ QVariant ComparisonTableModel::headerData(int section, Qt::Orientation orientati
     return tr("objective J");
   if (section == kTrimRow)
     return tr("trimmed");
+  if (section >= kFirstConstraintRow) {
+    const study::ConstraintInfo& info =
+        comparison_.constraints[static_cast<std::size_t>(section - kFirstConstraintRow)];
+    return tr("%1 (%2)").arg(tr(info.label), tr(info.unit));
+  }
   return tr("4/rev %1")
       .arg(QString::fromLatin1(loads::kLoadNames[static_cast<std::size_t>(section)]));
 }

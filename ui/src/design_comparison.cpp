@@ -45,10 +45,16 @@ std::optional<Comparison> compareDesigns(const study::StudySpec& study,
     if (e.wake.used)
       out.wake.geometry = e.wake.geometry;
   };
+  out.constraints = study::activeConstraints(study.constraints);
   const study::DesignResult baseline = runner.baseline();
+  // Over several flight conditions the study's objective combines them (evaluated through the
+  // runner's cache); the loads shown are the primary condition's.
+  const bool conditions = study.conditions.size() > 1;
   const auto column = [&](const QString& label, const study::DesignResult& r) {
-    return ComparisonColumn{label, r, study::reductionPercent(r.normalized, baseline.normalized),
-                            study::objectiveOf(r, study.objective, baseline)};
+    return ComparisonColumn{
+        label, r, study::reductionPercent(r.normalized, baseline.normalized),
+        conditions ? runner.objective(r.design) : study::objectiveOf(r, study.objective, baseline),
+        runner.constraints(r)};
   };
   out.columns.push_back(column(QObject::tr("baseline"), baseline));
   for (std::size_t i = 0; i < designs.size(); ++i) {

@@ -17,6 +17,7 @@
 #include "rotorstudio/input_error.hpp"
 #include "rotorstudio/loads/load_vector.hpp"
 #include "rotorstudio/ui/choice_box.hpp"
+#include "rotorstudio/ui/constraints_editor.hpp"
 #include "rotorstudio/ui/variable_editor.hpp"
 
 namespace rotorstudio::ui {
@@ -113,6 +114,9 @@ SettingsPanel::SettingsPanel(const study::StudySpec& study, QWidget* parent)
   grid->addWidget(paper_bounds_, 5, 0, 1, 3);
   connect(paper_bounds_, &QPushButton::clicked, this, [this] { usePaperBounds(); });
 
+  constraints_ = new ConstraintsEditor(this);
+  connect(constraints_, &ConstraintsEditor::changed, this, &SettingsPanel::check);
+
   message_ = new QLabel(this);
   message_->setObjectName(QStringLiteral("settingsMessage"));
   message_->setWordWrap(true);
@@ -124,6 +128,7 @@ SettingsPanel::SettingsPanel(const study::StudySpec& study, QWidget* parent)
   layout->addWidget(ga);
   layout->addWidget(weights_group_);
   layout->addWidget(design);
+  layout->addWidget(constraints_);
   layout->addWidget(message_);
   setStudy(study);
 }
@@ -152,6 +157,7 @@ void SettingsPanel::setStudy(const study::StudySpec& study) {
   selectChoice(aerodynamics_, static_cast<int>(study.rotor.analysis.aerodynamics));
   for (std::size_t k = 0; k < 4; ++k)
     variables_[k]->setSpec(study.variables[k]);
+  constraints_->setConstraints(study.constraints);
   check();
 }
 
@@ -183,6 +189,7 @@ std::optional<study::StudySpec> SettingsPanel::study(QString* error) const {
   s.rotor.analysis.aerodynamics = selectedChoice<model::Aerodynamics>(aerodynamics_);
   for (std::size_t k = 0; k < 4; ++k)
     s.variables[k] = variables_[k]->spec();
+  s.constraints = constraints_->constraints();
   s.name = study::settingsName(s);
   try {
     study::validateStudy(s, "settings");
@@ -206,6 +213,11 @@ QString SettingsPanel::problem() const {
   if (weighted() &&
       std::all_of(weights_.begin(), weights_.end(), [](auto* w) { return w->value() == 0.0; }))
     return tr("Weighted objective: every weight is zero; give at least one load a weight.");
+  try {
+    study::validateConstraints(constraints_->constraints(), "settings");
+  } catch (const InputError& e) {
+    return QString::fromStdString(e.what());
+  }
   return {};
 }
 
@@ -216,6 +228,7 @@ void SettingsPanel::setEditable(bool editable) {
     w->setEnabled(editable);
   for (VariableEditor* v : variables_)
     v->setEditable(editable);
+  constraints_->setEditable(editable);
   enableWeights();
   paper_bounds_->setEnabled(editable);
 }
@@ -274,7 +287,7 @@ bool SettingsPanel::weighted() const {
 }
 
 void SettingsPanel::check() {
-  if (variables_.back() == nullptr || paper_bounds_ == nullptr)  // still being built
+  if (variables_.back() == nullptr || constraints_ == nullptr)  // still being built
     return;
   const QString p = problem();
   message_->setText(p);

@@ -27,12 +27,14 @@ struct ComparisonColumn {
   study::DesignResult result;
   std::array<double, 6> reduction_percent{};  // against the baseline column (0 for itself)
   double objective = 0.0;                     // the study's; +infinity when not trimmed
+  study::ConstraintReport constraints;        // the study's constraints at the design
 };
 
 struct Comparison {
   QString model;  // "Linear (Drees) inflow, quasi-steady aerodynamics" (what was evaluated)
-  std::vector<ComparisonColumn> columns;  // the baseline first, then the designs in order
-  DesignAirloads airloads;                // of the last design, when it converged (else empty)
+  std::vector<ComparisonColumn> columns;           // the baseline first, then the designs in order
+  std::vector<study::ConstraintInfo> constraints;  // the study's, in report order (may be none)
+  DesignAirloads airloads;  // of the last design, when it converged (else empty)
   // The last design's free wake (its inflow named; a geometry when it converged with the free
   // wake).
   DesignWake wake;

@@ -5,7 +5,8 @@
 // threads, the objective (Euclidean, min-max, or weighted with one weight per 4/rev
 // load, the weights shown and editable only for it), the inflow and aerodynamic models and the four
 // design variables (VariableEditor), which "Paper bounds" sets to +-30 % (stiffnesses) and +-20 %
-// (mass) of the rotor's baseline (study::paperBounds). It edits a copy of a study (setStudy);
+// (mass) of the rotor's baseline (study::paperBounds), and the design constraints
+// (ConstraintsEditor). It edits a copy of a study (setStudy);
 // everything it does not show (GA rates and operators, the Euclidean objective's settings) is kept
 // from that study. The rotor is the one setRotor last gave (the rotor editor's), with the panel's
 // inflow and aerodynamics.
@@ -30,6 +31,7 @@ class QSpinBox;
 
 namespace rotorstudio::ui {
 
+class ConstraintsEditor;
 class VariableEditor;
 
 class SettingsPanel : public QWidget {
@@ -68,6 +70,7 @@ class SettingsPanel : public QWidget {
   QDoubleSpinBox* weightBox(std::size_t load) const { return weights_.at(load); }
   QPushButton* paperBoundsButton() const { return paper_bounds_; }
   VariableEditor* variable(std::size_t k) const { return variables_.at(k); }
+  ConstraintsEditor* constraintsEditor() const { return constraints_; }
   QLabel* messageLabel() const { return message_; }
 
  signals:
@@ -98,6 +101,7 @@ class SettingsPanel : public QWidget {
   QGroupBox* weights_group_ = nullptr;  // shown for the weighted objective only
   QPushButton* paper_bounds_ = nullptr;
   std::array<VariableEditor*, 4> variables_{};
+  ConstraintsEditor* constraints_ = nullptr;
   QLabel* message_ = nullptr;
   bool valid_ = true;
 };
