@@ -30,6 +30,7 @@
 #include "rotorstudio/ui/recent_files.hpp"
 #include "rotorstudio/ui/run_controller.hpp"
 #include "rotorstudio/ui/screenshot.hpp"
+#include "rotorstudio/ui/sensitivity_panel.hpp"
 #include "rotorstudio/ui/sweep_panel.hpp"
 #include "rotorstudio/ui/sweep_runner.hpp"
 #include "rotorstudio/version.hpp"
@@ -129,6 +130,28 @@ bool runSweep(rotorstudio::ui::MainWindow& window, QString* error) {
   return true;
 }
 
+// Computes the Explore tab's sensitivities of its hand design and waits for them. Returns false,
+// with the reason in `error`, when they did not start or end.
+bool computeSensitivities(rotorstudio::ui::MainWindow& window, QString* error) {
+  rotorstudio::ui::SensitivityPanel* view = window.explorePanel()->sensitivityPanel();
+  QEventLoop loop;
+  bool ended = false;
+  QObject::connect(view, &rotorstudio::ui::SensitivityPanel::finished, &loop, [&] {
+    ended = true;
+    loop.quit();
+  });
+  QObject::connect(view, &rotorstudio::ui::SensitivityPanel::failed, &loop, &QEventLoop::quit);
+  QTimer::singleShot(kDemoTimeoutMs, &loop, &QEventLoop::quit);
+  if (!window.explorePanel()->computeSensitivities()) {
+    *error = window.explorePanel()->message();
+    return false;
+  }
+  loop.exec();
+  if (!ended)
+    *error = view->message();
+  return ended;
+}
+
 // Runs the demo study in `window` and waits for it with an event loop (the plots and the status
 // bar update as in a real session). Returns false when it did not start or did not end in time.
 bool runDemo(rotorstudio::ui::MainWindow& window) {
@@ -191,7 +214,8 @@ int main(int argc, char** argv) {
   const QCommandLineOption explore_view(
       QStringLiteral("explore-view"),
       QStringLiteral("With --screenshot: bring the Explore tab's view whose name contains NAME "
-                     "(loads, airloads, vortices) to the front."),
+                     "(loads, airloads, vortices, sensitivities) to the front; the "
+                     "sensitivities' view computes the hand design's first."),
       QStringLiteral("NAME"));
   parser.addOption(screenshot);
   parser.addOption(explore_inflow);
@@ -275,6 +299,12 @@ int main(int argc, char** argv) {
         return 2;
       }
       views->setCurrentIndex(found);
+      QString error;
+      if (views->widget(found) == window.explorePanel()->sensitivityPanel() &&
+          !computeSensitivities(window, &error)) {
+        std::fprintf(stderr, "rotorstudio: --explore-view: %s\n", qPrintable(error));
+        return 1;
+      }
     }
     if (QString error; parser.isSet(sweep) && !runSweep(window, &error)) {
       std::fprintf(stderr, "rotorstudio: --sweep: %s\n", qPrintable(error));

@@ -17,11 +17,15 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "rotorstudio/aeroelastic/rotor_evaluation.hpp"
+#include "rotorstudio/study/design_sensitivity.hpp"
 #include "rotorstudio/ui/airloads_plots.hpp"
 #include "rotorstudio/ui/comparison_plot.hpp"
 #include "rotorstudio/ui/comparison_table_model.hpp"
 #include "rotorstudio/ui/design_evaluator.hpp"
 #include "rotorstudio/ui/explore_panel.hpp"
+#include "rotorstudio/ui/sensitivity_panel.hpp"
+#include "rotorstudio/ui/sensitivity_table_model.hpp"
 #include "select_key.hpp"
 #include "short_study.hpp"
 
@@ -121,6 +125,42 @@ class TestExplorePanel : public QObject {
     QCOMPARE(model.index(first, 1).data(Qt::ToolTipRole).toString(),
              QStringLiteral("torsion 1 at 3.900 /rev"));
     QCOMPARE(model.index(first + 1, 2).data().toString(), QStringLiteral("-"));
+  }
+
+  // The hand design's sensitivities, computed in the background: one row per design variable,
+  // one column per 4/rev load and objective, each cell the elasticity (x / f) df/dx of the
+  // engine's derivatives for the same design and model.
+  void theHandDesignsSensitivities() {
+    namespace study = rotorstudio::study;
+    ExplorePanel panel(shortStudySource());
+    auto hand = shortStudy(4, 1).baseline();
+    hand.GJ *= 1.1;
+    panel.setHandDesign(hand);
+    SensitivityPanel* view = panel.sensitivityPanel();
+    QSignalSpy finished(view, &SensitivityPanel::finished);
+    view->computeButton()->click();
+    QVERIFY(view->isBusy());
+    QVERIFY(!view->computeButton()->isEnabled());
+    QVERIFY(finished.wait(kEvaluationTimeoutMs));
+    QVERIFY(view->computeButton()->isEnabled());
+    SensitivityTableModel* model = view->model();
+    QCOMPARE(model->rowCount(), 4);
+    QCOMPARE(model->columnCount(), SensitivityTableModel::kOutputs);
+    QCOMPARE(model->headerData(3, Qt::Vertical).toString(), QStringLiteral("mass"));
+    QCOMPARE(model->headerData(2, Qt::Horizontal).toString(), QStringLiteral("4/rev Fz"));
+    QCOMPARE(model->headerData(7, Qt::Horizontal).toString(), QStringLiteral("J min-max"));
+    const auto spec = shortStudy(4, 1);
+    const auto baseline = rotorstudio::aeroelastic::evaluateRotor(
+        rotorstudio::model::applyDesign(spec.rotor, spec.baseline(), "test"));
+    // The design as the spin boxes hold it (their decimals round it).
+    const auto shown = panel.handDesign();
+    const study::DesignSensitivities s =
+        study::designSensitivities(spec.rotor, shown, baseline.vibratory.normalized);
+    const double expected = shown.GJ / s.design.normalized[5] * s.variables[2].loads[5].h;
+    QCOMPARE(model->elasticity(2, 5), expected);
+    QCOMPARE(model->index(2, 5).data().toString(), QLocale::c().toString(expected, 'f', 2));
+    QVERIFY(model->index(2, 5).data(Qt::ToolTipRole).toString().contains(QStringLiteral("/ dGJ")));
+    QVERIFY2(view->message().contains(QStringLiteral("hand design")), qPrintable(view->message()));
   }
 
   // A design whose objective is above the baseline's under the model compared (J > 1 with the

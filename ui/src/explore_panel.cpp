@@ -20,6 +20,7 @@
 #include "rotorstudio/ui/comparison_table_model.hpp"
 #include "rotorstudio/ui/design_evaluator.hpp"
 #include "rotorstudio/ui/design_spin_box.hpp"
+#include "rotorstudio/ui/sensitivity_panel.hpp"
 #include "rotorstudio/ui/tip_vortex_plot.hpp"
 
 namespace rotorstudio::ui {
@@ -116,6 +117,8 @@ ExplorePanel::ExplorePanel(StudySource current_study, QWidget* parent)
   wake_layout->addWidget(wake_top_, 1);
   wake_layout->addWidget(wake_side_, 1);
   views_->addTab(wake, tr("Free-wake tip vortices"));
+  sensitivity_ = new SensitivityPanel(this);
+  views_->addTab(sensitivity_, tr("Sensitivities"));
 
   auto* layout = new QVBoxLayout(this);
   layout->addWidget(design);
@@ -141,6 +144,10 @@ ExplorePanel::ExplorePanel(StudySource current_study, QWidget* parent)
     spanwise_->setAzimuth(psi);
     spanwise_->replotIfDirty();
   });
+  connect(sensitivity_, &SensitivityPanel::computeRequested, this,
+          &ExplorePanel::computeSensitivities);
+  connect(sensitivity_, &SensitivityPanel::failed, this,
+          [this](const QString& text) { showMessage(text, true); });
   connect(evaluate_, &QPushButton::clicked, this, &ExplorePanel::evaluate);
   connect(cross_, &QPushButton::clicked, this, &ExplorePanel::crossEvaluate);
   connect(cancel_, &QPushButton::clicked, this, &ExplorePanel::cancel);
@@ -212,6 +219,21 @@ bool ExplorePanel::evaluate() {
     designs.push_back({run_best_->label, run_best_->design});
   designs.push_back({tr("hand design"), handDesign()});
   return startComparison(std::move(*study), std::move(designs), tr("the designs"));
+}
+
+bool ExplorePanel::computeSensitivities() {
+  QString error;
+  std::optional<study::StudySpec> study = current_study_(&error);
+  if (!study) {
+    showMessage(tr("Settings refused: %1").arg(error), true);
+    return false;
+  }
+  study->rotor.analysis.inflow = chosenInflow();
+  if (!sensitivity_->start(*study, handDesign(), tr("hand design"))) {
+    showMessage(tr("Sensitivities are being computed: wait for them."), true);
+    return false;
+  }
+  return true;
 }
 
 bool ExplorePanel::crossEvaluate() {

@@ -9,7 +9,8 @@
 // (ComparisonPlot) and the airloads of the last design evaluated (the hand design, or the run's
 // best when cross-evaluated): spanwise at a chosen azimuth and the inflow over the disk; and its
 // free wake's tip vortices from above and from the side (TipVortexPlot; after a free-wake
-// evaluation only, otherwise they say why they are empty). Errors
+// evaluation only, otherwise they say why they are empty); and the hand design's sensitivities
+// (SensitivityPanel: elasticities of each 4/rev load and objective to each variable). Errors
 // (settings refused, a baseline that does not trim) are shown in the panel; Cancel skips the
 // evaluations not yet started.
 #include <QString>
@@ -36,6 +37,7 @@ class InflowDiskMap;
 class SpanwiseAirloadsPlot;
 class TipVortexPlot;
 class DesignEvaluator;
+class SensitivityPanel;
 
 class ExplorePanel : public QWidget {
   Q_OBJECT
@@ -56,6 +58,8 @@ class ExplorePanel : public QWidget {
   // Start a comparison; return false, with the reason shown, when it cannot start.
   bool evaluate();
   bool crossEvaluate();
+  // The hand design's sensitivities with the settings a Run would use and this tab's inflow.
+  bool computeSensitivities();
   void cancel();
   // Shows a comparison's results (what a finished evaluation does).
   void showComparison(const Comparison& comparison);
@@ -75,6 +79,7 @@ class ExplorePanel : public QWidget {
   QTabWidget* views() const { return views_; }
   TipVortexPlot* tipVortexTopView() const { return wake_top_; }
   TipVortexPlot* tipVortexSideView() const { return wake_side_; }
+  SensitivityPanel* sensitivityPanel() const { return sensitivity_; }
 
  signals:
   // An error the panel shows (an evaluation that failed, settings refused), for the window to
@@ -112,6 +117,7 @@ class ExplorePanel : public QWidget {
   InflowDiskMap* disk_ = nullptr;
   TipVortexPlot* wake_top_ = nullptr;
   TipVortexPlot* wake_side_ = nullptr;
+  SensitivityPanel* sensitivity_ = nullptr;
 };
 
 }  // namespace rotorstudio::ui
