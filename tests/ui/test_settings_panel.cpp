@@ -8,14 +8,17 @@
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QStandardItemModel>
+#include <QTabWidget>
 #include <QtTest>
 
+#include "rotorstudio/ui/conditions_editor.hpp"
 #include "rotorstudio/ui/constraints_editor.hpp"
 #include "rotorstudio/ui/settings_panel.hpp"
 #include "rotorstudio/ui/variable_editor.hpp"
 #include "select_key.hpp"
 #include "short_study.hpp"
 
+using rotorstudio::ui::ConditionsEditor;
 using rotorstudio::ui::ConstraintsEditor;
 using rotorstudio::ui::SettingsPanel;
 using rotorstudio::ui::testing::currentKey;
@@ -264,6 +267,47 @@ class TestSettingsPanel : public QObject {
     QVERIFY(!panel.variable(3)->lowerBox()->isEnabled());  // still fixed
   }
 
+  // The flight conditions: a study's shown, a row added (the first at the rotor's own
+  // condition, the next copying the last), edited and removed; all weights zero refused.
+  void editsTheFlightConditions() {
+    auto spec = shortStudy(4, 1);
+    SettingsPanel panel(spec);
+    ConditionsEditor* editor = panel.conditionsEditor();
+    QCOMPARE(editor->rows(), std::size_t{0});
+    QVERIFY(panel.study()->conditions.empty());
+    QVERIFY(!editor->combineBox()->isEnabled());  // nothing to combine
+    editor->addButton()->click();
+    QCOMPARE(editor->valueBox(0, 0)->value(), spec.rotor.flight.advance_ratio);
+    QCOMPARE(editor->valueBox(0, 1)->value(), spec.rotor.flight.ct_over_sigma);
+    editor->addButton()->click();
+    editor->valueBox(1, 0)->setValue(0.15);
+    editor->valueBox(1, 2)->setValue(2.0);
+    QVERIFY(editor->combineBox()->isEnabled());
+    editor->combineBox()->setCurrentIndex(1);
+    auto edited = panel.study();
+    QVERIFY(edited.has_value());
+    QCOMPARE(edited->conditions.size(), std::size_t{2});
+    QCOMPARE(edited->conditions[1],
+             (rotorstudio::study::ConditionSpec{0.15, spec.rotor.flight.ct_over_sigma, 2.0}));
+    QCOMPARE(edited->combine, rotorstudio::study::ConditionCombination::Worst);
+    QCOMPARE(panel.pages()->tabText(1), QStringLiteral("Flight conditions (2)"));
+    QCOMPARE(panel.pages()->tabText(2), QStringLiteral("Constraints"));
+    // Shown again from the study.
+    SettingsPanel again(*edited);
+    QCOMPARE(again.conditionsEditor()->rows(), std::size_t{2});
+    QCOMPARE(again.study()->conditions, edited->conditions);
+    editor->valueBox(0, 2)->setValue(0.0);
+    editor->valueBox(1, 2)->setValue(0.0);
+    QVERIFY(panel.problem().contains(QStringLiteral("every weight is zero")));
+    QVERIFY(!panel.study().has_value());
+    editor->removeButton(0)->click();
+    editor->removeButton(0)->click();
+    QCOMPARE(editor->rows(), std::size_t{0});
+    QVERIFY(panel.problem().isEmpty());
+    panel.setEditable(false);
+    QVERIFY(!editor->addButton()->isEnabled());
+  }
+
   // The design constraints: a study's shown (its hidden settings kept), switched on and edited
   // through the boxes, their values disabled while off or while a run goes.
   void editsTheDesignConstraints() {
@@ -276,6 +320,7 @@ class TestSettingsPanel : public QObject {
     QVERIFY(!editor->enabledBox(1)->isChecked());
     QVERIFY(!editor->valueBox(1, 0)->isEnabled());
     QCOMPARE(panel.study()->constraints, spec.constraints);
+    QCOMPARE(panel.pages()->tabText(2), QStringLiteral("Constraints (1)"));
     editor->valueBox(0, 0)->setValue(0.15);
     editor->valueBox(0, 2)->setValue(95.0);
     editor->valueBox(0, 3)->setValue(105.0);

@@ -9,6 +9,7 @@
 #include <QLocale>
 #include <QPushButton>
 #include <QSpinBox>
+#include <QTabWidget>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -17,6 +18,7 @@
 #include "rotorstudio/input_error.hpp"
 #include "rotorstudio/loads/load_vector.hpp"
 #include "rotorstudio/ui/choice_box.hpp"
+#include "rotorstudio/ui/conditions_editor.hpp"
 #include "rotorstudio/ui/constraints_editor.hpp"
 #include "rotorstudio/ui/variable_editor.hpp"
 
@@ -114,6 +116,8 @@ SettingsPanel::SettingsPanel(const study::StudySpec& study, QWidget* parent)
   grid->addWidget(paper_bounds_, 5, 0, 1, 3);
   connect(paper_bounds_, &QPushButton::clicked, this, [this] { usePaperBounds(); });
 
+  conditions_ = new ConditionsEditor(this);
+  connect(conditions_, &ConditionsEditor::changed, this, &SettingsPanel::check);
   constraints_ = new ConstraintsEditor(this);
   connect(constraints_, &ConstraintsEditor::changed, this, &SettingsPanel::check);
 
@@ -127,8 +131,13 @@ SettingsPanel::SettingsPanel(const study::StudySpec& study, QWidget* parent)
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(ga);
   layout->addWidget(weights_group_);
-  layout->addWidget(design);
-  layout->addWidget(constraints_);
+  // The design space, the flight conditions and the constraints share one place, a page each.
+  pages_ = new QTabWidget(this);
+  pages_->setObjectName(QStringLiteral("studyPages"));
+  pages_->addTab(design, tr("Design variables"));
+  pages_->addTab(conditions_, QString());
+  pages_->addTab(constraints_, QString());
+  layout->addWidget(pages_);
   layout->addWidget(message_);
   setStudy(study);
 }
@@ -158,6 +167,9 @@ void SettingsPanel::setStudy(const study::StudySpec& study) {
   for (std::size_t k = 0; k < 4; ++k)
     variables_[k]->setSpec(study.variables[k]);
   constraints_->setConstraints(study.constraints);
+  conditions_->setConditions(
+      study.conditions, study.combine,
+      {study.rotor.flight.advance_ratio, study.rotor.flight.ct_over_sigma, 1.0});
   check();
 }
 
@@ -190,6 +202,8 @@ std::optional<study::StudySpec> SettingsPanel::study(QString* error) const {
   for (std::size_t k = 0; k < 4; ++k)
     s.variables[k] = variables_[k]->spec();
   s.constraints = constraints_->constraints();
+  s.conditions = conditions_->conditions();
+  s.combine = conditions_->combination();
   s.name = study::settingsName(s);
   try {
     study::validateStudy(s, "settings");
@@ -218,6 +232,13 @@ QString SettingsPanel::problem() const {
   } catch (const InputError& e) {
     return QString::fromStdString(e.what());
   }
+  const auto conditions = conditions_->conditions();
+  if (!conditions.empty() && std::all_of(conditions.begin(), conditions.end(),
+                                         [](const auto& c) { return c.weight == 0.0; }))
+    return tr("Flight conditions: every weight is zero; give one condition a weight.");
+  if (!conditions.empty() &&
+      selectedChoice<study::ObjectiveKind>(objective_) == study::ObjectiveKind::Pareto)
+    return tr("Flight conditions: a pareto objective runs at the rotor's own condition.");
   return {};
 }
 
@@ -229,6 +250,7 @@ void SettingsPanel::setEditable(bool editable) {
   for (VariableEditor* v : variables_)
     v->setEditable(editable);
   constraints_->setEditable(editable);
+  conditions_->setEditable(editable);
   enableWeights();
   paper_bounds_->setEnabled(editable);
 }
@@ -287,8 +309,15 @@ bool SettingsPanel::weighted() const {
 }
 
 void SettingsPanel::check() {
-  if (variables_.back() == nullptr || constraints_ == nullptr)  // still being built
+  if (variables_.back() == nullptr || pages_ == nullptr)  // still being built
     return;
+  // The pages' titles say how many conditions and constraints are set.
+  const std::size_t conditions = conditions_->conditions().size();
+  const std::size_t constraints = study::activeConstraints(constraints_->constraints()).size();
+  pages_->setTabText(
+      1, conditions == 0 ? tr("Flight conditions") : tr("Flight conditions (%1)").arg(conditions));
+  pages_->setTabText(
+      2, constraints == 0 ? tr("Constraints") : tr("Constraints (%1)").arg(constraints));
   const QString p = problem();
   message_->setText(p);
   message_->setVisible(!p.isEmpty());

@@ -5,11 +5,11 @@
 // threads, the objective (Euclidean, min-max, or weighted with one weight per 4/rev
 // load, the weights shown and editable only for it), the inflow and aerodynamic models and the four
 // design variables (VariableEditor), which "Paper bounds" sets to +-30 % (stiffnesses) and +-20 %
-// (mass) of the rotor's baseline (study::paperBounds), and the design constraints
-// (ConstraintsEditor). It edits a copy of a study (setStudy);
-// everything it does not show (GA rates and operators, the Euclidean objective's settings) is kept
-// from that study. The rotor is the one setRotor last gave (the rotor editor's), with the panel's
-// inflow and aerodynamics.
+// (mass) of the rotor's baseline (study::paperBounds), the flight conditions of the objective
+// (ConditionsEditor) and the design constraints (ConstraintsEditor). It edits a copy of a study
+// (setStudy); everything it does not show (GA rates and operators, the Euclidean objective's
+// settings) is kept from that study. The rotor is the one setRotor last gave (the rotor editor's),
+// with the panel's inflow and aerodynamics.
 //
 // Invalid settings (a lower bound above its upper bound, no active variable, all weights zero)
 // are refused: the message label shows why and validityChanged(false) is emitted, so the window
@@ -28,9 +28,11 @@ class QGroupBox;
 class QLabel;
 class QPushButton;
 class QSpinBox;
+class QTabWidget;
 
 namespace rotorstudio::ui {
 
+class ConditionsEditor;
 class ConstraintsEditor;
 class VariableEditor;
 
@@ -71,6 +73,10 @@ class SettingsPanel : public QWidget {
   QPushButton* paperBoundsButton() const { return paper_bounds_; }
   VariableEditor* variable(std::size_t k) const { return variables_.at(k); }
   ConstraintsEditor* constraintsEditor() const { return constraints_; }
+  ConditionsEditor* conditionsEditor() const { return conditions_; }
+  // Its pages: design variables, flight conditions ("Flight conditions (3)" when three are
+  // set), constraints ("Constraints (2)").
+  QTabWidget* pages() const { return pages_; }
   QLabel* messageLabel() const { return message_; }
 
  signals:
@@ -101,6 +107,8 @@ class SettingsPanel : public QWidget {
   QGroupBox* weights_group_ = nullptr;  // shown for the weighted objective only
   QPushButton* paper_bounds_ = nullptr;
   std::array<VariableEditor*, 4> variables_{};
+  QTabWidget* pages_ = nullptr;  // design variables, flight conditions, constraints
+  ConditionsEditor* conditions_ = nullptr;
   ConstraintsEditor* constraints_ = nullptr;
   QLabel* message_ = nullptr;
   bool valid_ = true;
