@@ -57,8 +57,10 @@ int runSensitivity(const SensitivityOptions& o) {
   const aeroelastic::Evaluation baseline = aeroelastic::evaluateRotor(rotor, {});
   if (!baseline.converged)
     throw std::runtime_error("the baseline design did not converge: " + baseline.failure);
-  const study::DesignSensitivities s =
-      study::designSensitivities(rotor, x, baseline.vibratory.normalized, o.step);
+  // At the file's own design its evaluation is the baseline's: not computed twice.
+  const bool at_baseline = x == model::baselineDesign(rotor);
+  const study::DesignSensitivities s = study::designSensitivities(
+      rotor, x, baseline.vibratory.normalized, o.step, at_baseline ? &baseline : nullptr);
   const loads::LoadVector& f = s.design.normalized;
   const double euclidean = optim::euclideanObjective(f);
   const double minmax = optim::minMaxObjective(f, baseline.vibratory.normalized);

@@ -65,7 +65,10 @@ bool SensitivityPanel::start(const study::StudySpec& study, const model::DesignV
           aeroelastic::evaluateRotor(model::applyDesign(rotor, baseline, "baseline"));
       if (!b.converged)
         return {std::nullopt, {}, QString::fromStdString("the baseline: " + b.failure)};
-      return {study::designSensitivities(rotor, design, b.vibratory.normalized),
+      // The baseline's evaluation serves a baseline design's centre: not computed twice.
+      return {study::designSensitivities(rotor, design, b.vibratory.normalized,
+                                         study::defaultRelativeStep(),
+                                         design == baseline ? &b : nullptr),
               b.vibratory.normalized,
               {}};
     } catch (const std::exception& e) {

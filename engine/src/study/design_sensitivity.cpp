@@ -30,11 +30,13 @@ double defaultRelativeStep() {
 
 DesignSensitivities designSensitivities(const model::RotorSpec& rotor, const model::DesignVector& x,
                                         const loads::LoadVector& baseline_normalized,
-                                        double relative_step) {
+                                        double relative_step,
+                                        const aeroelastic::Evaluation* evaluated) {
   if (!(relative_step > 0.0 && relative_step < 0.5))
     throw std::invalid_argument("the relative step must lie in (0, 0.5)");
   const aeroelastic::Evaluation centre =
-      aeroelastic::evaluateRotor(model::applyDesign(rotor, x, "design"), {});
+      evaluated ? *evaluated
+                : aeroelastic::evaluateRotor(model::applyDesign(rotor, x, "design"), {});
   if (!centre.converged)
     throw std::runtime_error("the design does not converge: " + centre.failure);
   DesignSensitivities out;

@@ -7,6 +7,7 @@
 #include <array>
 #include <vector>
 
+#include "rotorstudio/aeroelastic/rotor_evaluation.hpp"
 #include "rotorstudio/loads/load_vector.hpp"
 #include "rotorstudio/model/rotor_spec.hpp"
 #include "rotorstudio/study/design_result.hpp"
@@ -45,8 +46,12 @@ double defaultRelativeStep();
 // settings), the min-max objective against `baseline_normalized`. Throws std::runtime_error
 // naming the evaluation that does not converge (the design itself or a perturbed one), and
 // InputError for a design the model refuses.
+// `centre`, if given, is the design's own evaluation from rest (evaluateRotor of `rotor` with `x`
+// applied, default options), which the caller may already hold (the baseline's, when x is the
+// baseline); it is then not evaluated again.
 DesignSensitivities designSensitivities(const model::RotorSpec& rotor, const model::DesignVector& x,
                                         const loads::LoadVector& baseline_normalized,
-                                        double relative_step = defaultRelativeStep());
+                                        double relative_step = defaultRelativeStep(),
+                                        const aeroelastic::Evaluation* centre = nullptr);
 
 }  // namespace rotorstudio::study
