@@ -206,14 +206,21 @@ model::InflowKind ExplorePanel::chosenInflow() const {
   return selectedChoice<model::InflowKind>(inflow_);
 }
 
-bool ExplorePanel::evaluate() {
+std::optional<study::StudySpec> ExplorePanel::studyWithChosenInflow() {
   QString error;
   std::optional<study::StudySpec> study = current_study_(&error);
   if (!study) {
     showMessage(tr("Settings refused: %1").arg(error), true);
-    return false;
+    return std::nullopt;
   }
   study->rotor.analysis.inflow = chosenInflow();
+  return study;
+}
+
+bool ExplorePanel::evaluate() {
+  std::optional<study::StudySpec> study = studyWithChosenInflow();
+  if (!study)
+    return false;
   std::vector<NamedDesign> designs;
   if (run_best_)
     designs.push_back({run_best_->label, run_best_->design});
@@ -222,13 +229,9 @@ bool ExplorePanel::evaluate() {
 }
 
 bool ExplorePanel::computeSensitivities() {
-  QString error;
-  std::optional<study::StudySpec> study = current_study_(&error);
-  if (!study) {
-    showMessage(tr("Settings refused: %1").arg(error), true);
+  const std::optional<study::StudySpec> study = studyWithChosenInflow();
+  if (!study)
     return false;
-  }
-  study->rotor.analysis.inflow = chosenInflow();
   if (!sensitivity_->start(*study, handDesign(), tr("hand design"))) {
     showMessage(tr("Sensitivities are being computed: wait for them."), true);
     return false;

@@ -87,6 +87,9 @@ class ExplorePanel : public QWidget {
   void errorShown(const QString& message);
 
  private:
+  // The study a Run would start, with this tab's inflow; nullopt, with the reason shown, when the
+  // settings are refused.
+  std::optional<study::StudySpec> studyWithChosenInflow();
   struct RunBest {
     QString label;  // "best of run N"
     model::DesignVector design;
