@@ -64,8 +64,9 @@ struct EvaluationOptions {
   // candidates in parallel instead.
   numerics::ThreadPool* pool = nullptr;
   // Free wake: the plain trim-wake couplings at most before the second attempt, with the
-  // circulation under-relaxed (rotor_evaluation.cpp, coupleWake). The first plain coupling cannot
-  // converge (the change is measured from the second), so below 2 the second attempt always runs.
+  // circulation under-relaxed (inflow_coupling.cpp, FreeWakeCoupling). The first plain coupling
+  // cannot converge (the change is measured from the second), so below 2 the second attempt
+  // always runs.
   int plain_wake_couplings = 10;
   // Keep the sectional airloads of the converged solution (Evaluation::airloads); off by default,
   // since an optimizer's cache holds thousands of evaluations.
