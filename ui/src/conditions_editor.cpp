@@ -4,24 +4,15 @@
 #include <QDoubleSpinBox>
 #include <QGridLayout>
 #include <QLabel>
-#include <QLocale>
 #include <QPushButton>
+
+#include "rotorstudio/ui/design_spin_box.hpp"
 
 namespace rotorstudio::ui {
 
 namespace {
 
 constexpr std::size_t kMostConditions = 8;  // validateStudy's limit
-
-QDoubleSpinBox* conditionBox(double low, double high, int decimals, double step, QWidget* parent) {
-  auto* box = new QDoubleSpinBox(parent);
-  box->setLocale(QLocale::c());
-  box->setRange(low, high);
-  box->setDecimals(decimals);
-  box->setSingleStep(step);
-  box->setKeyboardTracking(false);
-  return box;
-}
 
 }  // namespace
 
@@ -52,8 +43,8 @@ ConditionsEditor::ConditionsEditor(QWidget* parent)
 
 void ConditionsEditor::addRow(const study::ConditionSpec& c) {
   Row row;
-  row.values = {conditionBox(0.0, 0.6, 3, 0.05, this), conditionBox(0.005, 0.2, 3, 0.005, this),
-                conditionBox(0.0, 100.0, 2, 0.5, this)};
+  row.values = {settingSpinBox(0.0, 0.6, 3, 0.05, this), settingSpinBox(0.005, 0.2, 3, 0.005, this),
+                settingSpinBox(0.0, 100.0, 2, 0.5, this)};
   row.values[0]->setPrefix(tr("mu "));
   row.values[1]->setPrefix(tr("CT/sigma "));
   row.values[2]->setPrefix(tr("weight "));

@@ -4,7 +4,8 @@
 #include <QDoubleSpinBox>
 #include <QGridLayout>
 #include <QLabel>
-#include <QLocale>
+
+#include "rotorstudio/ui/design_spin_box.hpp"
 
 namespace rotorstudio::ui {
 
@@ -12,13 +13,8 @@ namespace {
 
 QDoubleSpinBox* boundBox(double low, double high, int decimals, double step, const QString& suffix,
                          QWidget* parent, const QString& name) {
-  auto* box = new QDoubleSpinBox(parent);
-  box->setLocale(QLocale::c());
-  box->setRange(low, high);
-  box->setDecimals(decimals);
-  box->setSingleStep(step);
+  QDoubleSpinBox* box = settingSpinBox(low, high, decimals, step, parent);
   box->setSuffix(suffix);
-  box->setKeyboardTracking(false);
   box->setObjectName(name);
   return box;
 }

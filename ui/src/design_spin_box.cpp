@@ -30,4 +30,15 @@ QDoubleSpinBox* designSpinBox(double baseline, QWidget* parent) {
   return box;
 }
 
+QDoubleSpinBox* settingSpinBox(double low, double high, int decimals, double step,
+                               QWidget* parent) {
+  auto* box = new QDoubleSpinBox(parent);
+  box->setLocale(QLocale::c());
+  box->setRange(low, high);
+  box->setDecimals(decimals);
+  box->setSingleStep(step);
+  box->setKeyboardTracking(false);
+  return box;
+}
+
 }  // namespace rotorstudio::ui
